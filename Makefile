@@ -1,0 +1,35 @@
+# The README's quick start: `make demo` and `make test`. Everything else is CMake underneath.
+PRESET ?= release
+BUILD_DIR := build/$(PRESET)
+JOBS ?= $(shell nproc)
+DEMO_SCENARIO ?= scenarios/paper_a.yaml
+
+.PHONY: all setup configure build test test-fast demo bench clean
+
+all: build
+
+setup:
+	@bash scripts/setup-debian.sh
+
+configure: setup
+	@cmake --preset $(PRESET) >/dev/null
+
+build: configure
+	@cmake --build $(BUILD_DIR) -j $(JOBS)
+
+test: build
+	@ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
+
+# Unit tests only (no closed-loop runs, no render checks).
+test-fast: build
+	@ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS) -L unit
+
+demo: build
+	@mkdir -p renders
+	$(BUILD_DIR)/src/cli/autopath run $(DEMO_SCENARIO) --out renders/demo
+
+bench: build
+	$(BUILD_DIR)/tests/bench/autopath_bench_plant
+
+clean:
+	rm -rf build

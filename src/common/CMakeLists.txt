@@ -1,0 +1,3 @@
+autopath_module(common
+  SOURCES input_error.cc obstacle.cc
+  PUBLIC_DEPS Eigen3::Eigen)

@@ -1,0 +1,3 @@
+autopath_module(plant
+  SOURCES plant.cc
+  PUBLIC_DEPS autopath::common)

@@ -1,0 +1,3 @@
+autopath_module(scenario
+  SOURCES scenario.cc
+  PUBLIC_DEPS autopath::common)

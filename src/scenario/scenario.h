@@ -1,0 +1,90 @@
+// A scenario as the testbed runs it: the road (procedural segments or a Lanelet2 map file), the start
+// and the goal, the obstacles, the sensor cone, the time limit and the seed. Plain data; the strict
+// YAML loader in src/config fills it, and the schema is documented in scenarios/README.md.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/geometry.h"
+#include "common/obstacle.h"
+
+namespace autopath::scenario {
+
+enum class LineType { kSolid, kDashed, kRoadEdge, kCurb, kVirtual };
+const char* ToString(LineType type);
+
+// One piece of the road's reference line: a straight of `length_m`, or an arc of `length_m` along
+// the reference line with signed `radius_m` (positive turns left).
+struct RoadSegment {
+  enum class Kind { kStraight, kArc };
+  Kind kind = Kind::kStraight;
+  double length_m = 0.0;
+  double radius_m = 0.0;
+};
+
+// A parking area beside the road: `num_slots` slots side by side, perpendicular to the road,
+// starting at `start_s_m` along the reference line on the road's `side`.
+struct ParkingArea {
+  enum class Side { kRight, kLeft };
+  Side side = Side::kRight;
+  double start_s_m = 0.0;
+  double slot_width_m = 2.7;
+  double slot_length_m = 5.5;
+  int num_slots = 0;
+  std::vector<int> occupied_slots;         // 0-based slot indices with a parked car in them
+};
+
+// Procedural road. The reference line starts at `origin` and is the road's right edge; lanes are
+// numbered from the right (0) to the left, each `lane_width_m` wide. `lines` holds the
+// num_lanes + 1 boundary lines from the right edge to the left edge.
+struct RoadSpec {
+  Pose2 origin;
+  int num_lanes = 2;
+  double lane_width_m = 3.5;
+  std::vector<LineType> lines;
+  std::vector<bool> lane_reversed;          // per lane: true if it is driven against the reference line
+  double speed_limit_mps = 13.9;
+  std::vector<RoadSegment> segments;
+  std::optional<ParkingArea> parking;
+};
+
+// A Lanelet2 OSM map, projected to a local metric frame about `origin_lat_deg`, `origin_lon_deg`
+// (when absent, the map's first node).
+struct MapFile {
+  std::string path;                         // resolved against the scenario file's folder
+  std::optional<double> origin_lat_deg;
+  std::optional<double> origin_lon_deg;
+};
+
+struct Goal {
+  Pose2 pose;
+  double tolerance_m = 2.0;                 // reached when the rear-axle centre is this close
+  double yaw_tolerance_rad = 0.5;
+  double max_speed_mps = 1.0;               // and the car is slower than this
+  std::optional<int> parking_slot;          // the goal is that slot of the parking area
+};
+
+struct SensorCone {
+  double range_m = 40.0;
+  double fov_rad = 2.0;                     // full opening angle
+};
+
+struct Scenario {
+  std::string name;                         // the file's stem, e.g. "paper_a"
+  std::string source_path;                  // the file it was loaded from
+  std::string description;
+  std::optional<RoadSpec> road;             // exactly one of road and map is set
+  std::optional<MapFile> map;
+  Pose2 start;                              // rear-axle pose
+  double start_speed_mps = 0.0;
+  Goal goal;
+  std::vector<Obstacle> obstacles;
+  SensorCone sensor;
+  double time_limit_s = 60.0;
+  std::uint64_t seed = 0;
+};
+
+}  // namespace autopath::scenario

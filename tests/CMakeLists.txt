@@ -1,0 +1,19 @@
+include(GoogleTest)
+
+# autopath_test(NAME SOURCES ... DEPS ... [LABELS unit|closed_loop|render|bench])
+# Tests find the project's files through AUTOPATH_SOURCE_DIR and shared/ through AUTOPATH_SHARED_DIR
+# (the read-only folder beside the clone).
+function(autopath_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  if(NOT ARG_LABELS)
+    set(ARG_LABELS unit)
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main GTest::gmock autopath::warnings)
+  target_compile_definitions(${name} PRIVATE
+    AUTOPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    AUTOPATH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(common)
