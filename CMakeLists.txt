@@ -24,7 +24,7 @@ include(cmake/AutopathWarnings.cmake)
 
 add_subdirectory(src/common)
 add_subdirectory(src/scenario)
-# add_subdirectory(src/config)
+add_subdirectory(src/config)
 add_subdirectory(src/plant)
 
 if(AUTOPATH_BUILD_TESTS)

@@ -17,3 +17,4 @@ function(autopath_test name)
 endfunction()
 
 add_subdirectory(common)
+add_subdirectory(config)

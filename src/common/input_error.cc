@@ -6,10 +6,12 @@ namespace autopath {
 namespace {
 
 std::string Format(const std::string& file, int line, const std::string& key, const std::string& message) {
+  // Built with append(): GCC 12 warns falsely (-Wrestrict) on chained operator+ at -O3.
   std::string out = file;
-  if (line > 0) out += ":" + std::to_string(line);
-  if (!key.empty()) out += (out.empty() ? "" : ": ") + key;
-  return out + (out.empty() ? "" : ": ") + message;
+  if (line > 0) out.append(":").append(std::to_string(line));
+  if (!key.empty()) out.append(out.empty() ? "" : ": ").append(key);
+  out.append(out.empty() ? "" : ": ").append(message);
+  return out;
 }
 
 }  // namespace

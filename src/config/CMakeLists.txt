@@ -1,0 +1,3 @@
+autopath_module(config
+  SOURCES yaml_reader.cc scenario_loader.cc
+  PUBLIC_DEPS autopath::common autopath::scenario yaml-cpp)

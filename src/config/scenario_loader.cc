@@ -1,0 +1,198 @@
+#include "config/scenario_loader.h"
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include "config/yaml_reader.h"
+
+namespace autopath::config {
+namespace {
+
+using scenario::LineType;
+
+const std::map<std::string, LineType> kLineTypes = {
+    {"solid", LineType::kSolid},       {"dashed", LineType::kDashed}, {"road_edge", LineType::kRoadEdge},
+    {"curb", LineType::kCurb},         {"virtual", LineType::kVirtual}};
+
+const std::map<std::string, ObstacleKind> kObstacleKinds = {
+    {"barrel", ObstacleKind::kBarrel},       {"cone", ObstacleKind::kCone},
+    {"barricade", ObstacleKind::kBarricade}, {"sign", ObstacleKind::kSign},
+    {"parked_car", ObstacleKind::kParkedCar}};
+
+// Default sizes of the roadway items, used when a scenario leaves a size out.
+struct ItemSize {
+  double radius_m, length_m, width_m, height_m;
+};
+ItemSize DefaultSize(ObstacleKind kind) {
+  switch (kind) {
+    case ObstacleKind::kBarrel: return {0.30, 0.0, 0.0, 1.00};     // traffic barrel, ~0.6 m across
+    case ObstacleKind::kCone: return {0.18, 0.0, 0.0, 0.70};       // 28-inch cone base
+    case ObstacleKind::kBarricade: return {0.0, 0.40, 2.40, 1.00}; // type III barricade, across the road
+    case ObstacleKind::kSign: return {0.0, 0.30, 0.75, 2.10};      // portable sign on its stand
+    case ObstacleKind::kParkedCar: return {0.0, 4.50, 1.85, 1.50};
+  }
+  return {};
+}
+
+const Range kCoordinate = Range::Closed(-1e6, 1e6);
+const Range kYaw = Range::Closed(-4.0 * M_PI, 4.0 * M_PI);
+
+Pose2 ReadPose(YamlMap& m) {
+  return {m.GetDouble("x_m", kCoordinate), m.GetDouble("y_m", kCoordinate), m.GetDoubleOr("yaw_rad", 0.0, kYaw)};
+}
+
+scenario::RoadSpec ReadRoad(YamlMap m) {
+  scenario::RoadSpec road;
+  YamlMap origin = m.Child("origin");
+  road.origin = ReadPose(origin);
+  origin.Finish();
+  road.num_lanes = m.GetInt("lanes", Range::Closed(1, 8));
+  road.lane_width_m = m.GetDouble("lane_width_m", Range::Closed(2.5, 6.0));
+  road.lines = m.GetEnumList("lines", kLineTypes);
+  if (static_cast<int>(road.lines.size()) != road.num_lanes + 1) {
+    m.Fail("lines", "must list lanes + 1 = " + std::to_string(road.num_lanes + 1) +
+                        " boundary lines from the right edge to the left edge, got " +
+                        std::to_string(road.lines.size()));
+  }
+  road.lane_reversed.assign(road.num_lanes, false);
+  if (m.Has("reversed_lanes")) {
+    for (int lane : m.GetIntList("reversed_lanes", Range::Closed(0, road.num_lanes - 1))) {
+      road.lane_reversed[lane] = true;
+    }
+  }
+  road.speed_limit_mps = m.GetDouble("speed_limit_mps", Range{0.0, 40.0, true, false});
+  std::vector<YamlMap> segments = m.ChildList("segments");
+  if (segments.empty()) m.Fail("segments", "must hold at least one segment");
+  for (YamlMap& s : segments) {
+    scenario::RoadSegment seg;
+    seg.kind = s.GetEnum("kind", std::map<std::string, scenario::RoadSegment::Kind>{
+                                     {"straight", scenario::RoadSegment::Kind::kStraight},
+                                     {"arc", scenario::RoadSegment::Kind::kArc}});
+    seg.length_m = s.GetDouble("length_m", Range{0.0, 10000.0, true, false});
+    if (seg.kind == scenario::RoadSegment::Kind::kArc) {
+      seg.radius_m = s.GetDouble("radius_m", Range::Closed(-1e5, 1e5));
+      // The innermost lane boundary must keep a radius the car can drive.
+      const double width = road.num_lanes * road.lane_width_m;
+      if (std::abs(seg.radius_m) < width + 5.0) {
+        s.Fail("radius_m", "|radius| must be at least the road width + 5 m = " + std::to_string(width + 5.0));
+      }
+    }
+    s.Finish();
+    road.segments.push_back(seg);
+  }
+  if (std::optional<YamlMap> p = m.OptionalChild("parking")) {
+    scenario::ParkingArea area;
+    area.side = p->GetEnum("side", std::map<std::string, scenario::ParkingArea::Side>{
+                                       {"right", scenario::ParkingArea::Side::kRight},
+                                       {"left", scenario::ParkingArea::Side::kLeft}});
+    area.start_s_m = p->GetDouble("start_s_m", Range::NonNegative());
+    area.slot_width_m = p->GetDoubleOr("slot_width_m", area.slot_width_m, Range::Closed(2.2, 5.0));
+    area.slot_length_m = p->GetDoubleOr("slot_length_m", area.slot_length_m, Range::Closed(4.5, 8.0));
+    area.num_slots = p->GetInt("slots", Range::Closed(1, 100));
+    if (p->Has("occupied")) {
+      area.occupied_slots = p->GetIntList("occupied", Range::Closed(0, area.num_slots - 1));
+    }
+    p->Finish();
+    road.parking = area;
+  }
+  m.Finish();
+  return road;
+}
+
+scenario::MapFile ReadMapFile(YamlMap m, const std::filesystem::path& folder) {
+  scenario::MapFile map;
+  const std::string rel = m.GetString("lanelet2");
+  map.path = (folder / rel).lexically_normal().string();
+  if (!std::filesystem::exists(map.path)) m.Fail("lanelet2", "map file not found: " + map.path);
+  if (std::optional<YamlMap> o = m.OptionalChild("origin")) {
+    map.origin_lat_deg = o->GetDouble("lat_deg", Range::Closed(-90.0, 90.0));
+    map.origin_lon_deg = o->GetDouble("lon_deg", Range::Closed(-180.0, 180.0));
+    o->Finish();
+  }
+  m.Finish();
+  return map;
+}
+
+Obstacle ReadObstacle(YamlMap& m) {
+  Obstacle o;
+  o.id = m.GetString("id");
+  o.kind = m.GetEnum("kind", kObstacleKinds);
+  o.pose = ReadPose(m);
+  const ItemSize size = DefaultSize(o.kind);
+  const Range kSize = Range::Closed(0.02, 30.0);
+  o.height_m = m.GetDoubleOr("height_m", size.height_m, kSize);
+  if (ShapeOf(o.kind) == ObstacleShape::kCylinder) {
+    o.radius_m = m.GetDoubleOr("radius_m", size.radius_m, kSize);
+  } else {
+    o.length_m = m.GetDoubleOr("length_m", size.length_m, kSize);
+    o.width_m = m.GetDoubleOr("width_m", size.width_m, kSize);
+  }
+  m.Finish();  // a radius on a box (or a length on a cylinder) is an unknown key here
+  return o;
+}
+
+}  // namespace
+
+scenario::Scenario LoadScenarioFromString(const std::string& text, const std::string& file_label) {
+  YamlMap root = YamlMap::LoadString(text, file_label);
+  const std::filesystem::path file(file_label);
+  scenario::Scenario s;
+  s.name = file.stem().string();
+  s.source_path = file_label;
+  s.description = root.GetStringOr("description", "");
+
+  if (root.Has("road") == root.Has("map")) root.Fail("road", "exactly one of 'road' and 'map' must be given");
+  if (root.Has("road")) s.road = ReadRoad(root.Child("road"));
+  if (root.Has("map")) s.map = ReadMapFile(root.Child("map"), file.parent_path());
+
+  YamlMap start = root.Child("start");
+  s.start = ReadPose(start);
+  s.start_speed_mps = start.GetDoubleOr("speed_mps", 0.0, Range::Closed(0.0, 40.0));
+  start.Finish();
+
+  YamlMap goal = root.Child("goal");
+  s.goal.pose = ReadPose(goal);
+  s.goal.tolerance_m = goal.GetDoubleOr("tolerance_m", s.goal.tolerance_m, Range{0.0, 50.0, true, false});
+  s.goal.yaw_tolerance_rad = goal.GetDoubleOr("yaw_tolerance_rad", s.goal.yaw_tolerance_rad, Range{0.0, M_PI, true, false});
+  s.goal.max_speed_mps = goal.GetDoubleOr("max_speed_mps", s.goal.max_speed_mps, Range{0.0, 40.0, true, false});
+  if (goal.Has("parking_slot")) {
+    const int slot = goal.GetInt("parking_slot", Range::NonNegative());
+    if (!s.road || !s.road->parking) goal.Fail("parking_slot", "the road has no parking area");
+    const scenario::ParkingArea& area = *s.road->parking;
+    if (slot >= area.num_slots) {
+      goal.Fail("parking_slot", "must be < slots = " + std::to_string(area.num_slots));
+    }
+    for (int occupied : area.occupied_slots) {
+      if (occupied == slot) goal.Fail("parking_slot", "slot " + std::to_string(slot) + " is occupied");
+    }
+    s.goal.parking_slot = slot;
+  }
+  goal.Finish();
+
+  if (root.Has("obstacles")) {
+    std::set<std::string> ids;
+    for (YamlMap& m : root.ChildList("obstacles")) {
+      Obstacle o = ReadObstacle(m);
+      if (!ids.insert(o.id).second) m.Fail("id", "duplicate obstacle id '" + o.id + "'");
+      s.obstacles.push_back(o);
+    }
+  }
+
+  YamlMap sensor = root.Child("sensor");
+  s.sensor.range_m = sensor.GetDouble("range_m", Range{0.0, 300.0, true, false});
+  s.sensor.fov_rad = sensor.GetDouble("fov_rad", Range{0.0, 2.0 * M_PI, true, false});
+  sensor.Finish();
+
+  s.time_limit_s = root.GetDouble("time_limit_s", Range{0.0, 3600.0, true, false});
+  s.seed = root.GetUint64Or("seed", 0);
+  root.Finish();
+  return s;
+}
+
+scenario::Scenario LoadScenario(const std::string& path) {
+  return LoadScenarioFromString(ReadTextFile(path), path);
+}
+
+}  // namespace autopath::config
