@@ -26,6 +26,7 @@ add_subdirectory(src/common)
 add_subdirectory(src/scenario)
 add_subdirectory(src/config)
 add_subdirectory(src/plant)
+add_subdirectory(src/dbw)
 
 if(AUTOPATH_BUILD_TESTS)
   enable_testing()

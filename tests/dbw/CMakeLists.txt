@@ -1,0 +1,3 @@
+autopath_test(dbw_protocol_test
+  SOURCES protocol_test.cc vehicle_config_test.cc
+  DEPS autopath::dbw autopath::dbw_config)
