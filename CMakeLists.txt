@@ -27,6 +27,7 @@ add_subdirectory(src/scenario)
 add_subdirectory(src/config)
 add_subdirectory(src/plant)
 add_subdirectory(src/dbw)
+add_subdirectory(src/map)
 
 if(AUTOPATH_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,80 @@
+#include "map/road_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+namespace autopath::map {
+namespace {
+
+// Position at arc length `s` along the polyline with cumulative lengths `cum`.
+Vec2 PointAt(const std::vector<Vec2>& pts, const std::vector<double>& cum, double s) {
+  const auto it = std::upper_bound(cum.begin(), cum.end(), s);
+  std::size_t i = it == cum.begin() ? 0 : static_cast<std::size_t>(it - cum.begin()) - 1;
+  i = std::min(i, pts.size() - 2);
+  const double seg = cum[i + 1] - cum[i];
+  const double t = seg > 0.0 ? std::clamp((s - cum[i]) / seg, 0.0, 1.0) : 0.0;
+  return pts[i] + t * (pts[i + 1] - pts[i]);
+}
+
+}  // namespace
+
+int AddLane(RoadMap& map, Lane lane, const std::vector<Vec2>& centre, double step_m) {
+  // Drop repeated points so every segment has a direction.
+  std::vector<Vec2> pts;
+  for (const Vec2& p : centre) {
+    if (pts.empty() || (p - pts.back()).norm() > 1e-6) pts.push_back(p);
+  }
+  if (pts.size() < 2) throw std::invalid_argument("AddLane: centreline of " + lane.source_id + " has no length");
+  std::vector<double> cum(pts.size(), 0.0);
+  for (std::size_t i = 1; i < pts.size(); ++i) cum[i] = cum[i - 1] + (pts[i] - pts[i - 1]).norm();
+  const double length = cum.back();
+  const int n = std::max(1, static_cast<int>(std::lround(length / step_m)));
+  std::vector<Vec2> sampled(static_cast<std::size_t>(n) + 1);
+  for (int k = 0; k <= n; ++k) sampled[k] = PointAt(pts, cum, length * k / n);
+
+  // Yaw from central differences (one-sided at the ends); curvature as the change of yaw per metre.
+  std::vector<Pose2> poses(sampled.size());
+  for (std::size_t k = 0; k < sampled.size(); ++k) {
+    const Vec2 a = sampled[k == 0 ? 0 : k - 1];
+    const Vec2 b = sampled[k + 1 == sampled.size() ? k : k + 1];
+    const Vec2 d = b - a;
+    poses[k] = {sampled[k].x(), sampled[k].y(), std::atan2(d.y(), d.x())};
+  }
+  std::vector<double> curvature(poses.size(), 0.0);
+  const double ds = length / n;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const std::size_t a = k == 0 ? 0 : k - 1;
+    const std::size_t b = k + 1 == poses.size() ? k : k + 1;
+    if (b > a) curvature[k] = WrapAngle(poses[b].yaw_rad - poses[a].yaw_rad) / (ds * static_cast<double>(b - a));
+  }
+  return AddSampledLane(map, std::move(lane), poses, curvature);
+}
+
+int AddSampledLane(RoadMap& map, Lane lane, const std::vector<Pose2>& poses,
+                   const std::vector<double>& curvature_1pm) {
+  if (poses.size() < 2 || poses.size() != curvature_1pm.size()) {
+    throw std::invalid_argument("AddSampledLane: " + lane.source_id + " needs two or more poses, one curvature each");
+  }
+  const int lane_index = static_cast<int>(map.lanes.size());
+  lane.first_point = static_cast<int>(map.points.size());
+  lane.num_points = static_cast<int>(poses.size());
+  double s = 0.0;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    if (k > 0) s += (poses[k].position() - poses[k - 1].position()).norm();
+    map.points.push_back({poses[k], s, curvature_1pm[k], lane_index, static_cast<int>(k)});
+  }
+  lane.length_m = s;
+  map.lanes.push_back(std::move(lane));
+  return lane_index;
+}
+
+void LinkPredecessors(RoadMap& map) {
+  for (Lane& lane : map.lanes) lane.predecessors.clear();
+  for (int i = 0; i < static_cast<int>(map.lanes.size()); ++i) {
+    for (int succ : map.lanes[i].successors) map.lanes[succ].predecessors.push_back(i);
+  }
+}
+
+}  // namespace autopath::map

@@ -1,0 +1,126 @@
+// The road map every planner reads: lanes as centreline poses about one map step apart, their
+// boundaries with line types, neighbours and successors, parking areas with slots, other areas, and
+// regulatory elements (traffic lights, stop lines, right of way) kept for later use. One model for both
+// sources: the procedural roads of the scenario files (procedural_map.h) and Lanelet2 OSM maps
+// (lanelet2_loader.h). Plain data, world frame, SI units; the map points are the lattice's nodes
+// (paper section III-A: "precomputed map points, which lie along lane centrelines").
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/geometry.h"
+#include "scenario/scenario.h"
+
+namespace autopath::map {
+
+using LineType = scenario::LineType;
+
+// A lane's left or right boundary, stored in the lane's driving direction.
+struct Boundary {
+  std::string source_id;               // e.g. "way 44574" or "line 1"
+  LineType type = LineType::kSolid;
+  // Whether the rules let a car in this lane cross this line into the neighbour (dashed lines; for
+  // Lanelet2's solid_dashed / dashed_solid only from the dashed side).
+  bool lane_change_allowed = false;
+  std::vector<Vec2> points;
+};
+
+// One map point: a lattice node on a lane centreline.
+struct MapPoint {
+  Pose2 pose;                          // yaw along the driving direction
+  double s_m = 0.0;                    // arc length from the lane's start
+  double curvature_1pm = 0.0;          // signed, positive turning left
+  int lane = -1;                       // index into RoadMap::lanes
+  int index_in_lane = 0;
+};
+
+// The lane beside this one on one side (in the driving direction of this lane), or none.
+struct Neighbour {
+  int lane = -1;                       // -1: no lane shares this boundary
+  bool same_direction = false;
+};
+
+struct Lane {
+  std::string source_id;               // e.g. "lanelet 42440", "lanelet 42973 (inverted)", "lane 1"
+  std::string subtype = "road";        // Lanelet2 subtype (road, highway, bicycle_lane, crosswalk, ...)
+  bool car_allowed = true;             // whether a car may drive it (the lattice uses only these)
+  double speed_limit_mps = 13.9;
+  double length_m = 0.0;
+  int first_point = 0;                 // this lane's points are RoadMap::points[first_point, + num_points)
+  int num_points = 0;                  // the first is at s = 0, the last at s = length_m
+  Boundary left;
+  Boundary right;
+  Neighbour left_neighbour;
+  Neighbour right_neighbour;
+  std::vector<int> successors;         // lanes whose start is this lane's end
+  std::vector<int> predecessors;
+  std::vector<int> regulatory_elements;  // indices into RoadMap::regulatory_elements
+
+  int last_point() const { return first_point + num_points - 1; }
+};
+
+struct ParkingSlot {
+  Pose2 pose;                          // slot centre; yaw points into the slot, away from the road
+  double length_m = 5.5;
+  double width_m = 2.7;
+  bool occupied = false;
+};
+
+struct ParkingLot {
+  std::string source_id;
+  std::vector<Vec2> outline;           // closed polygon, counter-clockwise, last point != first
+  std::vector<ParkingSlot> slots;
+};
+
+// Any other area of a Lanelet2 map (walkway, keepout, vegetation, ...).
+struct Area {
+  std::string source_id;
+  std::string subtype;
+  std::vector<Vec2> outline;
+};
+
+struct RegulatoryElement {
+  enum class Kind { kTrafficLight, kRightOfWay, kTrafficSign, kSpeedLimit, kAllWayStop, kOther };
+  std::string source_id;
+  Kind kind = Kind::kOther;
+  std::string subtype;
+  std::vector<std::vector<Vec2>> ref_lines;   // the stop lines (Lanelet2 keeps them as ref_line members)
+  std::vector<std::vector<Vec2>> refers;      // the lights or signs
+  std::vector<int> lanes;                     // lanes that reference it
+};
+
+// Where a map's local frame sits on the globe (Lanelet2 maps): x east, y north, metres, about here.
+struct GeoOrigin {
+  double lat_deg = 0.0;
+  double lon_deg = 0.0;
+};
+
+struct RoadMap {
+  std::optional<GeoOrigin> geo_origin;   // none for procedural maps
+  std::vector<Lane> lanes;
+  std::vector<MapPoint> points;
+  std::vector<ParkingLot> parking_lots;
+  std::vector<Area> areas;
+  std::vector<RegulatoryElement> regulatory_elements;
+
+  const MapPoint& point(int lane, int index_in_lane) const {
+    return points[lanes[lane].first_point + index_in_lane];
+  }
+};
+
+// Appends a lane whose centreline is `centre` (in driving direction, at least two distinct points) to
+// `map`: resamples it at about `step_m` and fills the lane's points, s, yaw and curvature. `lane`
+// carries everything else (ids, boundaries, limits); its point range and length are set here.
+// Returns the new lane's index.
+int AddLane(RoadMap& map, Lane lane, const std::vector<Vec2>& centre, double step_m);
+
+// As AddLane, with the centreline already sampled: poses and curvatures given per point.
+int AddSampledLane(RoadMap& map, Lane lane, const std::vector<Pose2>& poses,
+                   const std::vector<double>& curvature_1pm);
+
+// Fills predecessors from successors (each lane's successors must be set).
+void LinkPredecessors(RoadMap& map);
+
+}  // namespace autopath::map
