@@ -28,6 +28,7 @@ add_subdirectory(src/config)
 add_subdirectory(src/plant)
 add_subdirectory(src/dbw)
 add_subdirectory(src/map)
+add_subdirectory(src/collision)
 
 if(AUTOPATH_BUILD_TESTS)
   enable_testing()
