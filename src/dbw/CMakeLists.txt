@@ -1,3 +1,4 @@
 autopath_module(dbw
-  SOURCES signal.cc messages.cc pedal_map.cc dbw_vehicle_config.cc
+  SOURCES signal.cc messages.cc pedal_map.cc dbw_vehicle_config.cc clock.cc in_process_bus.cc udp_socket.cc
+          udp_bus.cc socketcan_bus.cc pose_stream.cc
   PUBLIC_DEPS autopath::common)
