@@ -4,6 +4,10 @@ add_library(autopath::warnings ALIAS autopath_warnings)
 target_compile_options(autopath_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion -Wnon-virtual-dtor
   -Woverloaded-virtual)
+# GCC 12 reports false -Wrestrict warnings on std::string concatenation at -O2/-O3 (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(autopath_warnings INTERFACE -Wno-restrict)
+endif()
 if(AUTOPATH_WERROR)
   target_compile_options(autopath_warnings INTERFACE -Werror)
 endif()

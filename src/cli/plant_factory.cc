@@ -1,0 +1,15 @@
+#include "cli/plant_factory.h"
+
+#include "common/input_error.h"
+#include "plant/bicycle_plant.h"
+
+namespace autopath::cli {
+
+std::vector<std::string> PlantNames() { return {"bicycle"}; }
+
+std::unique_ptr<plant::Plant> MakePlant(const std::string& name, const scenario::Scenario&) {
+  if (name == "bicycle") return std::make_unique<plant::BicyclePlant>();
+  throw InputError("", 0, "--plant", "unknown plant '" + name + "'");
+}
+
+}  // namespace autopath::cli

@@ -1,0 +1,17 @@
+// The plants `--plant` can name, built for a scenario.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "plant/plant.h"
+#include "scenario/scenario.h"
+
+namespace autopath::cli {
+
+std::vector<std::string> PlantNames();
+// Throws InputError for an unknown name or a model that does not load.
+std::unique_ptr<plant::Plant> MakePlant(const std::string& name, const scenario::Scenario& scenario);
+
+}  // namespace autopath::cli

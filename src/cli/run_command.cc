@@ -1,0 +1,86 @@
+// `autopath run SCENARIO [--controller NAME] [--plant mujoco|bicycle] [--seed N] [--out DIR]` and
+// `autopath validate FILE`.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "cli/command.h"
+#include "cli/data_paths.h"
+#include "cli/plant_factory.h"
+#include "common/input_error.h"
+#include "config/controller_loader.h"
+#include "config/scenario_loader.h"
+#include "sim/run_output.h"
+#include "sim/runner.h"
+#include "sim/world.h"
+
+namespace autopath::cli {
+namespace {
+
+struct RunArgs {
+  std::string scenario;
+  std::string controller = "lane_follower";
+  std::string plant = "mujoco";
+  std::optional<std::uint64_t> seed;
+  std::string out;
+};
+
+int Run(const RunArgs& args) {
+  scenario::Scenario sc = config::LoadScenario(args.scenario);
+  if (args.seed) sc.seed = *args.seed;
+  const control::ControllerConfig controller_config = config::LoadControllerConfig(ResolveController(args.controller));
+  const VehicleParams vehicle;
+  const map::RoadMap map = sim::BuildMap(sc);
+  const collision::CollisionChecker truth = sim::GroundTruthCollision(sc, vehicle);
+  std::unique_ptr<plant::Plant> plant = MakePlant(args.plant, sc);
+  std::unique_ptr<control::Controller> controller = control::MakeController(controller_config);
+
+  sim::RunSetup setup;
+  setup.scenario = &sc;
+  setup.map = &map;
+  setup.vehicle = vehicle;
+  setup.control_period_s = 1.0 / controller_config.rate_hz;
+  setup.clearance_m = [&truth](const Pose2& pose) { return truth.Distance(pose).distance_m; };
+  const sim::RunResult result = sim::RunClosedLoop(setup, *plant, *controller);
+
+  const std::string out = args.out.empty() ? "renders/" + sc.name : args.out;
+  sim::WriteRunOutputs(out, result);
+  const sim::RunMetrics& m = result.metrics;
+  std::printf("%s: %s (%s) after %.1f s; %d collisions; min clearance %.2f m; wall %.2f s (%.0fx real time); wrote %s\n",
+              sc.name.c_str(), m.success() ? "success" : "FAILED", m.end_reason.c_str(), m.sim_time_s, m.collisions,
+              m.min_obstacle_distance_m, m.wall_time_s, m.wall_time_s > 0 ? m.sim_time_s / m.wall_time_s : 0.0, out.c_str());
+  return m.success() ? 0 : 1;
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app, CommandFn* run) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* cmd = app.add_subcommand("run", "drive a scenario in closed loop, headless");
+  cmd->add_option("scenario", args->scenario, "scenario file (scenarios/*.yaml)")->required();
+  cmd->add_option("--controller", args->controller, "controller stack: a name in controllers/ or a file")
+      ->capture_default_str();
+  cmd->add_option("--plant", args->plant, "vehicle plant")->check(CLI::IsMember(PlantNames()))->capture_default_str();
+  cmd->add_option("--seed", args->seed, "overrides the scenario's seed");
+  cmd->add_option("--out", args->out, "output folder for metrics.json and trajectory.csv (default renders/SCENARIO)");
+  cmd->callback([args, run] { *run = [args] { return Run(*args); }; });
+}
+
+void AddValidateCommand(CLI::App& app, CommandFn* run) {
+  auto file = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand("validate", "check a scenario file without running it");
+  cmd->add_option("file", *file, "scenario file")->required();
+  cmd->callback([file, run] {
+    *run = [file] {
+      const scenario::Scenario sc = config::LoadScenario(*file);
+      const map::RoadMap map = sim::BuildMap(sc);
+      std::printf("%s: valid (%zu lanes, %zu map points, %zu obstacles)\n", file->c_str(), map.lanes.size(),
+                  map.points.size(), sc.obstacles.size());
+      return 0;
+    };
+  });
+}
+
+}  // namespace autopath::cli

@@ -1,0 +1,78 @@
+// A controller stack as the closed-loop runner drives it: reset once per run with the scenario, the map
+// and the vehicle; ticked at a fixed rate with the latest measurement and what perception sees; answers
+// a drive-by-wire command, a status and what it wants drawn. Stacks live in controllers/*.yaml and are
+// built by MakeController (controller_factory.h).
+//
+// Ticks never throw: a stack that cannot go on says so in its status (kFailed with a message); the runner
+// then brakes the car to a controlled stop (control/stopping.h) and reports the reason.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/geometry.h"
+#include "common/obstacle.h"
+#include "common/vehicle_params.h"
+#include "map/road_map.h"
+#include "plant/plant.h"
+#include "scenario/scenario.h"
+
+namespace autopath::control {
+
+struct ControllerContext {
+  const scenario::Scenario* scenario = nullptr;  // outlives the run
+  const map::RoadMap* map = nullptr;             // outlives the run
+  VehicleParams vehicle;
+};
+
+struct TickInput {
+  double t_s = 0.0;
+  plant::Measurement measurement;
+  std::vector<Obstacle> perceived;               // obstacles inside the sensor cone, not occluded
+};
+
+struct ControllerStatus {
+  enum class Code { kOk, kFailed };
+  Code code = Code::kOk;
+  std::string message;                           // what it is doing, or why it failed
+  bool ok() const { return code == Code::kOk; }
+};
+
+// What a stack wants shown on the video (world frame): the paper's figures draw the path black, the
+// corridor green, boundary points magenta (left) and blue (right).
+struct Visuals {
+  std::vector<Vec2> path;
+  std::vector<Vec2> corridor_left;
+  std::vector<Vec2> corridor_right;
+  std::vector<Vec2> boundary_points_left;
+  std::vector<Vec2> boundary_points_right;
+};
+
+struct TickOutput {
+  plant::Command command;
+  ControllerStatus status;
+  Visuals visuals;
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  Controller(const Controller&) = delete;
+  Controller& operator=(const Controller&) = delete;
+
+  // Throws std::invalid_argument when the context lacks the scenario or the map.
+  void Reset(const ControllerContext& context);
+  TickOutput Tick(const TickInput& input) { return DoTick(input); }
+  std::string name() const { return DoName(); }
+
+ protected:
+  Controller() = default;
+
+ private:
+  virtual void DoReset(const ControllerContext& context) = 0;
+  virtual TickOutput DoTick(const TickInput& input) = 0;
+  virtual std::string DoName() const = 0;
+};
+
+}  // namespace autopath::control

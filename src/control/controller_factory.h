@@ -1,0 +1,23 @@
+// The controller stacks of controllers/*.yaml as configuration, and the factory that builds them.
+// src/config/controller_loader.h reads the YAML strictly into ControllerConfig.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "control/controller.h"
+#include "control/lane_follower.h"
+
+namespace autopath::control {
+
+struct ControllerConfig {
+  std::string name;                    // the file's stem, e.g. "lane_follower"
+  enum class Type { kLaneFollower };
+  Type type = Type::kLaneFollower;
+  double rate_hz = 20.0;               // control ticks per second
+  LaneFollowerConfig lane_follower;    // when type == kLaneFollower
+};
+
+std::unique_ptr<Controller> MakeController(const ControllerConfig& config);
+
+}  // namespace autopath::control

@@ -1,0 +1,3 @@
+autopath_module(perception
+  SOURCES perception.cc
+  PUBLIC_DEPS autopath::common autopath::scenario)

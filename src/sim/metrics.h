@@ -1,0 +1,40 @@
+// What a run is judged by: the paper's Table III set plus the outcome. Accumulated tick by tick.
+//
+// Definitions (all maxima of absolute values over the run, at the control rate):
+//  - long. accel: the measured longitudinal acceleration averaged over each tick (speed difference / period);
+//  - long. jerk: the change of the commanded acceleration per second (what the stack asks of the car,
+//    as the paper's Table III reports the controller's commands); the measured jerk is kept beside it;
+//  - lat. accel: speed x yaw rate (the centripetal acceleration);
+//  - steering angle and rate: the measured road-wheel angle and its change per second.
+#pragma once
+
+#include <limits>
+#include <string>
+
+namespace autopath::sim {
+
+struct RunMetrics {
+  std::string scenario;
+  std::string controller;
+  std::string plant;
+  unsigned long long seed = 0;
+  bool reached_goal = false;
+  std::string end_reason;              // "goal reached", "time limit", or what stopped the car
+  int collisions = 0;                  // times the footprint went from clear to touching an obstacle
+  double min_obstacle_distance_m = std::numeric_limits<double>::infinity();
+  double max_long_accel_mps2 = 0.0;
+  double max_long_jerk_mps3 = 0.0;
+  double max_measured_long_jerk_mps3 = 0.0;
+  double max_lat_accel_mps2 = 0.0;
+  double max_steering_angle_rad = 0.0;
+  double max_steering_rate_radps = 0.0;
+  double distance_travelled_m = 0.0;
+  double final_goal_distance_m = 0.0;
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  int ticks = 0;
+
+  bool success() const { return reached_goal && collisions == 0; }
+};
+
+}  // namespace autopath::sim

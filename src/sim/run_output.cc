@@ -1,0 +1,74 @@
+#include "sim/run_output.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <unistd.h>
+
+namespace autopath::sim {
+
+nlohmann::json MetricsToJson(const RunMetrics& m) {
+  // JSON has no infinity: a run that never saw an obstacle has no minimum distance.
+  const nlohmann::json min_distance =
+      std::isfinite(m.min_obstacle_distance_m) ? nlohmann::json(m.min_obstacle_distance_m) : nlohmann::json(nullptr);
+  return {{"scenario", m.scenario},
+          {"controller", m.controller},
+          {"plant", m.plant},
+          {"seed", m.seed},
+          {"success", m.success()},
+          {"reached_goal", m.reached_goal},
+          {"end_reason", m.end_reason},
+          {"collisions", m.collisions},
+          {"min_obstacle_distance_m", min_distance},
+          {"max_long_accel_mps2", m.max_long_accel_mps2},
+          {"max_long_jerk_mps3", m.max_long_jerk_mps3},
+          {"max_measured_long_jerk_mps3", m.max_measured_long_jerk_mps3},
+          {"max_lat_accel_mps2", m.max_lat_accel_mps2},
+          {"max_steering_angle_rad", m.max_steering_angle_rad},
+          {"max_steering_rate_radps", m.max_steering_rate_radps},
+          {"distance_travelled_m", m.distance_travelled_m},
+          {"final_goal_distance_m", m.final_goal_distance_m},
+          {"sim_time_s", m.sim_time_s},
+          {"wall_time_s", m.wall_time_s},
+          {"real_time_factor", m.wall_time_s > 0.0 ? m.sim_time_s / m.wall_time_s : 0.0},
+          {"ticks", m.ticks}};
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& text) {
+  const std::filesystem::path target(path);
+  const std::filesystem::path tmp =
+      target.parent_path() / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(tmp.string() + ": cannot write");
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error(tmp.string() + ": write failed");
+  }
+  std::filesystem::rename(tmp, target);
+}
+
+void WriteRunOutputs(const std::string& dir, const RunResult& result) {
+  std::filesystem::create_directories(dir);
+  std::ostringstream csv;
+  csv.precision(9);
+  csv << "t_s,x_m,y_m,yaw_rad,speed_mps,lateral_speed_mps,yaw_rate_radps,steer_rad,long_accel_mps2,"
+         "lat_accel_mps2,cmd_accel_mps2,cmd_steer_rad,clearance_m,perceived,stopping,status\n";
+  for (const TickRecord& r : result.log) {
+    const plant::Measurement& m = r.measurement;
+    std::string status = r.status;
+    for (char& c : status) {
+      if (c == ',' || c == '"' || c == '\n') c = ' ';
+    }
+    csv << r.t_s << ',' << m.pose.x_m << ',' << m.pose.y_m << ',' << m.pose.yaw_rad << ',' << m.speed_mps << ','
+        << m.lateral_speed_mps << ',' << m.yaw_rate_radps << ',' << m.steer_rad << ',' << m.long_accel_mps2 << ','
+        << m.lat_accel_mps2 << ',' << r.command.accel_mps2 << ',' << r.command.steer_rad << ',' << r.clearance_m << ','
+        << r.perceived.size() << ',' << (r.stopping ? 1 : 0) << ',' << status << '\n';
+  }
+  WriteFileAtomically((std::filesystem::path(dir) / "trajectory.csv").string(), csv.str());
+  WriteFileAtomically((std::filesystem::path(dir) / "metrics.json").string(), MetricsToJson(result.metrics).dump(2) + "\n");
+}
+
+}  // namespace autopath::sim

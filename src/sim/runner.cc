@@ -1,0 +1,138 @@
+#include "sim/runner.h"
+
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "control/stopping.h"
+
+namespace autopath::sim {
+namespace {
+
+bool GoalReached(const scenario::Goal& goal, const plant::Measurement& m) {
+  return (m.pose.position() - goal.pose.position()).norm() <= goal.tolerance_m &&
+         std::abs(WrapAngle(m.pose.yaw_rad - goal.pose.yaw_rad)) <= goal.yaw_tolerance_rad &&
+         std::abs(m.speed_mps) <= goal.max_speed_mps;
+}
+
+// Folds one tick into the metrics; `prev` is the tick before (none on the first).
+void Accumulate(RunMetrics& r, const TickRecord& now, const TickRecord* prev, const TickRecord* prev2, double dt) {
+  const plant::Measurement& m = now.measurement;
+  r.min_obstacle_distance_m = std::min(r.min_obstacle_distance_m, now.clearance_m);
+  r.max_lat_accel_mps2 = std::max(r.max_lat_accel_mps2, std::abs(m.speed_mps * m.yaw_rate_radps));
+  r.max_steering_angle_rad = std::max(r.max_steering_angle_rad, std::abs(m.steer_rad));
+  if (prev == nullptr) return;
+  if (now.clearance_m <= 0.0 && prev->clearance_m > 0.0) ++r.collisions;
+  const plant::Measurement& p = prev->measurement;
+  r.distance_travelled_m += (m.pose.position() - p.pose.position()).norm();
+  const double accel = (m.speed_mps - p.speed_mps) / dt;
+  r.max_long_accel_mps2 = std::max(r.max_long_accel_mps2, std::abs(accel));
+  r.max_long_jerk_mps3 = std::max(r.max_long_jerk_mps3, std::abs(now.command.accel_mps2 - prev->command.accel_mps2) / dt);
+  r.max_steering_rate_radps = std::max(r.max_steering_rate_radps, std::abs(m.steer_rad - p.steer_rad) / dt);
+  if (prev2 != nullptr) {
+    const double prev_accel = (p.speed_mps - prev2->measurement.speed_mps) / dt;
+    r.max_measured_long_jerk_mps3 = std::max(r.max_measured_long_jerk_mps3, std::abs(accel - prev_accel) / dt);
+  }
+}
+
+}  // namespace
+
+RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Controller& controller,
+                        const std::vector<TickObserver*>& observers) {
+  if (setup.scenario == nullptr || setup.map == nullptr || !setup.clearance_m || !(setup.control_period_s > 0.0)) {
+    throw std::invalid_argument("RunClosedLoop: the setup needs a scenario, a map, a clearance function and a period > 0");
+  }
+  const scenario::Scenario& sc = *setup.scenario;
+  const double dt = setup.control_period_s;
+  const auto wall_start = std::chrono::steady_clock::now();
+
+  RunResult result;
+  RunMetrics& metrics = result.metrics;
+  metrics.scenario = sc.name;
+  metrics.controller = controller.name();
+  metrics.plant = plant.name();
+  metrics.seed = sc.seed;
+
+  plant.Reset({sc.start, sc.start_speed_mps, 0.0});
+  controller.Reset({&sc, setup.map, setup.vehicle});
+  control::ControlledStop stop(setup.vehicle, dt, setup.stop_decel_mps2);
+  std::optional<std::string> stop_reason;
+  plant::Command last_command{0.0, 0.0, 0.0};
+  // The speed the stop is judged by: measured while measurements are fresh, else dead-reckoned from the
+  // commands sent, so a stop with a silent sensor still ends.
+  double speed_estimate = sc.start_speed_mps;
+
+  for (long tick = 0;; ++tick) {
+    const double t = static_cast<double>(tick) * dt;
+    const plant::PlantStatus status = plant.status();
+    if (!status.ok()) {
+      metrics.end_reason = "plant fault: " + status.reason;
+      break;
+    }
+    TickRecord rec;
+    rec.t_s = t;
+    rec.measurement = plant.Measure();
+    const plant::Measurement& m = rec.measurement;
+    rec.clearance_m = setup.clearance_m(m.pose);
+    rec.perceived = perception::Perceive(perception::SensorPose(m.pose, setup.sensor_mount), sc.sensor, sc.obstacles);
+
+    const bool reached = GoalReached(sc.goal, m);
+    const bool out_of_time = t >= sc.time_limit_s;
+
+    const bool stale = t - m.stamp_s > setup.stale_after_s;
+    speed_estimate = stale ? std::max(0.0, speed_estimate + last_command.accel_mps2 * dt) : m.speed_mps;
+    control::TickOutput out;
+    if (!stop_reason && stale) {
+      stop_reason = "measurement stale by " + std::to_string(t - m.stamp_s) + " s";
+      stop.Begin(last_command);
+    }
+    if (!stop_reason) {
+      out = controller.Tick({t, m, rec.perceived});
+      if (!out.status.ok()) {
+        stop_reason = "controller failed: " + out.status.message;
+        stop.Begin(last_command);
+      }
+    }
+    if (stop_reason) {
+      out.command = stop.Next(m);
+      out.status.message = "controlled stop: " + *stop_reason;
+      rec.stopping = true;
+    }
+    out.command.stamp_s = t;
+    rec.command = out.command;
+    rec.status = out.status.message;
+
+    result.log.push_back(rec);
+    const std::size_t n = result.log.size();
+    Accumulate(metrics, result.log.back(), n >= 2 ? &result.log[n - 2] : nullptr, n >= 3 ? &result.log[n - 3] : nullptr, dt);
+    for (TickObserver* o : observers) o->OnTick(result.log.back(), out);
+
+    if (reached) {
+      metrics.reached_goal = true;
+      metrics.end_reason = "goal reached";
+      break;
+    }
+    if (out_of_time) {
+      metrics.end_reason = "time limit of " + std::to_string(sc.time_limit_s) + " s reached";
+      break;
+    }
+    if (stop_reason && speed_estimate < control::ControlledStop::kStoppedSpeed_mps) {
+      metrics.end_reason = "stopped: " + *stop_reason;
+      break;
+    }
+    plant.Apply(out.command);
+    last_command = out.command;
+    plant.AdvanceTo(t + dt);
+  }
+
+  const TickRecord& last = result.log.empty() ? TickRecord{} : result.log.back();
+  metrics.ticks = static_cast<int>(result.log.size());
+  metrics.sim_time_s = last.t_s;
+  metrics.final_goal_distance_m = (last.measurement.pose.position() - sc.goal.pose.position()).norm();
+  metrics.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  for (TickObserver* o : observers) o->OnFinish(metrics);
+  return result;
+}
+
+}  // namespace autopath::sim

@@ -1,0 +1,65 @@
+// The closed loop: scenario -> perception -> controller -> command -> plant -> measurement -> back,
+// stepped at the controller's fixed rate, every tick recorded for metrics, plots and video.
+//
+// The runner owns the fallbacks: a controller that reports kFailed, or a measurement older than
+// `stale_after_s`, hands the car to a ControlledStop, and the run ends, stopped, with that reason. A plant
+// fault ends the run at once (the plant has stopped commanding). The run also ends when the goal is
+// reached (position, heading and speed within the scenario's tolerances) or the time limit passes.
+// Obstacle clearance is measured every tick by the supplied function (a collision model); a tick with
+// clearance <= 0 is a collision, and a run with any collision fails even if it reaches the goal.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "common/vehicle_params.h"
+#include "control/controller.h"
+#include "map/road_map.h"
+#include "perception/perception.h"
+#include "plant/plant.h"
+#include "scenario/scenario.h"
+#include "sim/metrics.h"
+
+namespace autopath::sim {
+
+struct TickRecord {
+  double t_s = 0.0;
+  plant::Measurement measurement;
+  plant::Command command;
+  std::vector<Obstacle> perceived;
+  double clearance_m = 0.0;            // footprint to the nearest obstacle; <= 0 in collision
+  bool stopping = false;               // the controlled stop has the car
+  std::string status;                  // the controller's message, or the stop's reason
+};
+
+struct RunSetup {
+  const scenario::Scenario* scenario = nullptr;
+  const map::RoadMap* map = nullptr;
+  VehicleParams vehicle;
+  double control_period_s = 0.05;
+  double stale_after_s = 0.2;          // a measurement older than this triggers the controlled stop
+  double stop_decel_mps2 = 3.0;        // the controlled stop's deceleration (Table II limit)
+  perception::SensorMount sensor_mount;
+  // Footprint clearance at a rear-axle pose; required.
+  std::function<double(const Pose2&)> clearance_m;
+};
+
+// Sees every tick as it happens (a video recorder, a live plot). Must not change the run.
+class TickObserver {
+ public:
+  virtual ~TickObserver() = default;
+  virtual void OnTick(const TickRecord& record, const control::TickOutput& output) = 0;
+  virtual void OnFinish(const RunMetrics& metrics) = 0;
+};
+
+struct RunResult {
+  RunMetrics metrics;
+  std::vector<TickRecord> log;
+};
+
+// Throws std::invalid_argument for an incomplete setup; otherwise returns whatever happens in the loop.
+RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Controller& controller,
+                        const std::vector<TickObserver*>& observers = {});
+
+}  // namespace autopath::sim

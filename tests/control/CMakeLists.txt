@@ -1,0 +1,2 @@
+autopath_test(control_test SOURCES path_tracker_test.cc lane_follower_test.cc stopping_test.cc
+  DEPS autopath::control)

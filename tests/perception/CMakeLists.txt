@@ -1,0 +1,1 @@
+autopath_test(perception_test SOURCES perception_test.cc DEPS autopath::perception)

@@ -1,0 +1,81 @@
+#include "perception/perception.h"
+
+#include <gtest/gtest.h>
+
+namespace autopath::perception {
+namespace {
+
+Obstacle Barrel(const std::string& id, double x, double y) {
+  Obstacle o;
+  o.id = id;
+  o.kind = ObstacleKind::kBarrel;
+  o.pose = {x, y, 0.0};
+  o.radius_m = 0.3;
+  o.height_m = 1.0;
+  return o;
+}
+
+Obstacle Box(const std::string& id, double x, double y, double yaw, double length, double width) {
+  Obstacle o;
+  o.id = id;
+  o.kind = ObstacleKind::kParkedCar;
+  o.pose = {x, y, yaw};
+  o.length_m = length;
+  o.width_m = width;
+  return o;
+}
+
+std::vector<std::string> Ids(const std::vector<Obstacle>& v) {
+  std::vector<std::string> out;
+  for (const Obstacle& o : v) out.push_back(o.id);
+  return out;
+}
+
+const scenario::SensorCone kCone{40.0, M_PI / 2};  // 90 degrees full opening
+
+TEST(Perceive, RangeAndFieldOfView) {
+  const std::vector<Obstacle> world = {Barrel("ahead", 20, 0), Barrel("far", 45, 0), Barrel("behind", -10, 0),
+                                       Barrel("edge_in", 10, 9.5), Barrel("edge_out", 10, 11.0)};
+  // 45 degrees half-angle: at x = 10 the cone's edge is y = 10; a barrel whose near tangent point is
+  // inside counts.
+  EXPECT_EQ(Ids(Perceive({0, 0, 0}, kCone, world)), (std::vector<std::string>{"ahead", "edge_in"}));
+}
+
+TEST(Perceive, PartlyInRangeCounts) {
+  // Centre at 40.2 m, near surface at 39.9 m.
+  EXPECT_EQ(Perceive({0, 0, 0}, kCone, {Barrel("b", 40.2, 0)}).size(), 1u);
+  EXPECT_EQ(Perceive({0, 0, 0}, kCone, {Barrel("b", 40.4, 0)}).size(), 0u);
+}
+
+TEST(Perceive, HiddenBehindAnotherObstacle) {
+  const std::vector<Obstacle> world = {Box("wall", 10, 0, 0.0, 1.0, 6.0), Barrel("hidden", 20, 0),
+                                       Barrel("beside", 20, 8)};
+  EXPECT_EQ(Ids(Perceive({0, 0, 0}, kCone, world)), (std::vector<std::string>{"wall", "beside"}));
+}
+
+TEST(Perceive, PartlyHiddenIsSeen) {
+  // The wall covers y in [-1, 1] at x = 10; the barrel at y = 2.2 at x = 20 shows its near tangent edge.
+  const std::vector<Obstacle> world = {Box("wall", 10, 0, 0.0, 0.5, 2.0), Barrel("peeking", 20, 2.2)};
+  EXPECT_EQ(Perceive({0, 0, 0}, kCone, world).size(), 2u);
+}
+
+TEST(Perceive, FollowsTheSensorHeading) {
+  const std::vector<Obstacle> world = {Barrel("north", 0, 20)};
+  EXPECT_TRUE(Perceive({0, 0, 0}, kCone, world).empty());
+  EXPECT_EQ(Perceive({0, 0, M_PI / 2}, kCone, world).size(), 1u);
+}
+
+TEST(SegmentHits, RotatedBox) {
+  const Obstacle box = Box("b", 0, 0, M_PI / 4, 2.0, 0.2);
+  EXPECT_TRUE(SegmentHits(box, {-1, 1}, {1, -1}));   // across the thin box
+  EXPECT_FALSE(SegmentHits(box, {1, -0.2}, {2, -2}));  // beside it
+}
+
+TEST(SensorPose, IsAheadOfTheRearAxle) {
+  const Pose2 s = SensorPose({1, 1, M_PI / 2}, SensorMount{2.0});
+  EXPECT_NEAR(s.x_m, 1.0, 1e-12);
+  EXPECT_NEAR(s.y_m, 3.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace autopath::perception

@@ -1,0 +1,59 @@
+#include "sim/run_output.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "config/yaml_reader.h"
+
+namespace autopath::sim {
+namespace {
+
+TEST(RunOutput, WritesMetricsAndTrajectoryWithNoTemporaryLeft) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "autopath_run_output_test";
+  std::filesystem::remove_all(dir);
+  RunResult r;
+  r.metrics.scenario = "s";
+  r.metrics.reached_goal = true;
+  r.metrics.min_obstacle_distance_m = 1.25;
+  r.metrics.sim_time_s = 2.0;
+  r.metrics.wall_time_s = 0.1;
+  TickRecord t;
+  t.t_s = 0.5;
+  t.measurement.pose = {1.0, 2.0, 0.1};
+  t.status = "a, status";
+  r.log = {t, t};
+  WriteRunOutputs(dir.string(), r);
+
+  const nlohmann::json j = nlohmann::json::parse(config::ReadTextFile((dir / "metrics.json").string()));
+  for (const char* key : {"reached_goal", "collisions", "min_obstacle_distance_m", "max_long_accel_mps2",
+                          "max_long_jerk_mps3", "max_lat_accel_mps2", "max_steering_angle_rad",
+                          "max_steering_rate_radps", "sim_time_s", "wall_time_s"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["min_obstacle_distance_m"], 1.25);
+  EXPECT_DOUBLE_EQ(j["real_time_factor"].get<double>(), 20.0);
+
+  std::ifstream csv(dir / "trajectory.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  EXPECT_EQ(header.substr(0, 12), "t_s,x_m,y_m,");
+  EXPECT_EQ(row.substr(0, 8), "0.5,1,2,");
+  EXPECT_EQ(row.substr(row.size() - 9), "a  status");  // commas in the status cannot break the CSV
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    ++files;
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos);
+  }
+  EXPECT_EQ(files, 2);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RunOutput, NoObstacleMeansNullDistance) {
+  EXPECT_TRUE(MetricsToJson(RunMetrics{})["min_obstacle_distance_m"].is_null());
+}
+
+}  // namespace
+}  // namespace autopath::sim

@@ -1,0 +1,166 @@
+#include "sim/runner.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "../support/kinematic_plant.h"
+#include "control/lane_follower.h"
+#include "sim/world.h"
+
+namespace autopath::sim {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+scenario::Scenario StraightRoad(double length_m) {
+  scenario::Scenario sc;
+  sc.name = "straight";
+  scenario::RoadSpec r;
+  r.num_lanes = 2;
+  r.lines = {scenario::LineType::kRoadEdge, scenario::LineType::kDashed, scenario::LineType::kRoadEdge};
+  r.lane_reversed = {false, false};
+  r.speed_limit_mps = 10.0;
+  r.segments = {{scenario::RoadSegment::Kind::kStraight, length_m, 0.0}};
+  sc.road = r;
+  sc.start = {5.0, 1.75, 0.0};
+  sc.goal.pose = {length_m - 20.0, 1.75, 0.0};
+  sc.time_limit_s = 60.0;
+  return sc;
+}
+
+struct Fixture {
+  explicit Fixture(scenario::Scenario s)
+      : sc(std::move(s)), map(BuildMap(sc)), truth(GroundTruthCollision(sc, VehicleParams{})) {}
+  RunResult Run(plant::Plant& plant, control::Controller& controller, double period = 0.05) {
+    RunSetup setup;
+    setup.scenario = &sc;
+    setup.map = &map;
+    setup.control_period_s = period;
+    setup.clearance_m = [this](const Pose2& p) { return truth.Distance(p).distance_m; };
+    return RunClosedLoop(setup, plant, controller);
+  }
+  scenario::Scenario sc;
+  map::RoadMap map;
+  collision::CollisionChecker truth;
+};
+
+TEST(RunClosedLoop, ReachesTheGoalOnAClearRoadWithinTheLimits) {
+  Fixture f(StraightRoad(120.0));
+  testing::KinematicPlant plant;
+  control::LaneFollower follower({}, 0.05);
+  const RunResult r = f.Run(plant, follower);
+  const RunMetrics& m = r.metrics;
+  EXPECT_TRUE(m.reached_goal) << m.end_reason;
+  EXPECT_TRUE(m.success());
+  EXPECT_EQ(m.end_reason, "goal reached");
+  EXPECT_EQ(m.collisions, 0);
+  EXPECT_EQ(m.controller, "lane_follower");
+  EXPECT_EQ(m.plant, "kinematic");
+  const VehicleParams v;
+  EXPECT_LE(m.max_long_accel_mps2, v.max_long_accel_mps2);
+  EXPECT_LE(m.max_long_jerk_mps3, v.max_long_jerk_mps3 + 1e-9);
+  EXPECT_LE(m.max_steering_angle_rad, v.max_steer_rad);
+  EXPECT_GT(m.distance_travelled_m, 90.0);
+  EXPECT_EQ(m.ticks, static_cast<int>(r.log.size()));
+  EXPECT_NEAR(m.sim_time_s, r.log.back().t_s, 1e-12);
+}
+
+TEST(RunClosedLoop, AControllerFailureEndsInAControlledStopWithTheReason) {
+  scenario::Scenario sc = StraightRoad(200.0);
+  sc.start = {5.0, 30.0, 0.0};  // off the road: the lane follower finds no route
+  sc.start_speed_mps = 10.0;
+  Fixture f(sc);
+  testing::KinematicPlant plant;
+  control::LaneFollower follower({}, 0.05);
+  const RunResult r = f.Run(plant, follower);
+  EXPECT_FALSE(r.metrics.reached_goal);
+  EXPECT_EQ(r.metrics.end_reason, "stopped: controller failed: no lane route from the start to the goal");
+  EXPECT_LT(r.log.back().measurement.speed_mps, 0.05);
+  EXPECT_LE(r.metrics.max_long_jerk_mps3, VehicleParams{}.max_long_jerk_mps3 + 1e-9);
+  EXPECT_LE(r.metrics.max_long_accel_mps2, 3.0 + 1e-6);
+  EXPECT_TRUE(r.log.back().stopping);
+}
+
+TEST(RunClosedLoop, AStaleMeasurementStopsTheCar) {
+  Fixture f(StraightRoad(300.0));
+  testing::KinematicPlant plant;
+  plant.stale_after_s = 4.0;
+  control::LaneFollower follower({}, 0.05);
+  const RunResult r = f.Run(plant, follower);
+  EXPECT_THAT(r.metrics.end_reason, StartsWith("stopped: measurement stale by"));
+  EXPECT_FALSE(r.metrics.reached_goal);
+}
+
+TEST(RunClosedLoop, APlantFaultEndsTheRunWithItsReason) {
+  Fixture f(StraightRoad(300.0));
+  testing::KinematicPlant plant;
+  plant.fault_at_s = 1.0;
+  control::LaneFollower follower({}, 0.05);
+  const RunResult r = f.Run(plant, follower);
+  EXPECT_EQ(r.metrics.end_reason, "plant fault: injected fault");
+  EXPECT_NEAR(r.metrics.sim_time_s, 0.95, 1e-9);
+}
+
+TEST(RunClosedLoop, CountsACollisionAndFailsTheRun) {
+  scenario::Scenario sc = StraightRoad(120.0);
+  Obstacle barrel;
+  barrel.id = "b";
+  barrel.kind = ObstacleKind::kBarrel;
+  barrel.pose = {50.0, 1.75, 0.0};
+  barrel.radius_m = 0.3;
+  sc.obstacles.push_back(barrel);
+  Fixture f(sc);
+  testing::KinematicPlant plant;  // drives through it: no physics
+  control::LaneFollower follower({}, 0.05);
+  const RunResult r = f.Run(plant, follower);
+  EXPECT_EQ(r.metrics.collisions, 1);
+  EXPECT_LT(r.metrics.min_obstacle_distance_m, 0.0);
+  EXPECT_TRUE(r.metrics.reached_goal);
+  EXPECT_FALSE(r.metrics.success());
+}
+
+TEST(RunClosedLoop, EndsAtTheTimeLimit) {
+  scenario::Scenario sc = StraightRoad(300.0);
+  sc.time_limit_s = 5.0;
+  Fixture f(sc);
+  testing::KinematicPlant plant;
+  control::LaneFollower follower({}, 0.05);
+  const RunResult r = f.Run(plant, follower);
+  EXPECT_THAT(r.metrics.end_reason, HasSubstr("time limit"));
+  EXPECT_NEAR(r.metrics.sim_time_s, 5.0, 1e-9);
+}
+
+TEST(RunClosedLoop, PerceptionSeesOnlyInsideTheCone) {
+  scenario::Scenario sc = StraightRoad(120.0);
+  sc.sensor = {20.0, 1.0};
+  Obstacle barrel;
+  barrel.id = "b";
+  barrel.kind = ObstacleKind::kBarrel;
+  barrel.pose = {60.0, 5.25, 0.0};  // in the other lane
+  barrel.radius_m = 0.3;
+  sc.obstacles.push_back(barrel);
+  Fixture f(sc);
+  testing::KinematicPlant plant;
+  control::LaneFollower follower({}, 0.05);
+  const RunResult r = f.Run(plant, follower);
+  EXPECT_TRUE(r.log.front().perceived.empty());  // 53 m away
+  bool seen = false;
+  for (const TickRecord& t : r.log) seen = seen || !t.perceived.empty();
+  EXPECT_TRUE(seen);
+}
+
+TEST(RunClosedLoop, IsDeterministic) {
+  Fixture f(StraightRoad(120.0));
+  testing::KinematicPlant p1, p2;
+  control::LaneFollower c1({}, 0.05), c2({}, 0.05);
+  const RunResult a = f.Run(p1, c1), b = f.Run(p2, c2);
+  ASSERT_EQ(a.log.size(), b.log.size());
+  for (std::size_t i = 0; i < a.log.size(); ++i) {
+    EXPECT_EQ(a.log[i].measurement.pose.x_m, b.log[i].measurement.pose.x_m);
+    EXPECT_EQ(a.log[i].command.accel_mps2, b.log[i].command.accel_mps2);
+  }
+}
+
+}  // namespace
+}  // namespace autopath::sim
