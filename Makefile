@@ -2,7 +2,7 @@
 PRESET ?= release
 BUILD_DIR := build/$(PRESET)
 JOBS ?= $(shell nproc)
-DEMO_SCENARIO ?= scenarios/paper_a.yaml
+DEMO_SCENARIO ?= scenarios/demo_curve.yaml
 
 .PHONY: all setup configure build test test-fast demo bench clean
 
