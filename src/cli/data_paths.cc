@@ -28,8 +28,4 @@ std::string ResolveController(const std::string& name_or_path) {
   return Find("controllers/" + name_or_path + ".yaml", "controller '" + name_or_path + "'", "--controller");
 }
 
-std::string ResolveModel(const std::string& file_name) {
-  return Find("models/" + file_name, "model '" + file_name + "'", "model");
-}
-
 }  // namespace autopath::cli

@@ -1,4 +1,4 @@
-// Where the program finds the project's data: a name like "lane_follower" is looked up as
+// Where the program finds a controller stack: a name like "lane_follower" is looked up as
 // controllers/lane_follower.yaml under the current folder, then under the source tree the program was
 // built from; a path (with a '/' or a ".yaml") is taken as it is.
 #pragma once
@@ -9,7 +9,5 @@ namespace autopath::cli {
 
 // Throws InputError naming the controller when no file is found.
 std::string ResolveController(const std::string& name_or_path);
-// The Bolt EUV model, models/bolt_euv.xml, found the same way.
-std::string ResolveModel(const std::string& file_name);
 
 }  // namespace autopath::cli

@@ -2,12 +2,14 @@
 
 #include "common/input_error.h"
 #include "plant/bicycle_plant.h"
+#include "plant/mujoco_plant.h"
 
 namespace autopath::cli {
 
-std::vector<std::string> PlantNames() { return {"bicycle"}; }
+std::vector<std::string> PlantNames() { return {"mujoco", "bicycle"}; }
 
-std::unique_ptr<plant::Plant> MakePlant(const std::string& name, const scenario::Scenario&) {
+std::unique_ptr<plant::Plant> MakePlant(const std::string& name, const scenario::Scenario& scenario) {
+  if (name == "mujoco") return std::make_unique<plant::MujocoPlant>(plant::MujocoPlantConfig{}, scenario.obstacles);
   if (name == "bicycle") return std::make_unique<plant::BicyclePlant>();
   throw InputError("", 0, "--plant", "unknown plant '" + name + "'");
 }
