@@ -1,0 +1,480 @@
+#include "render/renderer.h"
+
+#include <GL/osmesa.h>
+// osmesa.h brings GL/gl.h.
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "common/input_error.h"
+
+namespace autopath::render {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+// Scene room for what mjv_updateScene adds besides the model's geoms and sites (decor such as
+// frames, lights, contacts if enabled), per body and in all.
+constexpr int kDecorGeomsPerBody = 4;
+constexpr int kDecorGeomsExtra = 200;
+constexpr int kFullSamples = 4;       // 4x MSAA
+constexpr int kFullShadowSize = 2048; // shadow map side; MuJoCo's 4096 costs a third more on llvmpipe
+constexpr double kChaseNear_m = 0.3;
+constexpr double kFar_m = 2000.0;
+constexpr double kLineThickness_m = 0.02;  // boxes of polylines: at most this thick
+
+// MuJoCo reports errors through a global callback whose default prints, writes MUJOCO_LOG.TXT and
+// exits (DEPENDENCIES trap 4). While the renderer sets up, errors become exceptions.
+[[noreturn]] void ThrowMujocoError(const char* message) {
+  throw std::runtime_error(std::string("MuJoCo: ") + message);
+}
+
+class MujocoErrorScope {
+ public:
+  MujocoErrorScope() : previous_(mju_user_error) { mju_user_error = ThrowMujocoError; }
+  ~MujocoErrorScope() { mju_user_error = previous_; }
+  MujocoErrorScope(const MujocoErrorScope&) = delete;
+  MujocoErrorScope& operator=(const MujocoErrorScope&) = delete;
+
+ private:
+  void (*previous_)(const char*);
+};
+
+struct ModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+
+int FontScaleFor(int height) {
+  if (height >= 1000) return mjFONTSCALE_200;
+  if (height >= 600) return mjFONTSCALE_150;
+  return mjFONTSCALE_100;
+}
+
+void SetColor(float out[4], const Rgba& c) {
+  out[0] = c.r;
+  out[1] = c.g;
+  out[2] = c.b;
+  out[3] = c.a;
+}
+
+// One camera of the layout: its spec, the body it follows, its viewport and what the last frame
+// used (MuJoCo's mono camera, the clip planes), from which the projection is rebuilt.
+struct View {
+  CameraSpec spec;
+  int body_id = -1;
+  mjrRect rect{0, 0, 0, 0};
+  mjvGLCamera gl{};
+  bool rendered = false;
+
+  // Column-major 4x4 matrices as glLoadMatrixd takes them, the same MuJoCo's mjr_render builds:
+  // glFrustum with the horizontal extent matched to the viewport's aspect, then a look-at.
+  Eigen::Matrix4d Projection() const {
+    const double n = gl.frustum_near, f = gl.frustum_far;
+    const double t = gl.frustum_top, b = gl.frustum_bottom;
+    const double half_width = 0.5 * rect.width / rect.height * (t - b);
+    const double l = gl.frustum_center - half_width, r = gl.frustum_center + half_width;
+    Eigen::Matrix4d p = Eigen::Matrix4d::Zero();
+    p(0, 0) = 2.0 * n / (r - l);
+    p(0, 2) = (r + l) / (r - l);
+    p(1, 1) = 2.0 * n / (t - b);
+    p(1, 2) = (t + b) / (t - b);
+    p(2, 2) = -(f + n) / (f - n);
+    p(2, 3) = -2.0 * f * n / (f - n);
+    p(3, 2) = -1.0;
+    return p;
+  }
+  Eigen::Matrix4d ModelView() const {
+    const Eigen::Vector3d pos(gl.pos[0], gl.pos[1], gl.pos[2]);
+    const Eigen::Vector3d fwd = Eigen::Vector3d(gl.forward[0], gl.forward[1], gl.forward[2]).normalized();
+    const Eigen::Vector3d up(gl.up[0], gl.up[1], gl.up[2]);
+    const Eigen::Vector3d side = fwd.cross(up).normalized();
+    const Eigen::Vector3d true_up = side.cross(fwd);
+    Eigen::Matrix4d v = Eigen::Matrix4d::Identity();
+    v.block<1, 3>(0, 0) = side.transpose();
+    v.block<1, 3>(1, 0) = true_up.transpose();
+    v.block<1, 3>(2, 0) = -fwd.transpose();
+    v.block<3, 1>(0, 3) = -v.block<3, 3>(0, 0) * pos;
+    return v;
+  }
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+  RenderOptions options;
+  std::unique_ptr<mjModel, ModelDeleter> model;  // the renderer's own copy
+  OSMesaContext osmesa = nullptr;
+  std::vector<unsigned char> osmesa_buffer;  // the context's default framebuffer, unused by MuJoCo's
+  mjrContext con;
+  mjvScene scn;
+  mjvOption opt;
+  std::vector<View> views;
+  std::vector<unsigned char> bottom_up;  // mjr_readPixels' rows, bottom first
+  Image frame;
+  int dropped = 0;
+  bool context_made = false;
+  bool scene_made = false;
+
+  ~Impl() {
+    if (osmesa != nullptr) {
+      OSMesaMakeCurrent(osmesa, osmesa_buffer.data(), GL_UNSIGNED_BYTE, options.width, options.height);
+    }
+    if (scene_made) mjv_freeScene(&scn);
+    if (context_made) mjr_freeContext(&con);
+    if (osmesa != nullptr) OSMesaDestroyContext(osmesa);
+  }
+
+  void MakeCurrent() {
+    if (OSMesaGetCurrentContext() != osmesa &&
+        !OSMesaMakeCurrent(osmesa, osmesa_buffer.data(), GL_UNSIGNED_BYTE, options.width, options.height)) {
+      throw std::runtime_error("render: OSMesaMakeCurrent failed");
+    }
+  }
+
+  // The free camera of `view` for the state `d`, and the clip planes that suit it: the nearer the
+  // near plane, the worse the depth resolution far away (24 bits), and lane paint lies 1 cm above
+  // the ground.
+  mjvCamera CameraFor(const View& view, const mjData* d, double* znear_m, double* zfar_m) const {
+    mjvCamera cam;
+    mjv_defaultFreeCamera(model.get(), &cam);
+    cam.type = mjCAMERA_FREE;
+    const CameraSpec& s = view.spec;
+    Eigen::Vector3d body = Eigen::Vector3d::Zero();
+    double yaw = 0.0;
+    if (view.body_id >= 0) {
+      const mjtNum* p = d->xpos + 3 * view.body_id;
+      const mjtNum* r = d->xmat + 9 * view.body_id;  // row-major; column 0 is the body's x axis
+      body = Eigen::Vector3d(p[0], p[1], p[2]);
+      yaw = std::atan2(r[3], r[0]);
+    }
+    switch (s.kind) {
+      case CameraSpec::Kind::kChase: {
+        cam.lookat[0] = body.x() + s.chase_lookahead_m * std::cos(yaw);
+        cam.lookat[1] = body.y() + s.chase_lookahead_m * std::sin(yaw);
+        cam.lookat[2] = s.chase_height_m;
+        cam.distance = s.chase_distance_m;
+        cam.azimuth = yaw * kRadToDeg;
+        cam.elevation = -s.chase_elevation_deg;
+        *znear_m = kChaseNear_m;
+        *zfar_m = kFar_m;
+        break;
+      }
+      case CameraSpec::Kind::kTop: {
+        cam.lookat[0] = body.x();
+        cam.lookat[1] = body.y();
+        cam.lookat[2] = 0.0;
+        cam.distance = s.top_height_m;
+        cam.azimuth = 90.0;  // image up is north (+y), right is east (+x)
+        cam.elevation = -90.0;
+        *znear_m = 0.25 * s.top_height_m;
+        *zfar_m = s.top_height_m + 50.0;
+        break;
+      }
+      case CameraSpec::Kind::kOverview: {
+        const Vec2 centre = 0.5 * (s.overview.min_m + s.overview.max_m);
+        const Vec2 half = 0.5 * s.overview_margin * (s.overview.max_m - s.overview.min_m);
+        const double tan_half = std::tan(0.5 * options.fovy_deg / kRadToDeg);
+        const double aspect = static_cast<double>(view.rect.width) / view.rect.height;
+        const double distance = std::max(half.y() / tan_half, half.x() / (tan_half * aspect));
+        cam.lookat[0] = centre.x();
+        cam.lookat[1] = centre.y();
+        cam.lookat[2] = 0.0;
+        cam.distance = distance;
+        cam.azimuth = 90.0;
+        cam.elevation = -90.0;
+        *znear_m = 0.25 * distance;
+        *zfar_m = distance + 50.0;
+        break;
+      }
+    }
+    return cam;
+  }
+
+  void SetClipPlanes(double znear_m, double zfar_m) {
+    const double extent = model->stat.extent > 0 ? model->stat.extent : 1.0;
+    model->vis.map.znear = static_cast<float>(znear_m / extent);
+    model->vis.map.zfar = static_cast<float>(zfar_m / extent);
+  }
+
+  mjvGeom* NextGeom() {
+    if (scn.ngeom >= scn.maxgeom) {
+      ++dropped;
+      return nullptr;
+    }
+    return &scn.geoms[scn.ngeom++];
+  }
+
+  void AddGeom(int type, const Eigen::Vector3d& size, const Eigen::Vector3d& pos, double yaw, const Rgba& color,
+               float emission) {
+    mjvGeom* g = NextGeom();
+    if (g == nullptr) return;
+    const double c = std::cos(yaw), s = std::sin(yaw);
+    const mjtNum size3[3] = {size.x(), size.y(), size.z()};
+    const mjtNum pos3[3] = {pos.x(), pos.y(), pos.z()};
+    const mjtNum mat[9] = {c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0};
+    float rgba[4];
+    SetColor(rgba, color);
+    mjv_initGeom(g, type, size3, pos3, mat, rgba);
+    g->category = mjCAT_DECOR;
+    g->objtype = mjOBJ_UNKNOWN;
+    g->objid = -1;
+    g->segid = -1;
+    g->emission = emission;
+    g->specular = 0.1f;
+    g->shininess = 0.1f;
+    g->reflectance = 0.0f;
+    g->transparent = color.a < 1.0f;
+  }
+
+  void AddPolyline(const Polyline& line, float emission) {
+    const double thickness = std::min(kLineThickness_m, std::max(line.z_m, 1e-3));
+    const double z = line.z_m - 0.5 * thickness;
+    const double half_w = 0.5 * line.width_m;
+    for (const std::vector<Vec2>& piece : DrawnPieces(line)) {
+      const size_t n = piece.size();
+      for (size_t j = 0; j + 1 < n; ++j) {
+        const Vec2 a = piece[j], b = piece[j + 1];
+        const Vec2 dir = (b - a).normalized();
+        // Interior joints overlap by half a width so bends show no notch.
+        const double ext_a = j > 0 ? half_w : 0.0, ext_b = j + 2 < n ? half_w : 0.0;
+        const Vec2 from = a - ext_a * dir, to = b + ext_b * dir;
+        const Vec2 mid = 0.5 * (from + to);
+        AddGeom(mjGEOM_BOX, {0.5 * (to - from).norm(), half_w, 0.5 * thickness}, {mid.x(), mid.y(), z},
+                std::atan2(dir.y(), dir.x()), line.color, emission);
+      }
+    }
+  }
+
+  void AddOverlayGeoms(const Overlay& overlay) {
+    for (const Polyline& line : overlay.polylines) AddPolyline(line, 0.35f);
+    for (const Region& region : overlay.regions) {
+      if (region.outline_width_m <= 0.0) continue;
+      Polyline edge;
+      edge.points_m = region.vertices_m;
+      edge.closed = true;
+      edge.color = region.outline;
+      edge.width_m = region.outline_width_m;
+      edge.z_m = region.z_m + 0.005;
+      AddPolyline(edge, 0.35f);
+    }
+    for (const PointSet& set : overlay.points) {
+      for (const Vec2& p : set.points_m) {
+        AddGeom(mjGEOM_SPHERE, Eigen::Vector3d::Constant(set.radius_m), {p.x(), p.y(), set.z_m}, 0.0, set.color,
+                0.3f);
+      }
+    }
+  }
+
+  // Filled regions for one view, after mjr_render into the same (still bound) framebuffer, with the
+  // scene's depth: a region is hidden behind the car but shows over the ground.
+  void DrawRegions(const std::vector<Region>& regions, const View& view) {
+    bool any = false;
+    for (const Region& r : regions) any = any || (r.fill.a > 0.0f && r.vertices_m.size() >= 3);
+    if (!any) return;
+    glViewport(view.rect.left, view.rect.bottom, view.rect.width, view.rect.height);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(view.rect.left, view.rect.bottom, view.rect.width, view.rect.height);
+    glClearStencil(0);
+    glClear(GL_STENCIL_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION);
+    const Eigen::Matrix4d projection = view.Projection();
+    glLoadMatrixd(projection.data());
+    glMatrixMode(GL_MODELVIEW);
+    const Eigen::Matrix4d model_view = view.ModelView();
+    glLoadMatrixd(model_view.data());
+    glDisable(GL_LIGHTING);
+    glDisable(GL_TEXTURE_2D);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_FOG);
+    for (int i = 0; i < 6; ++i) glDisable(GL_CLIP_PLANE0 + i);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(-1.0f, -4.0f);
+    glEnable(GL_STENCIL_TEST);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    auto fan = [](const Region& r) {
+      glBegin(GL_TRIANGLE_FAN);
+      for (const Vec2& v : r.vertices_m) glVertex3d(v.x(), v.y(), r.z_m);
+      glEnd();
+    };
+    for (const Region& r : regions) {
+      if (!(r.fill.a > 0.0f) || r.vertices_m.size() < 3) continue;
+      // Pass 1: every fan triangle over a pixel flips its stencil; odd coverage is inside.
+      glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      glStencilFunc(GL_ALWAYS, 0, 0xff);
+      glStencilOp(GL_KEEP, GL_KEEP, GL_INVERT);
+      fan(r);
+      // Pass 2: colour the inside once and clear the stencil behind it.
+      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      glStencilFunc(GL_NOTEQUAL, 0, 0xff);
+      glStencilOp(GL_ZERO, GL_ZERO, GL_ZERO);
+      glColor4f(r.fill.r, r.fill.g, r.fill.b, r.fill.a);
+      fan(r);
+    }
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_SCISSOR_TEST);
+  }
+};
+
+Renderer::Renderer(const mjModel* model, const RenderOptions& options) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  if (model == nullptr) throw std::invalid_argument("render: no model");
+  std::string error;
+  if (!options.IsValid(&error)) throw InputError("", 0, "render", error);
+  m.options = options;
+
+  // The layout: viewports in OpenGL's convention (origin bottom left).
+  const int w = options.width, h = options.height;
+  std::vector<CameraSpec> specs = {options.camera};
+  if (options.layout != Layout::kSingle) specs.push_back(options.second_camera);
+  for (size_t i = 0; i < specs.size(); ++i) {
+    View view;
+    view.spec = specs[i];
+    if (view.spec.kind != CameraSpec::Kind::kOverview) {
+      view.body_id = mj_name2id(model, mjOBJ_BODY, view.spec.body.c_str());
+      if (view.body_id < 0) {
+        throw InputError("", 0, i == 0 ? "render.camera.body" : "render.second_camera.body",
+                         "the model has no body named '" + view.spec.body + "'");
+      }
+    }
+    m.views.push_back(view);
+  }
+  switch (options.layout) {
+    case Layout::kSingle:
+      m.views[0].rect = {0, 0, w, h};
+      break;
+    case Layout::kPictureInPicture: {
+      m.views[0].rect = {0, 0, w, h};
+      const int iw = std::max(8, static_cast<int>(options.inset_fraction * w));
+      const int ih = std::max(8, static_cast<int>(options.inset_fraction * h));
+      const int margin = std::max(2, h / 60);
+      m.views[1].rect = {w - iw - margin, h - ih - margin, iw, ih};
+      break;
+    }
+    case Layout::kSideBySide:
+      m.views[0].rect = {0, 0, w / 2, h};
+      m.views[1].rect = {w / 2, 0, w - w / 2, h};
+      break;
+  }
+
+  MujocoErrorScope errors;
+  m.model.reset(mj_copyModel(nullptr, model));
+  if (!m.model) throw std::runtime_error("render: mj_copyModel failed");
+  mjModel* rm = m.model.get();
+  rm->vis.global.offwidth = w;
+  rm->vis.global.offheight = h;
+  rm->vis.global.fovy = static_cast<float>(options.fovy_deg);
+  const bool full = options.quality == Quality::kFull;
+  rm->vis.quality.offsamples = full ? kFullSamples : 0;
+  rm->vis.quality.shadowsize = kFullShadowSize;
+
+  // RGBA, 24-bit depth, 8-bit stencil (the region fill needs it), 8-bit accumulation.
+  m.osmesa = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
+  if (m.osmesa == nullptr) throw std::runtime_error("render: OSMesaCreateContextExt failed");
+  m.osmesa_buffer.assign(static_cast<size_t>(w) * h * 4, 0);
+  if (!OSMesaMakeCurrent(m.osmesa, m.osmesa_buffer.data(), GL_UNSIGNED_BYTE, w, h)) {
+    throw std::runtime_error("render: OSMesaMakeCurrent failed");
+  }
+  mjr_defaultContext(&m.con);
+  mjr_makeContext(rm, &m.con, FontScaleFor(h));
+  m.context_made = true;
+  mjr_setBuffer(mjFB_OFFSCREEN, &m.con);
+  if (m.con.currentBuffer != mjFB_OFFSCREEN || m.con.offWidth < w || m.con.offHeight < h) {
+    throw std::runtime_error("render: MuJoCo's offscreen buffer is " + std::to_string(m.con.offWidth) + "x" +
+                             std::to_string(m.con.offHeight) + ", not the " + std::to_string(w) + "x" +
+                             std::to_string(h) + " asked for");
+  }
+  GLint stencil_bits = 0;
+  glGetIntegerv(GL_STENCIL_BITS, &stencil_bits);
+  if (stencil_bits < 1) throw std::runtime_error("render: the offscreen framebuffer has no stencil");
+
+  mjv_defaultScene(&m.scn);
+  const int model_geoms = rm->ngeom + rm->nsite + kDecorGeomsPerBody * rm->nbody + kDecorGeomsExtra;
+  mjv_makeScene(rm, &m.scn, model_geoms + options.max_overlay_geoms);
+  m.scene_made = true;
+  m.scn.flags[mjRND_SHADOW] = full;
+  m.scn.flags[mjRND_REFLECTION] = full;
+  m.scn.flags[mjRND_HAZE] = full;
+  m.scn.flags[mjRND_SKYBOX] = 1;
+  mjv_defaultOption(&m.opt);
+
+  m.frame.width = w;
+  m.frame.height = h;
+  m.frame.rgb.assign(static_cast<size_t>(w) * h * 3, 0);
+  m.bottom_up.assign(m.frame.rgb.size(), 0);
+}
+
+Renderer::~Renderer() = default;
+
+const Image& Renderer::Render(mjData* data, const Overlay& overlay) {
+  Impl& m = *impl_;
+  m.MakeCurrent();
+  mjr_setBuffer(mjFB_OFFSCREEN, &m.con);
+  m.dropped = 0;
+  for (size_t i = 0; i < m.views.size(); ++i) {
+    View& view = m.views[i];
+    double znear = 0.0, zfar = 0.0;
+    mjvCamera cam = m.CameraFor(view, data, &znear, &zfar);
+    m.SetClipPlanes(znear, zfar);
+    if (i == 0) {
+      mjv_updateScene(m.model.get(), data, &m.opt, nullptr, &cam, mjCAT_ALL, &m.scn);
+      m.AddOverlayGeoms(overlay);
+    } else {
+      mjv_updateCamera(m.model.get(), data, &cam, &m.scn);
+    }
+    view.gl = mjv_averageCamera(&m.scn.camera[0], &m.scn.camera[1]);
+    view.rendered = true;
+    if (i > 0 && m.options.layout == Layout::kPictureInPicture) {
+      const int b = std::max(1, m.options.height / 360);  // a white frame around the inset
+      mjr_rectangle({view.rect.left - b, view.rect.bottom - b, view.rect.width + 2 * b, view.rect.height + 2 * b},
+                    1.0f, 1.0f, 1.0f, 1.0f);
+    }
+    mjr_render(view.rect, &m.scn, &m.con);
+    m.DrawRegions(overlay.regions, view);
+    if (m.views.size() > 1) {
+      mjr_overlay(mjFONT_SHADOW, mjGRID_BOTTOMLEFT, view.rect, ToString(view.spec.kind), nullptr, &m.con);
+    }
+  }
+  if (!overlay.text.empty()) {
+    std::string labels, values;
+    for (const TextLine& line : overlay.text) {
+      labels.append(labels.empty() ? "" : "\n").append(line.label);
+      values.append(values.empty() ? "" : "\n").append(line.value);
+    }
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, m.views[0].rect, labels.c_str(), values.c_str(), &m.con);
+  }
+  const mjrRect all{0, 0, m.options.width, m.options.height};
+  mjr_readPixels(m.bottom_up.data(), nullptr, all, &m.con);
+  const size_t row = static_cast<size_t>(m.options.width) * 3;
+  for (int y = 0; y < m.options.height; ++y) {
+    std::memcpy(m.frame.rgb.data() + y * row, m.bottom_up.data() + (m.options.height - 1 - y) * row, row);
+  }
+  return m.frame;
+}
+
+std::optional<Eigen::Vector2d> Renderer::ProjectToPixel(const Eigen::Vector3d& world_m, int view_index) const {
+  if (view_index < 0 || view_index >= static_cast<int>(impl_->views.size())) return std::nullopt;
+  const View& view = impl_->views[view_index];
+  if (!view.rendered) return std::nullopt;
+  const Eigen::Vector4d eye = view.ModelView() * world_m.homogeneous();
+  if (-eye.z() <= view.gl.frustum_near) return std::nullopt;
+  const Eigen::Vector4d clip = view.Projection() * eye;
+  const Eigen::Vector2d ndc = clip.head<2>() / clip.w();
+  const double x = view.rect.left + 0.5 * (ndc.x() + 1.0) * view.rect.width;
+  const double y_up = view.rect.bottom + 0.5 * (ndc.y() + 1.0) * view.rect.height;
+  return Eigen::Vector2d(x, impl_->options.height - y_up);
+}
+
+const RenderOptions& Renderer::options() const { return impl_->options; }
+int Renderer::dropped_geoms() const { return impl_->dropped; }
+
+}  // namespace autopath::render

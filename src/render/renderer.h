@@ -1,0 +1,62 @@
+// Offscreen rendering of a MuJoCo scene on the CPU: OSMesa (Mesa's llvmpipe) gives the OpenGL
+// context, MuJoCo's own renderer draws into its offscreen framebuffer, and the overlay is added on
+// top (shared/DEPENDENCIES.md, trap 5, for the call order).
+//
+// The renderer works on its own copy of the model (mj_copyModel), so it can size the offscreen
+// buffer to the requested frame (vis.global.offwidth/offheight), choose multisampling and set the
+// clip planes per camera without touching the simulation's model. It only reads the mjData it is
+// handed (mjv_updateScene takes a non-const pointer but changes no state; tests check that a run
+// with video gives the same trajectory as one without).
+//
+// Overlay primitives: polylines and points are mjvGeom user geoms appended to the mjvScene after
+// mjv_updateScene (flat boxes and spheres, lit and depth-tested like the model's geoms); filled
+// regions are drawn after mjr_render with fixed-function OpenGL into the same framebuffer, using
+// the same camera: a stencil pass with GL_INVERT fills any simple polygon (convex or not) by the
+// even-odd rule without triangulating it, then a translucent pass colours the marked pixels. The
+// text block is mjr_overlay in the frame's top-left corner.
+//
+// Not thread-safe; one Renderer per thread. Several Renderers may live in one thread: each makes
+// its OSMesa context current before drawing.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+
+#include "render/image.h"
+#include "render/overlay.h"
+#include "render/render_options.h"
+
+namespace autopath::render {
+
+class Renderer {
+ public:
+  // Throws InputError (key "render...") for invalid options or a camera body the model does not
+  // have; std::runtime_error if OSMesa or MuJoCo's renderer cannot be set up.
+  Renderer(const mjModel* model, const RenderOptions& options);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Renders `data` (a state of the model given to the constructor) with `overlay`. The returned
+  // image stays valid until the next Render.
+  const Image& Render(mjData* data, const Overlay& overlay);
+
+  // Where `world_m` appears in view `view` (0: options.camera, 1: options.second_camera) of the last
+  // Render: x from the frame's left edge, y from its top edge, in pixels (pixel (i, j) covers
+  // [i, i+1) x [j, j+1)). nullopt before the first Render, for an unknown view, or for a point not
+  // in front of the camera.
+  std::optional<Eigen::Vector2d> ProjectToPixel(const Eigen::Vector3d& world_m, int view = 0) const;
+
+  const RenderOptions& options() const;
+  // Overlay primitives left out of the last frame because the scene was full (max_overlay_geoms).
+  int dropped_geoms() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace autopath::render
