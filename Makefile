@@ -30,6 +30,7 @@ demo: build
 
 bench: build
 	$(BUILD_DIR)/tests/bench/autopath_bench_plant
+	$(BUILD_DIR)/tests/sim/autopath_bench_closed_loop
 
 clean:
 	rm -rf build

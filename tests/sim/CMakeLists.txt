@@ -1,1 +1,7 @@
 autopath_test(sim_test SOURCES runner_test.cc run_output_test.cc DEPS autopath::sim autopath::config)
+
+# Closed-loop speed: real-time factor of whole runs per plant (Google Benchmark; not a test).
+add_executable(autopath_bench_closed_loop closed_loop_bench.cc)
+target_link_libraries(autopath_bench_closed_loop PRIVATE autopath::sim autopath::config benchmark::benchmark
+  autopath::warnings)
+target_compile_definitions(autopath_bench_closed_loop PRIVATE AUTOPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
