@@ -1,0 +1,98 @@
+// The high-fidelity plant: models/bolt_euv.xml in MuJoCo 2.2.2, with the project's tyre model on
+// MuJoCo's contact normal loads (plant/tyre_model.h), the car's own longitudinal controller
+// (plant/longitudinal_controller.h), the rate-limited steering servo with Ackermann geometry, and
+// rolling resistance and aero drag applied by the plant.
+//
+// One physics step (timestep_s, 2 ms):
+//  1. the servo and the longitudinal controller run on the last measurement; they set the two
+//     steering position targets, the two front drive torques and the four brake torques (each spin
+//     joint's frictionloss);
+//  2. mj_step1 (kinematics, contacts);
+//  3. per wheel, the tyre force from the wheel's slip at its floor contact and the normal load of the
+//     previous step's contact solution (a 2 ms lag), applied at the contact point; rolling
+//     resistance as a torque on each spin joint; aero drag at the chassis;
+//  4. mj_step2 (constraint solve, Euler integration); the wheels' normal loads are read back.
+// The scene is built in memory (a generated MJCF in an mjVFS that includes the car and the items
+// files): a floor plane, the car, and a static body per obstacle.
+//
+// Faults: a non-finite state, MuJoCo's bad-acceleration reset, a MuJoCo error, the car rolled over,
+// or a speed above 100 m/s; after that the model is frozen (the clock still runs) until Reset.
+// Deterministic: the same configuration, obstacles and calls give bit-identical trajectories.
+//
+// model() and data() are for the renderer (read only); positions in data() are current after every
+// AdvanceTo and Reset. The mjModel/mjData types are forward-declared: this header does not include
+// mujoco.h.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/obstacle.h"
+#include "plant/plant.h"
+#include "plant/vehicle_model_config.h"
+
+struct mjModel_;
+struct mjData_;
+typedef struct mjModel_ mjModel;
+typedef struct mjData_ mjData;
+
+namespace autopath::plant {
+
+// The project's models/ folder, as configured at build time.
+std::string DefaultModelDir();
+
+struct MujocoPlantConfig {
+  VehicleModelConfig model;
+  std::string model_dir = DefaultModelDir();  // holds car_file and items_file
+  std::string car_file = "bolt_euv.xml";
+  std::string items_file = "items.xml";
+  // Reset lets the car settle on its suspension (at rest, brakes held) for this long before it
+  // puts the requested speed on it; the clock starts after.
+  double settle_time_s = 0.3;
+  double floor_half_size_m = 1000.0;
+
+  bool IsValid(std::string* error) const;
+};
+
+// The scene's MJCF text (for inspection and tests). Throws InputError for an invalid obstacle.
+std::string BuildSceneXml(const MujocoPlantConfig& config, const std::vector<Obstacle>& obstacles);
+
+class MujocoPlant final : public Plant {
+ public:
+  // Loads the scene. Throws autopath::InputError for an invalid config or obstacle, a missing or
+  // malformed model file (naming the file and, where MuJoCo gives one, the line), or a model whose
+  // mass, wheelbase, track or wheel radius disagree with config.model.vehicle.
+  explicit MujocoPlant(const MujocoPlantConfig& config = {}, const std::vector<Obstacle>& obstacles = {});
+  ~MujocoPlant() override;
+
+  const mjModel* model() const;
+  const mjData* data() const;
+  const MujocoPlantConfig& config() const;
+
+  // Normal load on each tyre from the last step's contact solution [N] (0: off the ground), in
+  // WheelIndex order, and the z component of the chassis' up axis (1 = level).
+  std::array<double, 4> wheel_loads_n() const;
+  double chassis_up_z() const;
+  // The bicycle-equivalent angle of the two front wheels as they stand (servo angle plus the
+  // compliance steer); Measurement::steer_rad is the servo's angle, as the car's sensor reads it.
+  double road_wheel_steer_rad() const;
+
+ private:
+  struct Impl;
+
+  void DoReset(const VehicleState& state) override;
+  void DoApply(const Command& command) override;
+  void DoAdvanceTo(double t_s) override;
+  Measurement DoMeasure() const override;
+  PlantStatus DoStatus() const override;
+  double DoTime() const override;
+  ClockKind DoClock() const override { return ClockKind::kSimulated; }
+  std::string DoName() const override { return "mujoco"; }
+  void DoRefuse(const std::string& reason) override;
+
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace autopath::plant
