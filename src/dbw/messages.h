@@ -188,6 +188,8 @@ struct WatchdogRpt2 {   // the bits this adapter watches; the others are sent as
   bool steering_rpt_timeout = false;
   bool global_cmd_sanity_fault = false;
   bool global_cmd_timeout = false;
+
+  bool operator==(const WatchdogRpt2&) const = default;
 };
 
 CanFrame EncodeSystemRpt(std::uint32_t message_id, const SystemRpt& rpt);   // kAccelRpt, kBrakeRpt, kSteeringRpt

@@ -4,3 +4,6 @@ autopath_test(dbw_protocol_test
 autopath_test(dbw_bus_test
   SOURCES bus_test.cc
   DEPS autopath::dbw)
+autopath_test(dbw_plant_test
+  SOURCES dbw_plant_test.cc
+  DEPS autopath::dbw)
