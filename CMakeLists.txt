@@ -34,6 +34,7 @@ add_subdirectory(src/perception)
 add_subdirectory(src/control)
 add_subdirectory(src/sim)
 add_subdirectory(src/cli)
+add_subdirectory(src/planning)
 
 if(AUTOPATH_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,3 @@
+autopath_module(planning
+  SOURCES drivable_curve.cc lattice_graph.cc lattice_builder.cc reverse_tree.cc plan_result.cc lattice_planner.cc
+  PUBLIC_DEPS autopath::common autopath::map autopath::collision)

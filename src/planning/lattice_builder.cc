@@ -1,0 +1,127 @@
+#include "planning/lattice_builder.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "planning/drivable_curve.h"
+
+namespace autopath::planning {
+namespace {
+
+using map::Lane;
+using map::RoadMap;
+
+// Index (in the lane) of the point of `lane` nearest to `p`, searching forward from `hint`.
+int NearestForward(const RoadMap& map, const Lane& lane, const Vec2& p, int hint) {
+  int j = std::max(0, hint);
+  auto d = [&](int k) { return (map.points[lane.first_point + k].pose.position() - p).squaredNorm(); };
+  while (j + 1 < lane.num_points && d(j + 1) <= d(j)) ++j;
+  return j;
+}
+
+// The map point `distance_m` ahead of point `index` of `lane`, following the lane's only successor when
+// it ends; -1 if the road branches or ends first.
+int PointAhead(const RoadMap& map, int lane, int index, double distance_m) {
+  double target_s = map.point(lane, index).s_m + distance_m;
+  for (int hops = 0; hops < 16; ++hops) {
+    const Lane& l = map.lanes[lane];
+    if (target_s <= l.length_m + 1e-9) {
+      // Points are evenly spaced along each lane.
+      const double step = l.length_m / (l.num_points - 1);
+      const int k = std::min(l.num_points - 1, static_cast<int>(std::lround(target_s / step)));
+      return l.first_point + k;
+    }
+    if (l.successors.size() != 1 || !map.lanes[l.successors[0]].car_allowed) return -1;
+    target_s -= l.length_m;
+    lane = l.successors[0];
+  }
+  return -1;
+}
+
+LatticeEdge StraightEdge(const LatticeGraph& g, int from, int to, EdgeKind kind) {
+  LatticeEdge e;
+  e.from = from;
+  e.to = to;
+  e.kind = kind;
+  e.length_m = (g.node(to).pose.position() - g.node(from).pose.position()).norm();
+  e.cost = e.length_m;
+  e.poses = {g.node(from).pose, g.node(to).pose};
+  e.curvature_1pm = {g.node(from).curvature_1pm, g.node(to).curvature_1pm};
+  e.lanes = {g.node(from).lane, g.node(to).lane};
+  return e;
+}
+
+}  // namespace
+
+bool LatticeConfig::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& m) {
+    if (error) *error = "Invalid configuration. LatticeConfig::" + m;
+    return false;
+  };
+  for (double l : lane_change_lengths_m) {
+    if (!(l > 0.0 && l <= 200.0)) return fail("lane_change_lengths_m has " + std::to_string(l) + ". Violated constraint: 0 < x <= 200");
+  }
+  if (!(lane_change_penalty_m >= 0.0)) return fail("lane_change_penalty_m = " + std::to_string(lane_change_penalty_m) + ". Violated constraint: x >= 0");
+  if (!(turn_radius_margin >= 1.0)) return fail("turn_radius_margin = " + std::to_string(turn_radius_margin) + ". Violated constraint: x >= 1");
+  if (!(curve_step_m > 0.0 && curve_step_m <= 5.0)) return fail("curve_step_m = " + std::to_string(curve_step_m) + ". Violated constraint: 0 < x <= 5");
+  return true;
+}
+
+double MinTurnRadius(const VehicleParams& vehicle, const LatticeConfig& config) {
+  return config.turn_radius_margin * vehicle.wheelbase_m / std::tan(vehicle.max_steer_rad);
+}
+
+LatticeGraph BuildLattice(const RoadMap& map, const VehicleParams& vehicle, const LatticeConfig& config) {
+  std::string error;
+  if (!config.IsValid(&error)) throw std::invalid_argument(error);
+  const double max_curvature = 1.0 / MinTurnRadius(vehicle, config);
+  LatticeGraph g;
+  for (const map::MapPoint& p : map.points) g.AddNode({p.pose, p.lane, static_cast<int>(&p - map.points.data()), p.curvature_1pm});
+
+  for (int li = 0; li < static_cast<int>(map.lanes.size()); ++li) {
+    const Lane& lane = map.lanes[li];
+    if (!lane.car_allowed) continue;
+    for (int k = 0; k + 1 < lane.num_points; ++k) {
+      g.AddEdge(StraightEdge(g, lane.first_point + k, lane.first_point + k + 1, EdgeKind::kFollow));
+    }
+    for (int succ : lane.successors) {
+      if (map.lanes[succ].car_allowed) g.AddEdge(StraightEdge(g, lane.last_point(), map.lanes[succ].first_point, EdgeKind::kJunction));
+    }
+    for (const bool left : {true, false}) {
+      const map::Neighbour& nb = left ? lane.left_neighbour : lane.right_neighbour;
+      const map::Boundary& line = left ? lane.left : lane.right;
+      if (!line.lane_change_allowed || nb.lane < 0 || !nb.same_direction || !map.lanes[nb.lane].car_allowed) continue;
+      const Lane& other = map.lanes[nb.lane];
+      int hint = 0;
+      for (int k = 0; k < lane.num_points; ++k) {
+        const map::MapPoint& from = map.points[lane.first_point + k];
+        hint = NearestForward(map, other, from.pose.position(), hint);
+        for (double length : config.lane_change_lengths_m) {
+          // The curve crosses the line about half way: that must still be beside this lane.
+          if (from.s_m + 0.5 * length > lane.length_m) continue;
+          const int to = PointAhead(map, nb.lane, hint, length);
+          if (to < 0) continue;
+          const DrivableCurve curve = HermiteCurve(from.pose, map.points[to].pose, config.curve_step_m);
+          if (!(curve.max_abs_curvature_1pm <= max_curvature)) continue;
+          LatticeEdge e;
+          e.from = lane.first_point + k;
+          e.to = to;
+          e.kind = EdgeKind::kLaneChange;
+          e.length_m = curve.length_m;
+          e.cost = curve.length_m + config.lane_change_penalty_m;
+          e.poses = curve.poses;
+          e.curvature_1pm = curve.curvature_1pm;
+          // The first half lies in this lane, the second in the neighbour (the cubic is symmetric).
+          for (std::size_t i = 0; i < curve.poses.size(); ++i) {
+            e.lanes.push_back(2 * i < curve.poses.size() ? li : map.points[to].lane);
+          }
+          g.AddEdge(std::move(e));
+        }
+      }
+    }
+  }
+  return g;
+}
+
+}  // namespace autopath::planning

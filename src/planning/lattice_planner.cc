@@ -1,0 +1,211 @@
+#include "planning/lattice_planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <queue>
+#include <stdexcept>
+#include <tuple>
+
+#include "planning/drivable_curve.h"
+
+namespace autopath::planning {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+bool InCarGraph(const LatticeGraph& g, int node) { return !g.out_edges(node).empty() || !g.in_edges(node).empty(); }
+
+}  // namespace
+
+bool LatticePlannerConfig::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& m) {
+    if (error) *error = "Invalid configuration. LatticePlannerConfig::" + m;
+    return false;
+  };
+  if (!(time_budget_s > 0.0)) return fail("time_budget_s = " + std::to_string(time_budget_s) + ". Violated constraint: x > 0");
+  if (!(connect_radius_m > 0.0)) return fail("connect_radius_m = " + std::to_string(connect_radius_m) + ". Violated constraint: x > 0");
+  if (!(connect_max_heading_rad > 0.0 && connect_max_heading_rad < M_PI_2)) {
+    return fail("connect_max_heading_rad = " + std::to_string(connect_max_heading_rad) + ". Violated constraint: 0 < x < pi/2");
+  }
+  return true;
+}
+
+LatticePlanner::LatticePlanner(const LatticeGraph& graph, const map::MapIndex& index,
+                               const collision::CollisionChecker& checker, const VehicleParams& vehicle,
+                               const LatticeConfig& lattice, const LatticePlannerConfig& config)
+    : graph_(&graph), index_(&index), checker_(&checker), lattice_(lattice), config_(config),
+      max_curvature_1pm_(1.0 / MinTurnRadius(vehicle, lattice)), tree_(graph) {
+  std::string error;
+  if (!lattice.IsValid(&error) || !config.IsValid(&error)) throw std::invalid_argument(error);
+}
+
+bool LatticePlanner::SetDestination(const Destination& destination, std::string* message) {
+  destination_.clear();
+  auto fail = [&](const std::string& m) {
+    destination_error_ = m;
+    tree_.SetDestination({});
+    if (message) *message = m;
+    return false;
+  };
+  if (!checker_->IsPoseFree(destination.pose)) return fail("the goal pose is in collision");
+  std::map<int, std::pair<double, int>> nearest_per_lane;   // lane -> (distance, node)
+  for (int node : index_->InRadius(destination.pose.position(), destination.tolerance_m)) {
+    const LatticeNode& n = graph_->node(node);
+    if (!InCarGraph(*graph_, node)) continue;
+    if (std::abs(WrapAngle(n.pose.yaw_rad - destination.pose.yaw_rad)) > destination.yaw_tolerance_rad) continue;
+    const double d = (n.pose.position() - destination.pose.position()).norm();
+    auto it = nearest_per_lane.find(n.lane);
+    if (it == nearest_per_lane.end() || d < it->second.first) nearest_per_lane[n.lane] = {d, node};
+  }
+  for (const auto& [lane, entry] : nearest_per_lane) destination_.emplace_back(entry.second, entry.first);
+  if (destination_.empty()) {
+    return fail("no map point within " + std::to_string(destination.tolerance_m) +
+                " m of the goal with a heading within the yaw tolerance");
+  }
+  tree_.SetDestination(destination_);
+  destination_error_.clear();
+  return true;
+}
+
+std::vector<LatticePlanner::Connection> LatticePlanner::ConnectStart(const Pose2& start) const {
+  const map::RoadMap& map = index_->map();
+  const std::vector<int> near = index_->InRadius(start.position(), config_.connect_radius_m);
+  auto heading_ok = [&](int node) {
+    return std::abs(WrapAngle(graph_->node(node).pose.yaw_rad - start.yaw_rad)) <= config_.connect_max_heading_rad;
+  };
+  int lane = -1;
+  for (int node : near) {   // nearest first
+    if (InCarGraph(*graph_, node) && heading_ok(node)) {
+      lane = graph_->node(node).lane;
+      break;
+    }
+  }
+  std::vector<Connection> out;
+  if (lane < 0) return out;
+  const std::vector<int>& succ = map.lanes[lane].successors;
+  for (int node : near) {
+    const LatticeNode& n = graph_->node(node);
+    if (!InCarGraph(*graph_, node) || !heading_ok(node)) continue;
+    if (n.lane != lane && std::find(succ.begin(), succ.end(), n.lane) == succ.end()) continue;
+    const Vec2 d = n.pose.position() - start.position();
+    Connection c;
+    c.node = node;
+    c.edge.from = -1;
+    c.edge.to = node;
+    c.edge.kind = EdgeKind::kSample;
+    if (d.norm() < 0.05 && std::abs(WrapAngle(n.pose.yaw_rad - start.yaw_rad)) < 0.05) {
+      c.edge.length_m = d.norm();
+      c.edge.poses = {start, n.pose};
+      c.edge.curvature_1pm = {n.curvature_1pm, n.curvature_1pm};
+    } else {
+      if (d.dot(start.heading()) <= 0.0) continue;   // behind the vehicle
+      DrivableCurve curve = HermiteCurve(start, n.pose, lattice_.curve_step_m);
+      if (!(curve.max_abs_curvature_1pm <= max_curvature_1pm_)) continue;
+      c.edge.length_m = curve.length_m;
+      c.edge.poses = std::move(curve.poses);
+      c.edge.curvature_1pm = std::move(curve.curvature_1pm);
+    }
+    c.edge.cost = c.edge.length_m;
+    c.edge.lanes.assign(c.edge.poses.size(), n.lane);
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+PlanResult LatticePlanner::Plan(const Pose2& start) const {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point t0 = Clock::now();
+  const std::int64_t checks0 = checker_->pose_checks();
+  PlanResult result;
+  auto finish = [&](PlanStatus status, std::string message) {
+    result.status = status;
+    result.message = std::move(message);
+    result.collision_checks = checker_->pose_checks() - checks0;
+    result.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    return result;
+  };
+  if (destination_.empty()) return finish(PlanStatus::kInvalidGoal, destination_error_);
+  if (!checker_->IsPoseFree(start)) return finish(PlanStatus::kInvalidStart, "the start pose is in collision");
+  const std::vector<Connection> connections = ConnectStart(start);
+  if (connections.empty()) {
+    return finish(PlanStatus::kInvalidStart, "no map point within " + std::to_string(config_.connect_radius_m) +
+                                                 " m ahead of the start that a drivable curve reaches");
+  }
+
+  // Queue entries refer to graph edges (>= 0) or start connections (-1 - k).
+  const int n = graph_->num_nodes();
+  std::vector<double> g(static_cast<std::size_t>(n), kInf);
+  std::vector<int> parent(static_cast<std::size_t>(n), 0);
+  std::vector<char> reached(static_cast<std::size_t>(n), 0);
+  using Entry = std::tuple<double, double, int>;   // f, -g (deeper first on ties), edge ref
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+  for (int k = 0; k < static_cast<int>(connections.size()); ++k) {
+    const double h = tree_.cost_to_go(connections[k].node);
+    if (h < kInf) queue.push({connections[k].edge.cost + h, -connections[k].edge.cost, -1 - k});
+  }
+  auto edge_of = [&](int ref) -> const LatticeEdge& {
+    return ref >= 0 ? graph_->edge(ref) : connections[static_cast<std::size_t>(-1 - ref)].edge;
+  };
+  double best = kInf;
+  int best_node = -1;
+  while (!queue.empty()) {
+    if (std::chrono::duration<double>(Clock::now() - t0).count() > config_.time_budget_s) {
+      return finish(PlanStatus::kTimeout, "time budget of " + std::to_string(config_.time_budget_s) + " s ran out");
+    }
+    const auto [f, neg_g, ref] = queue.top();
+    queue.pop();
+    if (f >= best) break;
+    const LatticeEdge& edge = edge_of(ref);
+    const int v = edge.to;
+    if (reached[v]) continue;   // already reached at a lower or equal cost
+    if (!checker_->IsPathFree(edge.poses)) {
+      ++result.edges_in_collision;
+      continue;
+    }
+    reached[v] = 1;
+    g[v] = -neg_g;
+    parent[v] = ref;
+    ++result.expansions;
+    if (tree_.is_destination(v) && g[v] + tree_.terminal_cost(v) < best) {
+      best = g[v] + tree_.terminal_cost(v);
+      best_node = v;
+    }
+    for (int e : graph_->out_edges(v)) {
+      const LatticeEdge& out = graph_->edge(e);
+      if (!out.enabled || reached[out.to]) continue;
+      const double h = tree_.cost_to_go(out.to);
+      if (h < kInf) queue.push({g[v] + out.cost + h, -(g[v] + out.cost), e});
+    }
+  }
+  if (best_node < 0) return finish(PlanStatus::kNoPath, "the lattice has no collision-free path to the destination");
+
+  std::vector<int> refs;
+  for (int v = best_node;;) {
+    const int ref = parent[v];
+    refs.push_back(ref);
+    if (ref < 0) break;
+    v = graph_->edge(ref).from;
+  }
+  std::reverse(refs.begin(), refs.end());
+  for (int ref : refs) {
+    const LatticeEdge& e = edge_of(ref);
+    result.lane_changes += e.kind == EdgeKind::kLaneChange;
+    for (std::size_t i = 0; i < e.poses.size(); ++i) {
+      PathPoint p{e.poses[i], 0.0, e.curvature_1pm[i], e.lanes[i]};
+      if (!result.path.empty()) {
+        const double ds = (p.pose.position() - result.path.back().pose.position()).norm();
+        if (ds < 1e-6) continue;   // the joint between two edges
+        p.s_m = result.path.back().s_m + ds;
+      }
+      result.path.push_back(p);
+    }
+  }
+  result.length_m = result.path.back().s_m;
+  result.cost = best;
+  return finish(PlanStatus::kFound, "found");
+}
+
+}  // namespace autopath::planning

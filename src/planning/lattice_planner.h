@@ -1,0 +1,86 @@
+// The lattice planner (issue 4, item 5): the paper's first iteration of the hybrid planner and its
+// "Lattice" baseline of Table I. An A* over the lattice from the vehicle pose to the destination that
+// takes edges from its queue in order of cost plus the reverse tree's cost-to-go (Algorithm 1:
+// "Select the edge from the queue with the minimum cost using the cost-to-go heuristic from the
+// reverse tree") and checks an edge for collision only when it is taken (lazy). The reverse tree is
+// built once per destination (SetDestination) and reused by every Plan.
+//
+// Choices:
+// - The heuristic is the exact collision-free cost-to-go, so it is consistent and stays admissible
+//   when edges turn out blocked; the first time a node is reached it is reached optimally, and each
+//   edge is checked at most once per plan. Blocked edges are not removed from the tree here (the
+//   hybrid planner of issue 5 does that, with the tree's incremental repair), so the tree stays the
+//   same for every plan and plans are independent and deterministic.
+// - Destination: on each car lane with map points within the goal tolerance, the point nearest the
+//   goal whose heading is within the yaw tolerance; its terminal cost is its distance to the goal.
+// - Start: the vehicle pose connects by a HermiteCurve (radius at or above MinTurnRadius) to the map
+//   points within `connect_radius_m` on the lane of the nearest heading-compatible map point and its
+//   successors, ahead of the vehicle, with heading within `connect_max_heading_rad`; a point at the
+//   pose itself connects directly. No connection across lane lines: that is what lane-change edges are for.
+// - Time budget: checked before every queue pop; when it runs out the status is timeout and no path is
+//   returned.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "collision/collision_checker.h"
+#include "common/vehicle_params.h"
+#include "map/map_index.h"
+#include "planning/lattice_builder.h"
+#include "planning/lattice_graph.h"
+#include "planning/plan_result.h"
+#include "planning/reverse_tree.h"
+
+namespace autopath::planning {
+
+struct Destination {
+  Pose2 pose;                     // goal rear-axle pose
+  double tolerance_m = 2.0;
+  double yaw_tolerance_rad = 0.5;
+};
+
+struct LatticePlannerConfig {
+  double time_budget_s = 1.0;
+  double connect_radius_m = 12.0;
+  double connect_max_heading_rad = 0.6;
+
+  bool IsValid(std::string* error) const;
+};
+
+class LatticePlanner {
+ public:
+  // Everything given must outlive the planner; `index` must index the map the lattice was built on.
+  // Throws std::invalid_argument if a config is not valid.
+  LatticePlanner(const LatticeGraph& graph, const map::MapIndex& index, const collision::CollisionChecker& checker,
+                 const VehicleParams& vehicle, const LatticeConfig& lattice, const LatticePlannerConfig& config);
+
+  // Paper Algorithm 2, InitializeDestination. Returns false (and Plan then returns invalid_goal with
+  // the same message) when no map point qualifies or the goal pose itself is in collision.
+  bool SetDestination(const Destination& destination, std::string* message = nullptr);
+
+  PlanResult Plan(const Pose2& start) const;
+
+  const ReverseTree& reverse_tree() const { return tree_; }
+  const std::vector<std::pair<int, double>>& destination_nodes() const { return destination_; }
+
+ private:
+  struct Connection {
+    int node = -1;
+    LatticeEdge edge;      // from -1 (the start pose) to `node`
+  };
+  std::vector<Connection> ConnectStart(const Pose2& start) const;
+
+  const LatticeGraph* graph_;
+  const map::MapIndex* index_;
+  const collision::CollisionChecker* checker_;
+  LatticeConfig lattice_;
+  LatticePlannerConfig config_;
+  double max_curvature_1pm_;
+  ReverseTree tree_;
+  std::vector<std::pair<int, double>> destination_;
+  std::string destination_error_ = "no destination set";
+};
+
+}  // namespace autopath::planning
