@@ -1,5 +1,6 @@
 #include "config/controller_loader.h"
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 
@@ -24,6 +25,53 @@ control::PathTrackerConfig ReadTracker(YamlMap m) {
   return c;
 }
 
+// Runs a module's own IsValid check on what was read, reporting a violation at `m`'s line.
+template <typename C>
+void CheckValid(const C& config, const YamlMap& m) {
+  std::string error;
+  if (!config.IsValid(&error)) throw InputError(m.file(), m.line(), m.path(), error);
+}
+
+planning::LatticeConfig ReadLattice(YamlMap m) {
+  planning::LatticeConfig c;
+  c.lane_change_lengths_m = m.GetDoubleList("lane_change_lengths_m", Range::Closed(5.0, 200.0));
+  c.lane_change_penalty_m = m.GetDouble("lane_change_penalty_m", Range::Closed(0.0, 1000.0));
+  c.turn_radius_margin = m.GetDouble("turn_radius_margin", Range::Closed(1.0, 10.0));
+  c.curve_step_m = m.GetDouble("curve_step_m", Range::Closed(0.1, 5.0));
+  m.Finish();
+  CheckValid(c, m);
+  return c;
+}
+
+planning::LatticePlannerConfig ReadPlanner(YamlMap m) {
+  planning::LatticePlannerConfig c;
+  c.time_budget_s = m.GetDouble("time_budget_s", Range{0.0, 60.0, true, false});
+  c.connect_radius_m = m.GetDouble("connect_radius_m", Range{0.0, 100.0, true, false});
+  c.connect_max_heading_rad = m.GetDouble("connect_max_heading_rad", Range{0.0, M_PI, true, false});
+  m.Finish();
+  CheckValid(c, m);
+  return c;
+}
+
+collision::CollisionConfig ReadCollision(YamlMap m) {
+  collision::CollisionConfig c;
+  c.safety_margin_m = m.GetDouble("safety_margin_m", Range::Closed(0.0, 2.0));
+  c.edge_resolution_m = m.GetDouble("edge_resolution_m", Range{0.0, 2.0, true, false});
+  m.Finish();
+  CheckValid(c, m);
+  return c;
+}
+
+control::PathSupervisorConfig ReadSupervisor(YamlMap m) {
+  control::PathSupervisorConfig c;
+  c.stray_threshold_m = m.GetDouble("stray_threshold_m", Range{0.0, 20.0, true, false});
+  c.moved_threshold_m = m.GetDouble("moved_threshold_m", Range{0.0, 10.0, true, false});
+  c.min_replan_interval_s = m.GetDouble("min_replan_interval_s", Range::Closed(0.0, 60.0));
+  c.check_horizon_m = m.GetDouble("check_horizon_m", Range{0.0, 1000.0, true, false});
+  m.Finish();
+  return c;
+}
+
 }  // namespace
 
 control::ControllerConfig LoadControllerConfigFromString(const std::string& text, const std::string& file_label) {
@@ -31,7 +79,8 @@ control::ControllerConfig LoadControllerConfigFromString(const std::string& text
   control::ControllerConfig c;
   c.name = std::filesystem::path(file_label).stem().string();
   c.type = root.GetEnum("type", std::map<std::string, control::ControllerConfig::Type>{
-                                    {"lane_follower", control::ControllerConfig::Type::kLaneFollower}});
+                                    {"lane_follower", control::ControllerConfig::Type::kLaneFollower},
+                                    {"lattice_tracker", control::ControllerConfig::Type::kLatticeTracker}});
   c.rate_hz = root.GetDouble("rate_hz", Range::Closed(1.0, 200.0));
   switch (c.type) {
     case control::ControllerConfig::Type::kLaneFollower: {
@@ -39,6 +88,17 @@ control::ControllerConfig LoadControllerConfigFromString(const std::string& text
       c.lane_follower.tracker = ReadTracker(lf.Child("tracker"));
       c.lane_follower.max_start_offset_m = lf.GetDouble("max_start_offset_m", Range{0.0, 20.0, true, false});
       lf.Finish();
+      break;
+    }
+    case control::ControllerConfig::Type::kLatticeTracker: {
+      YamlMap lt = root.Child("lattice_tracker");
+      control::LatticeTrackerConfig& t = c.lattice_tracker;
+      t.tracker = ReadTracker(lt.Child("tracker"));
+      t.lattice = ReadLattice(lt.Child("lattice"));
+      t.planner = ReadPlanner(lt.Child("planner"));
+      t.collision = ReadCollision(lt.Child("collision"));
+      t.supervisor = ReadSupervisor(lt.Child("supervisor"));
+      lt.Finish();
       break;
     }
   }

@@ -1,3 +1,5 @@
 autopath_module(control
-  SOURCES controller.cc path_tracker.cc stopping.cc lane_follower.cc controller_factory.cc
-  PUBLIC_DEPS autopath::common autopath::scenario autopath::map autopath::plant)
+  SOURCES controller.cc path_tracker.cc stopping.cc lane_follower.cc path_supervisor.cc lattice_tracker.cc
+          controller_factory.cc
+  PUBLIC_DEPS autopath::common autopath::scenario autopath::map autopath::plant autopath::planning
+              autopath::collision)

@@ -39,7 +39,7 @@ struct RunSetup {
   VehicleParams vehicle;
   double control_period_s = 0.05;
   double stale_after_s = 0.2;          // a measurement older than this triggers the controlled stop
-  double stop_decel_mps2 = 3.0;        // the controlled stop's deceleration (Table II limit)
+  double stop_decel_mps2 = 2.5;        // the controlled stop's deceleration, below the 3.0 Table II limit for the plants' overshoot
   perception::SensorMount sensor_mount;
   // Footprint clearance at a rear-axle pose; required.
   std::function<double(const Pose2&)> clearance_m;

@@ -5,3 +5,5 @@ add_executable(autopath_bench_closed_loop closed_loop_bench.cc)
 target_link_libraries(autopath_bench_closed_loop PRIVATE autopath::sim autopath::config benchmark::benchmark
   autopath::warnings)
 target_compile_definitions(autopath_bench_closed_loop PRIVATE AUTOPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+autopath_test(closed_loop_test SOURCES closed_loop_test.cc DEPS autopath::sim autopath::config LABELS closed_loop)

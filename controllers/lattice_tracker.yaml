@@ -1,0 +1,33 @@
+# The lattice stack: the lattice planner over the map against the obstacles perception reports,
+# replanning when one appears or the car strays, and the path tracker driving the path. The paper's
+# "Lattice" baseline, with a path tracker in place of the corridor MPC. Schema: controllers/README.md.
+type: lattice_tracker
+rate_hz: 20
+lattice_tracker:
+  tracker:
+    lookahead_min_m: 4.0
+    lookahead_time_s: 0.5
+    cruise_speed_mps: 10.0
+    speed_gain_1ps: 0.8
+    max_accel_mps2: 1.5
+    stop_decel_mps2: 1.2
+    max_decel_mps2: 2.5
+    max_lat_accel_mps2: 2.5
+    stop_offset_m: 0.3
+  lattice:
+    lane_change_lengths_m: [12.0, 20.0, 30.0]
+    lane_change_penalty_m: 2.0
+    turn_radius_margin: 1.5
+    curve_step_m: 1.0
+  planner:
+    time_budget_s: 0.5
+    connect_radius_m: 12.0
+    connect_max_heading_rad: 0.6
+  collision:
+    safety_margin_m: 0.3           # room for the path tracker's tracking error on lane changes
+    edge_resolution_m: 0.25
+  supervisor:
+    stray_threshold_m: 1.5
+    moved_threshold_m: 0.2
+    min_replan_interval_s: 1.0
+    check_horizon_m: 80.0

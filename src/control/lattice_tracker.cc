@@ -1,0 +1,62 @@
+#include "control/lattice_tracker.h"
+
+#include <stdexcept>
+
+namespace autopath::control {
+
+LatticeTracker::LatticeTracker(const LatticeTrackerConfig& config, double period_s)
+    : config_(config), period_s_(period_s) {
+  std::string error;
+  if (!config.lattice.IsValid(&error) || !config.planner.IsValid(&error) || !config.collision.IsValid(&error)) {
+    throw std::invalid_argument("LatticeTracker: " + error);
+  }
+}
+
+LatticeTracker::~LatticeTracker() = default;
+
+void LatticeTracker::DoReset(const ControllerContext& context) {
+  map_ = context.map;
+  supervisor_.reset();
+  planner_.reset();
+  checker_.reset();
+  index_.reset();
+  graph_.emplace(planning::BuildLattice(*context.map, context.vehicle, config_.lattice));
+  index_.emplace(*context.map);
+  checker_.emplace(context.vehicle, config_.collision);
+  planner_.emplace(*graph_, *index_, *checker_, context.vehicle, config_.lattice, config_.planner);
+  const scenario::Goal& goal = context.scenario->goal;
+  destination_error_.clear();
+  planner_->SetDestination({goal.pose, goal.tolerance_m, goal.yaw_tolerance_rad}, &destination_error_);
+  supervisor_.emplace(config_.supervisor, &*checker_,
+                      [this](const Pose2& start) { return planner_->Plan(start); });
+  tracker_.emplace(config_.tracker, context.vehicle, period_s_);
+}
+
+TickOutput LatticeTracker::DoTick(const TickInput& input) {
+  TickOutput out;
+  const PathSupervisor::Update u = supervisor_->Step(input.t_s, input.measurement, input.perceived);
+  if (!u.has_path) {
+    out.status = {ControllerStatus::Code::kFailed, u.message};
+    return out;
+  }
+  if (u.path_changed) {
+    TrackedPath path;
+    const std::vector<planning::PathPoint>& points = supervisor_->path();
+    for (const planning::PathPoint& p : points) {
+      path.poses.push_back(p.pose);
+      // The connection from the start pose has no lane: it takes the limit of the lane it joins.
+      int lane = p.lane;
+      for (std::size_t j = 0; lane < 0 && j < points.size(); ++j) lane = points[j].lane;
+      path.speed_limit_mps.push_back(lane >= 0 ? map_->lanes[lane].speed_limit_mps : config_.tracker.cruise_speed_mps);
+    }
+    tracker_->SetPath(std::move(path));
+  }
+  out.command = tracker_->Track(input.measurement);
+  out.status.message = u.replanned ? u.message
+                                   : "tracking the lattice path, " +
+                                         std::to_string(static_cast<int>(tracker_->remaining_m())) + " m to go";
+  for (const Pose2& p : tracker_->path().poses) out.visuals.path.push_back(p.position());
+  return out;
+}
+
+}  // namespace autopath::control

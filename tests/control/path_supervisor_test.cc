@@ -1,0 +1,107 @@
+#include "control/path_supervisor.h"
+
+#include <gtest/gtest.h>
+
+namespace autopath::control {
+namespace {
+
+Obstacle Barrel(const std::string& id, double x, double y) {
+  Obstacle o;
+  o.id = id;
+  o.kind = ObstacleKind::kBarrel;
+  o.pose = {x, y, 0.0};
+  o.radius_m = 0.3;
+  return o;
+}
+
+// A planner that returns a straight path along y = `y_` from the start, or fails when told to.
+struct FakePlanner {
+  double y = 0.0;
+  bool fail = false;
+  int calls = 0;
+  planning::PlanResult operator()(const Pose2& start) {
+    ++calls;
+    planning::PlanResult r;
+    if (fail) {
+      r.status = planning::PlanStatus::kNoPath;
+      r.message = "no way";
+      return r;
+    }
+    r.status = planning::PlanStatus::kFound;
+    for (int i = 0; i <= 100; ++i) r.path.push_back({{start.x_m + i, y, 0.0}, static_cast<double>(i), 0.0, 0});
+    return r;
+  }
+};
+
+plant::Measurement At(double x, double y) {
+  plant::Measurement m;
+  m.pose = {x, y, 0.0};
+  return m;
+}
+
+struct Fixture {
+  Fixture() : checker(VehicleParams{}, collision::CollisionConfig{}),
+              supervisor(PathSupervisorConfig{}, &checker, [this](const Pose2& s) { return planner(s); }) {}
+  FakePlanner planner;
+  collision::CollisionChecker checker;
+  PathSupervisor supervisor;
+};
+
+TEST(PathSupervisor, PlansFirstThenOnlyWhenSomethingChanges) {
+  Fixture f;
+  PathSupervisor::Update u = f.supervisor.Step(0.0, At(0, 0), {});
+  EXPECT_TRUE(u.replanned);
+  EXPECT_TRUE(u.path_changed);
+  EXPECT_EQ(u.message, "replanned (first plan)");
+  u = f.supervisor.Step(0.05, At(1, 0), {});
+  EXPECT_FALSE(u.replanned);
+  EXPECT_TRUE(u.has_path);
+  // A new obstacle: replan, and the checker now holds it.
+  u = f.supervisor.Step(0.1, At(2, 0), {Barrel("b", 30, 5)});
+  EXPECT_EQ(u.message, "replanned (new obstacle seen)");
+  EXPECT_EQ(f.checker.obstacles().size(), 1u);
+  // The same obstacle again, or barely moved: nothing.
+  u = f.supervisor.Step(0.15, At(3, 0), {Barrel("b", 30.1, 5)});
+  EXPECT_FALSE(u.replanned);
+  // Moved by more than the threshold: new.
+  u = f.supervisor.Step(0.2, At(4, 0), {Barrel("b", 31, 5)});
+  EXPECT_TRUE(u.replanned);
+  EXPECT_EQ(f.planner.calls, 3);
+}
+
+TEST(PathSupervisor, ReplansWhenTheCarStraysButNotEveryTick) {
+  Fixture f;
+  f.supervisor.Step(0.0, At(0, 0), {});
+  PathSupervisor::Update u = f.supervisor.Step(0.5, At(5, 2.0), {});
+  EXPECT_FALSE(u.replanned);  // within min_replan_interval_s of the first plan
+  u = f.supervisor.Step(1.2, At(6, 2.0), {});
+  EXPECT_TRUE(u.replanned);
+  EXPECT_EQ(u.message.rfind("replanned (strayed 2.000000 m", 0), 0u) << u.message;
+  u = f.supervisor.Step(1.25, At(6.5, 0.0), {});
+  EXPECT_FALSE(u.replanned);
+}
+
+TEST(PathSupervisor, KeepsTheLastPathWhileItIsClearThenGivesUp) {
+  Fixture f;
+  f.supervisor.Step(0.0, At(0, 0), {});
+  f.planner.fail = true;
+  // A barrel off the path: the replan fails but the old path is still clear.
+  PathSupervisor::Update u = f.supervisor.Step(0.1, At(1, 0), {Barrel("off", 40, 6)});
+  EXPECT_TRUE(u.has_path);
+  EXPECT_EQ(u.message, "plan failed (new obstacle seen): no way");
+  // A barrel on the path: the replan fails and the old path is blocked.
+  u = f.supervisor.Step(0.2, At(2, 0), {Barrel("on", 40, 0)});
+  EXPECT_FALSE(u.has_path);
+  EXPECT_EQ(u.message, "plan failed (new obstacle seen): no way; the last path is blocked");
+  // It retries after the interval and recovers when the planner can.
+  f.planner.fail = false;
+  f.planner.y = 5.0;
+  u = f.supervisor.Step(0.3, At(2.5, 0), {});
+  EXPECT_FALSE(u.replanned);
+  u = f.supervisor.Step(1.3, At(3, 0), {});
+  EXPECT_TRUE(u.has_path);
+  EXPECT_EQ(u.message, "replanned (no path yet)");
+}
+
+}  // namespace
+}  // namespace autopath::control

@@ -1,0 +1,75 @@
+// Whole runs on the MuJoCo Bolt: the shipped scenarios with the shipped controller stacks reach their
+// goals with no collision and within the paper's Table II limits.
+#include <gtest/gtest.h>
+
+#include "config/controller_loader.h"
+#include "config/scenario_loader.h"
+#include "plant/bicycle_plant.h"
+#include "plant/mujoco_plant.h"
+#include "sim/runner.h"
+#include "sim/world.h"
+
+namespace autopath::sim {
+namespace {
+
+const std::string kRoot = AUTOPATH_SOURCE_DIR;
+
+RunMetrics RunScenario(const std::string& scenario, const std::string& controller, bool mujoco) {
+  const scenario::Scenario sc = config::LoadScenario(kRoot + "/scenarios/" + scenario + ".yaml");
+  const control::ControllerConfig cc = config::LoadControllerConfig(kRoot + "/controllers/" + controller + ".yaml");
+  const map::RoadMap map = BuildMap(sc);
+  const collision::CollisionChecker truth = GroundTruthCollision(sc, VehicleParams{});
+  std::unique_ptr<plant::Plant> plant;
+  if (mujoco) {
+    plant = std::make_unique<plant::MujocoPlant>(plant::MujocoPlantConfig{}, sc.obstacles);
+  } else {
+    plant = std::make_unique<plant::BicyclePlant>();
+  }
+  auto ctrl = control::MakeController(cc);
+  RunSetup setup;
+  setup.scenario = &sc;
+  setup.map = &map;
+  setup.control_period_s = 1.0 / cc.rate_hz;
+  setup.clearance_m = [&truth](const Pose2& p) { return truth.Distance(p).distance_m; };
+  return RunClosedLoop(setup, *plant, *ctrl).metrics;
+}
+
+void ExpectWithinTableII(const RunMetrics& m) {
+  const VehicleParams v;
+  EXPECT_LE(m.max_long_accel_mps2, v.max_long_accel_mps2);
+  EXPECT_LE(m.max_long_jerk_mps3, v.max_long_jerk_mps3 + 1e-9);
+  EXPECT_LE(m.max_lat_accel_mps2, v.max_lat_accel_mps2);
+  EXPECT_LE(m.max_steering_angle_rad, v.max_steer_rad);
+}
+
+TEST(ClosedLoop, LaneFollowerDrivesTheDemoRoadOnMujoco) {
+  const RunMetrics m = RunScenario("demo_curve", "lane_follower", true);
+  EXPECT_TRUE(m.success()) << m.end_reason;
+  ExpectWithinTableII(m);
+}
+
+TEST(ClosedLoop, LatticeTrackerChangesLanesAroundScenarioAItemsOnMujoco) {
+  const RunMetrics m = RunScenario("paper_a", "lattice_tracker", true);
+  EXPECT_TRUE(m.success()) << m.end_reason;
+  EXPECT_EQ(m.collisions, 0);
+  EXPECT_GT(m.min_obstacle_distance_m, 0.3);  // the planning margin, kept while tracking
+  ExpectWithinTableII(m);
+}
+
+TEST(ClosedLoop, LatticeTrackerOnTheBicyclePlant) {
+  const RunMetrics m = RunScenario("paper_a", "lattice_tracker", false);
+  EXPECT_TRUE(m.success()) << m.end_reason;
+  ExpectWithinTableII(m);
+}
+
+TEST(ClosedLoop, LatticeTrackerStopsInFrontOfScenarioBsBlockedRoad) {
+  // No lattice path passes the 2 m gap: the stack must stop before the obstructions, not hit them.
+  const RunMetrics m = RunScenario("paper_b", "lattice_tracker", true);
+  EXPECT_FALSE(m.reached_goal);
+  EXPECT_EQ(m.collisions, 0);
+  EXPECT_EQ(m.end_reason.rfind("stopped: controller failed:", 0), 0u) << m.end_reason;
+  ExpectWithinTableII(m);
+}
+
+}  // namespace
+}  // namespace autopath::sim
