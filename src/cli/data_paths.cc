@@ -28,4 +28,12 @@ std::string ResolveController(const std::string& name_or_path) {
   return Find("controllers/" + name_or_path + ".yaml", "controller '" + name_or_path + "'", "--controller");
 }
 
+std::string ResolveScenario(const std::string& name_or_path, const std::string& key) {
+  if (name_or_path.find('/') != std::string::npos || name_or_path.ends_with(".yaml")) {
+    if (!std::filesystem::is_regular_file(name_or_path)) throw InputError(name_or_path, 0, key, "scenario file not found");
+    return name_or_path;
+  }
+  return Find("scenarios/" + name_or_path + ".yaml", "scenario '" + name_or_path + "'", key);
+}
+
 }  // namespace autopath::cli

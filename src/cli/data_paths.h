@@ -10,4 +10,7 @@ namespace autopath::cli {
 // Throws InputError naming the controller when no file is found.
 std::string ResolveController(const std::string& name_or_path);
 
+// The same for a scenario: a name like "paper_a" is looked up as scenarios/paper_a.yaml.
+std::string ResolveScenario(const std::string& name_or_path, const std::string& key);
+
 }  // namespace autopath::cli
