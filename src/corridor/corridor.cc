@@ -1,0 +1,301 @@
+#include "corridor/corridor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+namespace autopath::corridor {
+namespace {
+
+double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// Boundary ids: lane * 2 + (0 left, 1 right).
+int BoundaryId(int lane, Side side) { return 2 * lane + (side == Side::kLeft ? 0 : 1); }
+
+bool Fail(std::string* error, const std::string& field, double value, const std::string& rule) {
+  if (error != nullptr) {
+    std::ostringstream os;
+    os << "Invalid configuration. CorridorConfig::" << field << " = " << value << ". Violated constraint: " << rule;
+    *error = os.str();
+  }
+  return false;
+}
+
+}  // namespace
+
+bool CorridorConfig::IsValid(std::string* error) const {
+  if (!(search_radius_m > 0.0 && std::isfinite(search_radius_m))) {
+    return Fail(error, "search_radius_m", search_radius_m, "finite and > 0");
+  }
+  if (!(lane_window_m >= 0.0 && std::isfinite(lane_window_m))) return Fail(error, "lane_window_m", lane_window_m, ">= 0");
+  if (!(off_centre_m > 0.0 && std::isfinite(off_centre_m))) return Fail(error, "off_centre_m", off_centre_m, "> 0");
+  if (!(crossed_line_distance_m >= 0.0 && crossed_line_distance_m < search_radius_m)) {
+    return Fail(error, "crossed_line_distance_m", crossed_line_distance_m, ">= 0 and < search_radius_m");
+  }
+  if (!(boundary_spacing_m > 0.0 && std::isfinite(boundary_spacing_m))) {
+    return Fail(error, "boundary_spacing_m", boundary_spacing_m, "> 0");
+  }
+  if (circle_points < 3) return Fail(error, "circle_points", circle_points, ">= 3");
+  if (!(box_edge_spacing_m > 0.0 && std::isfinite(box_edge_spacing_m))) {
+    return Fail(error, "box_edge_spacing_m", box_edge_spacing_m, "> 0");
+  }
+  return true;
+}
+
+Corridor::Corridor(const map::RoadMap& map, const map::MapIndex& index, const CorridorConfig& config)
+    : map_(&map), index_(&index), config_(config) {
+  std::string error;
+  if (!config_.IsValid(&error)) throw std::invalid_argument(error);
+}
+
+bool Corridor::SetPath(const std::vector<planning::PathPoint>& path, const std::vector<Obstacle>& obstacles,
+                       std::string* message) {
+  path_.clear();
+  s_.clear();
+  on_centreline_.clear();
+  limits_.clear();
+  points_.clear();
+  points_s_.clear();
+  const auto fail = [&](const std::string& why) {
+    path_.clear();
+    if (message != nullptr) *message = why;
+    return false;
+  };
+  if (path.size() < 2) return fail("the path has fewer than two points");
+  for (const planning::PathPoint& p : path) {
+    if (!std::isfinite(p.pose.x_m) || !std::isfinite(p.pose.y_m) || !std::isfinite(p.pose.yaw_rad)) {
+      return fail("the path has a non-finite pose");
+    }
+    if (p.lane >= static_cast<int>(map_->lanes.size())) return fail("a path point names a lane the map does not have");
+  }
+  path_ = path;
+  s_.resize(path_.size(), 0.0);
+  for (std::size_t i = 1; i < path_.size(); ++i) {
+    s_[i] = s_[i - 1] + (path_[i].pose.position() - path_[i - 1].pose.position()).norm();
+  }
+  if (s_.back() <= 0.0) return fail("the path has zero length");
+  SelectLanes();
+
+  std::vector<int> used;
+  for (const std::vector<int>& l : limits_) used.insert(used.end(), l.begin(), l.end());
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  for (int id : used) AddLanePoints(id / 2, id % 2 == 0 ? Side::kLeft : Side::kRight);
+  AddObstaclePoints(obstacles);
+
+  // Sort the candidates by the arc length of their projection, so a query scans only its window.
+  std::vector<int> order(points_.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return points_s_[a] < points_s_[b]; });
+  std::vector<BoundaryPoint> sorted_points;
+  std::vector<double> sorted_s;
+  sorted_points.reserve(order.size());
+  sorted_s.reserve(order.size());
+  for (int i : order) {
+    sorted_points.push_back(points_[i]);
+    sorted_s.push_back(points_s_[i]);
+  }
+  points_ = std::move(sorted_points);
+  points_s_ = std::move(sorted_s);
+  if (message != nullptr) message->clear();
+  return true;
+}
+
+void Corridor::SelectLanes() {
+  const int n = static_cast<int>(path_.size());
+  std::vector<std::vector<int>> lanes(n);
+  on_centreline_.assign(n, false);
+  for (int i = 0; i < n; ++i) {
+    const Vec2 p = path_[i].pose.position();
+    if (path_[i].lane >= 0) lanes[i].push_back(path_[i].lane);
+    // The nearest map point of a lane a car may drive.
+    for (int mi : index_->Nearest(p, 4)) {
+      const map::MapPoint& mp = map_->points[mi];
+      if (mp.lane < 0 || !map_->lanes[mp.lane].car_allowed) continue;
+      lanes[i].push_back(mp.lane);
+      const double lateral = Cross(mp.pose.heading(), p - mp.pose.position());
+      if (std::abs(lateral) > config_.off_centre_m) {
+        const map::Lane& lane = map_->lanes[mp.lane];
+        const int beside = lateral > 0.0 ? lane.left_neighbour.lane : lane.right_neighbour.lane;
+        if (beside >= 0) lanes[i].push_back(beside);
+      } else {
+        on_centreline_[i] = path_[i].lane >= 0 && mp.lane == path_[i].lane;
+      }
+      break;
+    }
+  }
+  limits_.assign(n, {});
+  int lo = 0, hi = 0;  // the window [lo, hi) of path points within lane_window_m of point i
+  for (int i = 0; i < n; ++i) {
+    while (s_[lo] < s_[i] - config_.lane_window_m) ++lo;
+    while (hi < n && s_[hi] <= s_[i] + config_.lane_window_m) ++hi;
+    std::vector<int> in_union;
+    for (int j = lo; j < hi; ++j) in_union.insert(in_union.end(), lanes[j].begin(), lanes[j].end());
+    std::sort(in_union.begin(), in_union.end());
+    in_union.erase(std::unique(in_union.begin(), in_union.end()), in_union.end());
+    const auto member = [&](int lane) { return std::binary_search(in_union.begin(), in_union.end(), lane); };
+    for (int lane : in_union) {
+      const map::Lane& l = map_->lanes[lane];
+      if (!member(l.left_neighbour.lane)) limits_[i].push_back(BoundaryId(lane, Side::kLeft));
+      if (!member(l.right_neighbour.lane)) limits_[i].push_back(BoundaryId(lane, Side::kRight));
+    }
+    std::sort(limits_[i].begin(), limits_[i].end());
+  }
+}
+
+Corridor::Projection Corridor::Project(const Vec2& p) const {
+  Projection best;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  const int segments = static_cast<int>(path_.size()) - 1;
+  for (int i = 0; i < segments; ++i) {
+    const Vec2 a = path_[i].pose.position();
+    const Vec2 ab = path_[i + 1].pose.position() - a;
+    const double len2 = ab.squaredNorm();
+    if (len2 <= 0.0) continue;
+    double t = (p - a).dot(ab) / len2;
+    // The first and the last segment extend beyond the path's ends.
+    const double t_clamped = std::clamp(t, i == 0 ? -std::numeric_limits<double>::infinity() : 0.0,
+                                        i == segments - 1 ? std::numeric_limits<double>::infinity() : 1.0);
+    t = std::clamp(t, 0.0, 1.0);
+    const double d2 = (a + t * ab - p).squaredNorm();
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      const double len = std::sqrt(len2);
+      best.segment = i;
+      best.s_m = s_[i] + t_clamped * len;
+      best.tangent = ab / len;
+    }
+  }
+  return best;
+}
+
+double Corridor::ProjectS(const Vec2& p) const {
+  if (!has_path()) return 0.0;
+  return std::clamp(Project(p).s_m, 0.0, s_.back());
+}
+
+void Corridor::AddPoint(BoundaryPoint point) {
+  const Projection pr = Project(point.position);
+  const int seg = pr.segment;
+  const Vec2 a = path_[seg].pose.position();
+  const Vec2 foot = a + (pr.s_m - s_[seg]) * pr.tangent;
+  const Vec2 offset = point.position - foot;
+  const double distance = offset.norm();
+  if (distance > config_.search_radius_m) return;
+  if (point.source == BoundaryPoint::Source::kLaneBoundary && distance < config_.crossed_line_distance_m) return;
+  point.side = Cross(pr.tangent, offset) >= 0.0 ? Side::kLeft : Side::kRight;
+  points_.push_back(point);
+  points_s_.push_back(pr.s_m);
+}
+
+void Corridor::AddLanePoints(int lane, Side lane_side) {
+  const map::Boundary& b = lane_side == Side::kLeft ? map_->lanes[lane].left : map_->lanes[lane].right;
+  BoundaryPoint bp;
+  bp.source = BoundaryPoint::Source::kLaneBoundary;
+  bp.lane = lane;
+  bp.lane_side = lane_side;
+  for (std::size_t i = 0; i < b.points.size(); ++i) {
+    if (i + 1 == b.points.size()) {
+      bp.position = b.points[i];
+      AddPoint(bp);
+      break;
+    }
+    const Vec2 a = b.points[i];
+    const Vec2 ab = b.points[i + 1] - a;
+    const int pieces = std::max(1, static_cast<int>(std::ceil(ab.norm() / config_.boundary_spacing_m)));
+    for (int k = 0; k < pieces; ++k) {
+      bp.position = a + (static_cast<double>(k) / pieces) * ab;
+      AddPoint(bp);
+    }
+  }
+}
+
+void Corridor::AddObstaclePoints(const std::vector<Obstacle>& obstacles) {
+  BoundaryPoint bp;
+  bp.source = BoundaryPoint::Source::kObstacle;
+  for (std::size_t o = 0; o < obstacles.size(); ++o) {
+    const Obstacle& ob = obstacles[o];
+    bp.obstacle = static_cast<int>(o);
+    if (ShapeOf(ob.kind) == ObstacleShape::kCylinder) {
+      for (int k = 0; k < config_.circle_points; ++k) {
+        const double a = 2.0 * M_PI * k / config_.circle_points;
+        bp.position = ob.pose.position() + ob.radius_m * Vec2(std::cos(a), std::sin(a));
+        AddPoint(bp);
+      }
+      continue;
+    }
+    const double hl = 0.5 * ob.length_m, hw = 0.5 * ob.width_m;
+    const Vec2 corners[4] = {ob.pose.Transform(hl, hw), ob.pose.Transform(-hl, hw), ob.pose.Transform(-hl, -hw),
+                             ob.pose.Transform(hl, -hw)};
+    for (int c = 0; c < 4; ++c) {
+      const Vec2 a = corners[c];
+      const Vec2 ab = corners[(c + 1) % 4] - a;
+      const int pieces = std::max(1, static_cast<int>(std::ceil(ab.norm() / config_.box_edge_spacing_m)));
+      for (int k = 0; k < pieces; ++k) {
+        bp.position = a + (static_cast<double>(k) / pieces) * ab;
+        AddPoint(bp);
+      }
+    }
+  }
+}
+
+HalfPlane Corridor::Plane(const Vec2& q, double s_q, const Vec2& side_normal, Side side, int path_point,
+                          double inset_m) const {
+  const std::vector<int>& limits = limits_[path_point];
+  const double r = config_.search_radius_m;
+  const auto first = std::lower_bound(points_s_.begin(), points_s_.end(), s_q - r);
+  const auto last = std::upper_bound(points_s_.begin(), points_s_.end(), s_q + r);
+  int best = -1;
+  double best_d2 = r * r;
+  for (auto it = first; it != last; ++it) {
+    const int i = static_cast<int>(it - points_s_.begin());
+    const BoundaryPoint& bp = points_[i];
+    if (bp.side != side) continue;
+    if (bp.source == BoundaryPoint::Source::kLaneBoundary &&
+        !std::binary_search(limits.begin(), limits.end(), BoundaryId(bp.lane, bp.lane_side))) {
+      continue;
+    }
+    const double d2 = (bp.position - q).squaredNorm();
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best = i;
+    }
+  }
+  HalfPlane h;
+  if (best < 0) return h;
+  const Vec2 b = points_[best].position;
+  const Vec2 d = b - q;
+  Vec2 n = side_normal;
+  if (d.dot(side_normal) > 1e-9) {
+    n = d.normalized();
+  } else {
+    h.fallback_normal = true;
+  }
+  h.active = true;
+  h.alpha = n.x();
+  h.beta = n.y();
+  h.gamma = n.dot(b) - inset_m;
+  h.point = best;
+  return h;
+}
+
+std::vector<CorridorStep> Corridor::Linearize(const std::vector<Vec2>& query, double inset_m) const {
+  std::vector<CorridorStep> steps;
+  if (!has_path()) return steps;
+  steps.reserve(query.size());
+  for (const Vec2& q : query) {
+    const Projection pr = Project(q);
+    const double s = std::clamp(pr.s_m, 0.0, s_.back());
+    const int i = pr.segment + (s - s_[pr.segment] > s_[pr.segment + 1] - s ? 1 : 0);
+    const Vec2 left_normal(-pr.tangent.y(), pr.tangent.x());
+    CorridorStep step;
+    step.left = Plane(q, s, left_normal, Side::kLeft, i, inset_m);
+    step.right = Plane(q, s, -left_normal, Side::kRight, i, inset_m);
+    steps.push_back(step);
+  }
+  return steps;
+}
+
+}  // namespace autopath::corridor

@@ -1,0 +1,151 @@
+// Corridor generation (paper section III-B): the driveable space about the planner's path as the
+// nearest boundary points on either side of each point of a trajectory, turned into one left and one
+// right half-plane per point (the alpha, beta, gamma of eq. (6)-(7), section III-C). No algebraic
+// boundary curve is built: the boundary and obstacle points are used directly (the paper's key
+// insight), and the half-planes are recomputed about whatever trajectory is given, so each SCP
+// iteration re-selects the points nearest its new solution.
+//
+// SetPath (once per plan or obstacle change) gathers the candidate points and classifies each one as
+// left or right of the planner's path; Linearize (every SCP iteration) picks, for each query point,
+// the nearest candidate on each side and builds the half-plane through it.
+//
+// Choices where the paper is silent:
+// - Which lanes bound the corridor at a path point: the union over the path points within
+//   `lane_window_m` of arc length of {the point's own lane, the lane of its nearest map point, and,
+//   when the point is more than `off_centre_m` off that map point's centreline, the neighbour lane on
+//   that side}. A boundary shared by two lanes of that union is not a limit; the others are (so a lane
+//   change or a pass into the adjacent lane opens the adjacent lane, and a road edge or an outer lane
+//   line bounds the union). Free-space points (lane -1, or off the centreline) thus use the boundaries
+//   of their nearest map point's lane, as the brief asks.
+// - Left/right is decided against the planner's path (the homotopy class it chose), not against the
+//   MPC's current iterate: the sign of the cross product of the path tangent with the point, at the
+//   point's projection on the path. A point can therefore never change sides between SCP iterations.
+// - Lane-line points closer than `crossed_line_distance_m` to the planner's path are lines the plan
+//   itself crosses (leaving a lane into free space); they are dropped, or they would pinch the corridor
+//   shut. Obstacle points are never dropped.
+// - Lane boundaries are densified to at most `boundary_spacing_m` between points (Lanelet2 ways can
+//   have points tens of metres apart); barrels and cones give `circle_points` points on their circle;
+//   boxes give their corners and points every `box_edge_spacing_m` along their edges (corners alone
+//   would let a half-plane cut through the middle of a parked car's side).
+// - Normal: from the query point towards its nearest boundary point ("a line inflated outward from the
+//   vehicle's pose to the nearest boundary"). When that point does not lie on its own side of the
+//   query point (the query point is outside the corridor), the normal would flip; the half-plane then
+//   falls back to the path's side normal, i.e. the boundary's inward normal (shared/MPC-IPOPT.md).
+// - A side with no candidate within `search_radius_m` has no constraint (active = false).
+//
+// The map and index given to the constructor must outlive the Corridor. No file I/O; never throws
+// after construction.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "common/geometry.h"
+#include "common/obstacle.h"
+#include "map/map_index.h"
+#include "map/road_map.h"
+#include "planning/plan_result.h"
+
+namespace autopath::corridor {
+
+struct CorridorConfig {
+  double search_radius_m = 12.0;         // candidates farther than this from a query point are ignored
+  double lane_window_m = 10.0;           // arc-length window of the lane union (see the choices above)
+  double off_centre_m = 0.3;             // a point farther off its centreline opens the neighbour lane
+  double crossed_line_distance_m = 0.5;  // lane-line points this close to the plan are crossed by it
+  double boundary_spacing_m = 0.5;       // densification of lane boundaries
+  int circle_points = 16;                // points on a barrel's or cone's circle
+  double box_edge_spacing_m = 0.5;       // points along a box's edges, besides its corners
+
+  // Ceres style: false and "Invalid configuration. CorridorConfig::x = v. Violated constraint: ...".
+  bool IsValid(std::string* error) const;
+};
+
+enum class Side { kLeft, kRight };
+
+struct BoundaryPoint {
+  enum class Source { kLaneBoundary, kObstacle };
+  Vec2 position = Vec2::Zero();
+  Side side = Side::kLeft;
+  Source source = Source::kLaneBoundary;
+  int lane = -1;                         // lane boundaries: the lane and which of its sides
+  Side lane_side = Side::kLeft;
+  int obstacle = -1;                     // obstacles: index into the obstacles given to SetPath
+};
+
+// alpha x + beta y <= gamma, (alpha, beta) the unit outward normal. Inactive: alpha = beta = 0,
+// gamma = +inf.
+struct HalfPlane {
+  bool active = false;
+  double alpha = 0.0;
+  double beta = 0.0;
+  double gamma = std::numeric_limits<double>::infinity();
+  int point = -1;                        // index into Corridor::points() of the boundary point used
+  bool fallback_normal = false;          // the query point was outside: the side normal was used
+
+  // alpha x + beta y - gamma: > 0 outside, <= 0 inside; -inf when inactive.
+  double Excess(const Vec2& p) const {
+    return active ? alpha * p.x() + beta * p.y() - gamma : -std::numeric_limits<double>::infinity();
+  }
+};
+
+struct CorridorStep {
+  HalfPlane left;
+  HalfPlane right;
+};
+
+class Corridor {
+ public:
+  // Throws std::invalid_argument when `config` is not valid (the config layer validates it first).
+  Corridor(const map::RoadMap& map, const map::MapIndex& index, const CorridorConfig& config);
+
+  // Gathers and classifies the candidate points about `path` (the planner's path, rear-axle poses,
+  // in order) and `obstacles`. Returns false with a message, and leaves the corridor empty, when the
+  // path has fewer than two points or non-finite poses.
+  bool SetPath(const std::vector<planning::PathPoint>& path, const std::vector<Obstacle>& obstacles,
+               std::string* message);
+  bool has_path() const { return path_.size() >= 2; }
+
+  // One step per query point (e.g. the footprint centres of a trajectory): the half-planes through
+  // the nearest left and right candidates, each moved inward by `inset_m` (the vehicle's half width
+  // plus the safety buffer). Empty if there is no path.
+  std::vector<CorridorStep> Linearize(const std::vector<Vec2>& query, double inset_m) const;
+
+  // Whether path point `i` lies on a lane centreline (within off_centre_m of the map point of its own
+  // lane): where eq. (5) turns the tracking weight on.
+  bool OnCentreline(int i) const { return on_centreline_[i]; }
+
+  // Arc length of the projection of `p` on the planner's path (clamped to [0, length]).
+  double ProjectS(const Vec2& p) const;
+
+  const std::vector<planning::PathPoint>& path() const { return path_; }
+  const std::vector<BoundaryPoint>& points() const { return points_; }
+  const CorridorConfig& config() const { return config_; }
+
+ private:
+  struct Projection {
+    int segment = 0;      // path segment [segment, segment + 1]
+    double s_m = 0.0;
+    Vec2 tangent = Vec2::UnitX();
+  };
+  Projection Project(const Vec2& p) const;
+  void SelectLanes();
+  void AddLanePoints(int lane, Side lane_side);
+  void AddObstaclePoints(const std::vector<Obstacle>& obstacles);
+  void AddPoint(BoundaryPoint point);
+  HalfPlane Plane(const Vec2& q, double s_q, const Vec2& side_normal, Side side, int path_point,
+                  double inset_m) const;
+
+  const map::RoadMap* map_;
+  const map::MapIndex* index_;
+  CorridorConfig config_;
+  std::vector<planning::PathPoint> path_;
+  std::vector<double> s_;                      // arc length along the path, per path point
+  std::vector<bool> on_centreline_;
+  std::vector<std::vector<int>> limits_;       // per path point: boundary ids (2 lane + side) in force
+  std::vector<BoundaryPoint> points_;          // sorted by points_s_
+  std::vector<double> points_s_;               // arc length of each point's projection on the path
+};
+
+}  // namespace autopath::corridor
