@@ -2,6 +2,7 @@
 #include <exception>
 #include <iostream>
 
+#include "cli/bench_planners.h"
 #include "cli/command.h"
 #include "common/input_error.h"
 
@@ -11,6 +12,7 @@ int main(int argc, char** argv) {
   autopath::cli::CommandFn run;
   autopath::cli::AddRunCommand(app, &run);
   autopath::cli::AddValidateCommand(app, &run);
+  autopath::cli::AddBenchCommand(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,279 @@
+#include "cli/bench_planners.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/data_paths.h"
+#include "collision/collision_checker.h"
+#include "common/input_error.h"
+#include "config/scenario_loader.h"
+#include "config/yaml_reader.h"
+#include "map/lanelet2_loader.h"
+#include "map/map_index.h"
+#include "planning/lattice_builder.h"
+#include "planning/lattice_planner.h"
+#include "sim/world.h"
+
+namespace autopath::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+struct Stats {
+  double median = 0.0, min = 0.0, max = 0.0;
+};
+
+Stats StatsOf(std::vector<double> v) {
+  if (v.empty()) return {};
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  const double median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  return {median, v.front(), v.back()};
+}
+
+std::vector<std::string> SplitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string item; std::getline(ss, item, ',');) {
+    if (!item.empty()) out.push_back(item);
+  }
+  return out;
+}
+
+// One planner run in the form issue 4 set for every planner of the Table I bench.
+struct RunRecord {
+  std::string scenario;
+  std::string planner;
+  std::uint64_t seed = 0;
+  planning::PlanStatus status = planning::PlanStatus::kNoPath;
+  std::optional<double> first_solution_ms, first_length_m, final_ms, final_length_m;
+};
+
+// The static world of one scenario as every planner sees it: map, index, collision model with the
+// scenario's obstacles and the configured safety margin, lattice.
+struct BenchWorld {
+  scenario::Scenario scenario;
+  VehicleParams vehicle;
+  planning::LatticeConfig lattice_config;
+  map::RoadMap map;
+  std::unique_ptr<map::MapIndex> index;
+  std::unique_ptr<collision::CollisionChecker> checker;
+  planning::LatticeGraph graph;
+  double lattice_build_ms = 0.0;
+};
+
+std::unique_ptr<BenchWorld> MakeWorld(const std::string& file) {
+  auto w = std::make_unique<BenchWorld>();
+  w->scenario = config::LoadScenario(file);
+  w->map = sim::BuildMap(w->scenario);
+  w->index = std::make_unique<map::MapIndex>(w->map);
+  w->checker = std::make_unique<collision::CollisionChecker>(w->vehicle, collision::CollisionConfig{});
+  w->checker->SetObstacles(w->scenario.obstacles);
+  const Clock::time_point t0 = Clock::now();
+  w->graph = planning::BuildLattice(w->map, w->vehicle, w->lattice_config);
+  w->lattice_build_ms = MsSince(t0);
+  return w;
+}
+
+// A planner of the bench: runs `runs` times on `world` and returns one record a run, printing its own
+// set-up figures. The hybrid planner and the free-space baselines (issue 5) register here too.
+using PlannerBench = std::function<std::vector<RunRecord>(const BenchWorld& world, int runs, double budget_s)>;
+
+std::vector<RunRecord> BenchLattice(const BenchWorld& w, int runs, double budget_s) {
+  planning::LatticePlannerConfig config;
+  config.time_budget_s = budget_s;
+  planning::LatticePlanner planner(w.graph, *w.index, *w.checker, w.vehicle, w.lattice_config, config);
+  const scenario::Goal& goal = w.scenario.goal;
+  const Clock::time_point t0 = Clock::now();
+  std::string message;
+  const bool goal_ok = planner.SetDestination({goal.pose, goal.tolerance_m, goal.yaw_tolerance_rad}, &message);
+  const double tree_ms = MsSince(t0);
+  std::printf("  lattice: %d nodes, %d edges built in %.2f ms; reverse tree in %.2f ms%s%s\n", w.graph.num_nodes(),
+              w.graph.num_edges(), w.lattice_build_ms, tree_ms, goal_ok ? "" : "; goal: ", message.c_str());
+  std::vector<RunRecord> out;
+  planning::PlanResult last;
+  for (int i = 0; i < runs; ++i) {
+    last = planner.Plan(w.scenario.start);
+    RunRecord r;
+    r.scenario = w.scenario.name;
+    r.planner = "lattice";
+    r.seed = w.scenario.seed + static_cast<std::uint64_t>(i);   // the lattice draws nothing: runs differ only in time
+    r.status = last.status;
+    if (last.IsSolutionUsable()) {
+      r.first_solution_ms = r.final_ms = 1e3 * last.time_s;
+      r.first_length_m = r.final_length_m = last.length_m;
+    }
+    out.push_back(r);
+  }
+  if (runs > 0) {
+    std::printf("  lattice: %s; %lld expansions, %lld edges in collision, %lld collision checks, %d lane changes\n",
+                last.message.c_str(), static_cast<long long>(last.expansions),
+                static_cast<long long>(last.edges_in_collision), static_cast<long long>(last.collision_checks),
+                last.lane_changes);
+  }
+  return out;
+}
+
+const std::map<std::string, PlannerBench>& Planners() {
+  static const std::map<std::string, PlannerBench> kPlanners{{"lattice", BenchLattice}};
+  return kPlanners;
+}
+
+nlohmann::json OrNull(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
+
+struct PlannersArgs {
+  std::string planners = "lattice";
+  std::string scenarios = "paper_a,paper_b";
+  int runs = 20;
+  double budget_s = 10.0;
+  std::string json;
+};
+
+int BenchPlanners(const PlannersArgs& args) {
+  std::vector<std::string> planners = SplitList(args.planners);
+  if (planners.empty()) throw InputError("", 0, "--planners", "names no planner");
+  for (const std::string& p : planners) {
+    if (!Planners().count(p)) {
+      std::string known;
+      for (const auto& [name, fn] : Planners()) known += (known.empty() ? "" : ", ") + name;
+      throw InputError("", 0, "--planners", "unknown planner '" + p + "' (available: " + known + ")");
+    }
+  }
+  std::vector<RunRecord> all;
+  for (const std::string& name : SplitList(args.scenarios)) {
+    const std::unique_ptr<BenchWorld> world = MakeWorld(ResolveScenario(name, "--scenarios"));
+    std::printf("%s: %zu lanes, %zu map points, %zu obstacles, start to goal %.1f m straight\n",
+                world->scenario.name.c_str(), world->map.lanes.size(), world->map.points.size(),
+                world->scenario.obstacles.size(),
+                (world->scenario.goal.pose.position() - world->scenario.start.position()).norm());
+    for (const std::string& planner : planners) {
+      std::vector<RunRecord> runs = Planners().at(planner)(*world, args.runs, args.budget_s);
+      std::vector<double> times, lengths;
+      std::map<std::string, int> statuses;
+      for (const RunRecord& r : runs) {
+        ++statuses[planning::ToString(r.status)];
+        if (r.first_solution_ms) times.push_back(*r.first_solution_ms);
+        if (r.final_length_m) lengths.push_back(*r.final_length_m);
+      }
+      std::string status;
+      for (const auto& [s, n] : statuses) status += (status.empty() ? "" : ", ") + s + " " + std::to_string(n);
+      if (times.empty()) {
+        std::printf("  %-8s %-9s runs %d: %s; no solution\n", world->scenario.name.c_str(), planner.c_str(),
+                    static_cast<int>(runs.size()), status.c_str());
+      } else {
+        const Stats t = StatsOf(times), l = StatsOf(lengths);
+        std::printf("  %-8s %-9s runs %d: %s; solution time median %.3f ms [min %.3f, max %.3f]; length %.2f m\n",
+                    world->scenario.name.c_str(), planner.c_str(), static_cast<int>(runs.size()), status.c_str(),
+                    t.median, t.min, t.max, l.median);
+      }
+      all.insert(all.end(), runs.begin(), runs.end());
+    }
+  }
+  if (!args.json.empty()) {
+    nlohmann::json j;
+    j["runs"] = nlohmann::json::array();
+    for (const RunRecord& r : all) {
+      j["runs"].push_back({{"scenario", r.scenario},
+                           {"planner", r.planner},
+                           {"seed", r.seed},
+                           {"status", planning::ToString(r.status)},
+                           {"first_solution_ms", OrNull(r.first_solution_ms)},
+                           {"first_length_m", OrNull(r.first_length_m)},
+                           {"final_ms", OrNull(r.final_ms)},
+                           {"final_length_m", OrNull(r.final_length_m)}});
+    }
+    std::ofstream out(args.json);
+    if (!out) throw InputError(args.json, 0, "--json", "cannot write the file");
+    out << j.dump(2) << "\n";
+    if (!out) throw InputError(args.json, 0, "--json", "writing the file failed");
+    std::printf("wrote %s (%zu runs)\n", args.json.c_str(), all.size());
+  }
+  return 0;
+}
+
+struct MapArgs {
+  std::string file;
+  std::optional<double> origin_lat_deg, origin_lon_deg;
+  int runs = 5;
+};
+
+int BenchMap(const MapArgs& args) {
+  const std::string text = config::ReadTextFile(args.file);
+  map::Lanelet2Options options;
+  options.origin_lat_deg = args.origin_lat_deg;
+  options.origin_lon_deg = args.origin_lon_deg;
+  std::vector<double> load_ms, index_ms, lattice_ms;
+  map::RoadMap map;
+  planning::LatticeGraph graph;
+  for (int i = 0; i < args.runs; ++i) {
+    Clock::time_point t0 = Clock::now();
+    map = map::LoadLanelet2Map(text, args.file, options);
+    load_ms.push_back(MsSince(t0));
+    t0 = Clock::now();
+    const map::MapIndex index(map);
+    index_ms.push_back(MsSince(t0));
+    t0 = Clock::now();
+    graph = planning::BuildLattice(map, VehicleParams{}, planning::LatticeConfig{});
+    lattice_ms.push_back(MsSince(t0));
+  }
+  int lanelets = 0, car_lanes = 0;
+  for (const map::Lane& l : map.lanes) {
+    lanelets += !l.inverted;
+    car_lanes += l.car_allowed;
+  }
+  std::map<planning::EdgeKind, int> kinds;
+  for (int e = 0; e < graph.num_edges(); ++e) ++kinds[graph.edge(e).kind];
+  const Stats load = StatsOf(load_ms), index = StatsOf(index_ms), lattice = StatsOf(lattice_ms);
+  std::printf("%s: %zu bytes, origin %.6f, %.6f\n", args.file.c_str(), text.size(), map.geo_origin->lat_deg,
+              map.geo_origin->lon_deg);
+  std::printf("  %d lanelets -> %zu lanes (%d open to cars), %zu map points (lattice nodes), %zu regulatory elements, "
+              "%zu parking lots, %zu areas\n",
+              lanelets, map.lanes.size(), car_lanes, map.points.size(), map.regulatory_elements.size(),
+              map.parking_lots.size(), map.areas.size());
+  std::printf("  lattice: %d edges (%d follow, %d junction, %d lane change)\n", graph.num_edges(),
+              kinds[planning::EdgeKind::kFollow], kinds[planning::EdgeKind::kJunction],
+              kinds[planning::EdgeKind::kLaneChange]);
+  std::printf("  over %d runs, median [min, max]: load %.1f ms [%.1f, %.1f]; R-tree %.2f ms; lattice %.1f ms [%.1f, %.1f]\n",
+              args.runs, load.median, load.min, load.max, index.median, lattice.median, lattice.min, lattice.max);
+  return 0;
+}
+
+}  // namespace
+
+void AddBenchCommand(CLI::App& app, CommandFn* run) {
+  CLI::App* bench = app.add_subcommand("bench", "benchmarks of the stack");
+  bench->require_subcommand(1);
+
+  auto pa = std::make_shared<PlannersArgs>();
+  CLI::App* planners = bench->add_subcommand("planners", "the paper's Table I: planners on scenarios A and B");
+  planners->add_option("--planners", pa->planners, "comma-separated planners (available: lattice)")->capture_default_str();
+  planners->add_option("--scenarios", pa->scenarios, "comma-separated scenario names or files")->capture_default_str();
+  planners->add_option("--runs", pa->runs, "runs per scenario and planner")->check(CLI::Range(1, 10000))->capture_default_str();
+  planners->add_option("--budget-s", pa->budget_s, "time budget of each plan")->check(CLI::PositiveNumber)->capture_default_str();
+  planners->add_option("--json", pa->json, "write every run to this JSON file");
+  planners->callback([pa, run] { *run = [pa] { return BenchPlanners(*pa); }; });
+
+  auto ma = std::make_shared<MapArgs>();
+  CLI::App* map = bench->add_subcommand("map", "load time and size of a Lanelet2 map and its lattice");
+  map->add_option("file", ma->file, "Lanelet2 OSM file")->required()->check(CLI::ExistingFile);
+  auto* lat = map->add_option("--origin-lat", ma->origin_lat_deg, "projection origin latitude, deg (default: first node)");
+  auto* lon = map->add_option("--origin-lon", ma->origin_lon_deg, "projection origin longitude, deg");
+  lat->needs(lon);
+  lon->needs(lat);
+  map->add_option("--runs", ma->runs, "repetitions")->check(CLI::Range(1, 1000))->capture_default_str();
+  map->callback([ma, run] { *run = [ma] { return BenchMap(*ma); }; });
+}
+
+}  // namespace autopath::cli
