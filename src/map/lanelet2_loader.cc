@@ -311,6 +311,7 @@ class Loader {
     Lane lane;
     lane.source_id = "lanelet " + std::to_string(rel.id) + (inverted ? " (inverted)" : "");
     lane.subtype = Tag(rel.tags, "subtype", "road");
+    lane.inverted = inverted;
     lane.car_allowed = CarAllowed(rel.tags);
     lane.speed_limit_mps = SpeedLimit(rel.tags);
     lane.left = MakeBoundary(left, true);

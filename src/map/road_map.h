@@ -45,6 +45,7 @@ struct Neighbour {
 struct Lane {
   std::string source_id;               // e.g. "lanelet 42440", "lanelet 42973 (inverted)", "lane 1"
   std::string subtype = "road";        // Lanelet2 subtype (road, highway, bicycle_lane, crosswalk, ...)
+  bool inverted = false;               // the second direction of a two-way Lanelet2 lanelet
   bool car_allowed = true;             // whether a car may drive it (the lattice uses only these)
   double speed_limit_mps = 13.9;
   double length_m = 0.0;

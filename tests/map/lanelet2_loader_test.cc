@@ -242,7 +242,8 @@ TEST(Lanelet2Loader, LoadsTheWholeKarlsruheExampleMap) {
   std::set<std::string> lanelets;
   int inverted = 0, car = 0, with_successor = 0, changeable = 0;
   for (const Lane& lane : map.lanes) {
-    const bool inv = lane.source_id.find("(inverted)") != std::string::npos;
+    const bool inv = lane.inverted;
+    EXPECT_EQ(inv, lane.source_id.find("(inverted)") != std::string::npos);
     inverted += inv;
     if (!inv) lanelets.insert(lane.source_id);
     car += lane.car_allowed;
