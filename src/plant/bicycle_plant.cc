@@ -6,8 +6,6 @@
 namespace autopath::plant {
 namespace {
 
-// Speed scale of the rolling-resistance sign (the MuJoCo plant uses the same).
-constexpr double kRollingSignSpeedMps = 0.1;
 constexpr double kMaxSpeedMps = 100.0;
 
 const BicyclePlantConfig& Validated(const BicyclePlantConfig& config) {
@@ -52,9 +50,7 @@ void BicyclePlant::DoReset(const VehicleState& state) {
 }
 
 void BicyclePlant::DoApply(const Command& command) {
-  command_ = command;
-  command_.steer_rad = std::clamp(command.steer_rad, -config_.model.steering.max_angle_rad,
-                                  config_.model.steering.max_angle_rad);
+  command_ = command;  // the servo and the longitudinal controller clamp it to their limits
 }
 
 void BicyclePlant::DoRefuse(const std::string& reason) {
@@ -62,8 +58,7 @@ void BicyclePlant::DoRefuse(const std::string& reason) {
 }
 
 void BicyclePlant::DoAdvanceTo(double t_s) {
-  const double dt = config_.model.timestep_s;
-  const auto target = static_cast<std::int64_t>(std::ceil(t_s / dt - 1e-6));
+  const std::int64_t target = config_.model.StepAtOrAfter(t_s);
   while (steps_ < target) {
     // A diverged model is not integrated any further; its clock still runs.
     if (!diverged_) StepOnce();
@@ -97,7 +92,7 @@ void BicyclePlant::StepOnce() {
 
   // Longitudinal forces along each axle: drive, brakes and rolling resistance (both resist motion
   // only while the car moves forwards; the car does not reverse).
-  const double rolling_sign = std::tanh(vx_ / kRollingSignSpeedMps);
+  const double rolling_sign = std::tanh(vx_ / m.road_load.rolling_sign_speed_mps);
   const double rr_front = m.road_load.rolling_resistance_coeff * 2.0 * m.static_front_wheel_load_n() * rolling_sign;
   const double rr_rear = m.road_load.rolling_resistance_coeff * 2.0 * m.static_rear_wheel_load_n() * rolling_sign;
   const double moving = vx_ > 0.0 ? 1.0 : 0.0;

@@ -16,6 +16,7 @@ LongitudinalController::LongitudinalController(const LongitudinalControllerConfi
 void LongitudinalController::Reset() {
   integral_ = 0.0;
   accel_filtered_ = 0.0;
+  reference_lagged_ = reference_filtered_ = 0.0;
   force_lagged_ = 0.0;
   first_step_ = true;
 }
@@ -31,6 +32,7 @@ LongitudinalOutput LongitudinalController::Step(const LongitudinalInput& in, dou
   const double alpha = std::min(1.0, dt_s / config_.accel_filter_time_constant_s);
   accel_filtered_ = first_step_ ? in.measured_accel_mps2 : accel_filtered_ + alpha * (in.measured_accel_mps2 - accel_filtered_);
   first_step_ = false;
+  const double lag = std::min(1.0, dt_s / config_.actuator_time_constant_s);
 
   LongitudinalOutput out;
   const bool standstill = in.speed_mps < config_.standstill_speed_mps;
@@ -38,16 +40,19 @@ LongitudinalOutput LongitudinalController::Step(const LongitudinalInput& in, dou
     // Hold: no drive, parking-brake-like hold torque, nothing winds up.
     integral_ = 0.0;
     force_lagged_ = 0.0;
+    reference_lagged_ = reference_filtered_ = 0.0;
     out.brake_torque_front_nm = 0.5 * config_.brake_front_share * config_.hold_brake_torque_nm;
     out.brake_torque_rear_nm = 0.5 * (1.0 - config_.brake_front_share) * config_.hold_brake_torque_nm;
     return out;
   }
+  reference_lagged_ += (a_req - reference_lagged_) * lag;
+  reference_filtered_ += (reference_lagged_ - reference_filtered_) * alpha;
   if (!standstill) {
-    integral_ = std::clamp(integral_ + config_.integral_gain_per_s * (a_req - accel_filtered_) * dt_s,
+    integral_ = std::clamp(integral_ + config_.integral_gain_per_s * (reference_filtered_ - accel_filtered_) * dt_s,
                            -config_.integral_limit_mps2, config_.integral_limit_mps2);
   }
   const double force = equivalent_mass_kg_ * (a_req + integral_) + RoadLoadForce(in.speed_mps);
-  force_lagged_ += (force - force_lagged_) * std::min(1.0, dt_s / config_.actuator_time_constant_s);
+  force_lagged_ += (force - force_lagged_) * lag;
 
   const double radius = vehicle_.wheel_radius_m;
   if (force_lagged_ >= 0.0) {

@@ -23,7 +23,6 @@
 namespace autopath::plant {
 namespace {
 
-constexpr double kRollingSignSpeedMps = 0.1;  // the bicycle plant uses the same
 constexpr double kMaxSpeedMps = 100.0;
 constexpr double kMinUpZ = 0.3;               // below this the car has rolled over
 constexpr const char* kSceneFileName = "autopath_scene.xml";
@@ -137,11 +136,13 @@ void ObstacleBody(std::ostringstream& os, const Obstacle& o, std::size_t index) 
 
 std::string Quote(const std::string& s) { return "\"" + XmlEscape(s) + "\""; }
 
-// MuJoCo's parse errors name the line as "line N" or "Row N" depending on the parser stage.
+// MuJoCo's messages name the line in the included file as "Line number=N" (XML syntax errors) or
+// "line N" / "line = N" (model errors); the former is the more precise, so it is tried first.
 int LineOf(const std::string& message) {
   std::smatch m;
-  static const std::regex kLine(R"((?:[Ll]ine|Row)[ =:]*(\d+))");
-  if (std::regex_search(message, m, kLine)) return std::stoi(m[1]);
+  static const std::regex kXmlLine(R"(Line number=(\d+))");
+  static const std::regex kModelLine(R"(line[ =]*(\d+))");
+  if (std::regex_search(message, m, kXmlLine) || std::regex_search(message, m, kModelLine)) return std::stoi(m[1]);
   return 0;
 }
 
@@ -427,7 +428,7 @@ void MujocoPlant::Impl::ApplyTyreForces() {
     }
     mj_applyFT(m, d, force, torque, point, b, d->qfrc_applied);
     // Rolling resistance: a moment against the wheel's spin.
-    d->qfrc_applied[spin_dof[w]] -= c_rr * load[w] * radius * std::tanh(d->qvel[spin_dof[w]] * radius / kRollingSignSpeedMps);
+    d->qfrc_applied[spin_dof[w]] -= c_rr * load[w] * radius * std::tanh(d->qvel[spin_dof[w]] * radius / config.model.road_load.rolling_sign_speed_mps);
   }
   for (int w = 0; w < 4; ++w) {
     if (!touching[w]) slip[w] = TyreSlipState{};
@@ -585,12 +586,7 @@ void MujocoPlant::DoReset(const VehicleState& state) {
 }
 
 void MujocoPlant::DoApply(const Command& command) {
-  impl_->command = command;
-  // The servo clamps the angle; the controller clamps the acceleration. Latch the clamped values.
-  const SteeringServoConfig& sc = impl_->config.model.steering;
-  const LongitudinalControllerConfig& lc = impl_->config.model.longitudinal;
-  impl_->command.steer_rad = std::clamp(command.steer_rad, -sc.max_angle_rad, sc.max_angle_rad);
-  impl_->command.accel_mps2 = std::clamp(command.accel_mps2, lc.accel_request_min_mps2, lc.accel_request_max_mps2);
+  impl_->command = command;  // the servo and the longitudinal controller clamp it to their limits
 }
 
 void MujocoPlant::DoRefuse(const std::string& reason) {
@@ -599,8 +595,7 @@ void MujocoPlant::DoRefuse(const std::string& reason) {
 
 void MujocoPlant::DoAdvanceTo(double t_s) {
   Impl& s = *impl_;
-  const double dt = s.config.model.timestep_s;
-  const auto target = static_cast<std::int64_t>(std::ceil(t_s / dt - 1e-6));
+  const std::int64_t target = s.config.model.StepAtOrAfter(t_s);
   while (s.steps < target) {
     if (!s.frozen) s.StepOnce();
     ++s.steps;

@@ -28,7 +28,8 @@ namespace autopath::plant {
 struct VehicleState {
   Pose2 pose;
   double speed_mps = 0.0;        // longitudinal speed
-  double steer_rad = 0.0;        // road-wheel angle (the mean of the two front wheels)
+  double steer_rad = 0.0;        // road-wheel angle: the bicycle-equivalent angle of the two front wheels'
+                                 // Ackermann pair (plant/ackermann.h), turning radius L / tan at the rear axle
 };
 
 struct Command {
@@ -46,7 +47,8 @@ struct Measurement {
   double speed_mps = 0.0;        // longitudinal velocity, body frame
   double lateral_speed_mps = 0.0;  // lateral velocity at the centre of mass, body frame (left +)
   double yaw_rate_radps = 0.0;
-  double steer_rad = 0.0;        // measured road-wheel angle
+  double steer_rad = 0.0;        // measured road-wheel angle (what the steering angle sensor reads: the
+                                 // servo's angle, before the steering compliance)
   std::array<double, 4> wheel_speed_radps{};
   double long_accel_mps2 = 0.0;  // at the centre of mass, body frame
   double lat_accel_mps2 = 0.0;

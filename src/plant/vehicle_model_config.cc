@@ -66,6 +66,7 @@ bool Check(const VehicleModelConfig& c, std::string* error, std::string* key) {
             "road_load.rolling_resistance_coeff", c.road_load.rolling_resistance_coeff, ">= 0");
   k.Require(std::isfinite(c.road_load.drag_area_m2) && c.road_load.drag_area_m2 >= 0.0, "road_load.drag_area_m2",
             c.road_load.drag_area_m2, ">= 0");
+  k.Positive(c.road_load.rolling_sign_speed_mps, "road_load.rolling_sign_speed_mps");
   k.Require(std::isfinite(c.road_load.air_density_kgpm3) && c.road_load.air_density_kgpm3 >= 0.0,
             "road_load.air_density_kgpm3", c.road_load.air_density_kgpm3, ">= 0");
   k.Require(std::isfinite(c.steering.max_angle_rad) && c.steering.max_angle_rad > 0.0 &&
@@ -105,6 +106,10 @@ double VehicleModelConfig::static_front_wheel_load_n() const {
 
 double VehicleModelConfig::static_rear_wheel_load_n() const {
   return 0.5 * vehicle.mass_kg * kGravity * vehicle.cg_to_front_m / vehicle.wheelbase_m;
+}
+
+std::int64_t VehicleModelConfig::StepAtOrAfter(double t_s) const {
+  return static_cast<std::int64_t>(std::ceil(t_s / timestep_s - 1e-6));
 }
 
 bool VehicleModelConfig::IsValid(std::string* error) const { return Check(*this, error, nullptr); }

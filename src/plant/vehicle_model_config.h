@@ -3,6 +3,7 @@
 // BicyclePlantConfig each hold one, so the two plants run on the same parameters by construction.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "common/vehicle_params.h"
@@ -32,6 +33,8 @@ struct VehicleModelConfig {
   // Static normal load of one front / rear tyre on level ground.
   double static_front_wheel_load_n() const;
   double static_rear_wheel_load_n() const;
+  // Index of the first time step at or after t_s (a time a hair past a step, from rounding, counts as it).
+  std::int64_t StepAtOrAfter(double t_s) const;
 
   // Ceres-style validation: false and "Invalid configuration. <field> = v. Violated constraint: ...".
   bool IsValid(std::string* error) const;

@@ -182,7 +182,8 @@ TEST(MujocoScene, MalformedModelIsAnInputErrorNotACrash) {
     MujocoPlant plant(config);
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("bolt_euv.xml"), std::string::npos) << e.what();
+    EXPECT_NE(e.file().find("bolt_euv.xml"), std::string::npos) << e.what();
+    EXPECT_EQ(e.line(), 3) << e.what();  // the unclosed <body>
   }
   // A well-formed model without the car's parts is refused too, naming the missing part.
   {

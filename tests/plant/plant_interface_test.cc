@@ -66,6 +66,20 @@ TYPED_TEST(PlantInterface, ApplyClampsToTheVehicleLimits) {
   EXPECT_TRUE(p.status().ok());
 }
 
+TYPED_TEST(PlantInterface, AnExcessiveBrakeRequestIsClampedToTheControllersRange) {
+  Plant& p = *this->plant_;
+  p.Reset(VehicleState{Pose2{}, 15.0, 0.0});
+  p.Apply(Command{0.0, -100.0, 0.0});
+  p.AdvanceTo(0.5);
+  const double v0 = p.Measure().speed_mps;
+  p.AdvanceTo(1.0);
+  // -8 m/s^2 (LongitudinalControllerConfig::accel_request_min_mps2), not the tyres' ~9.5.
+  const double decel = (v0 - p.Measure().speed_mps) / 0.5;
+  EXPECT_GT(decel, 7.0);
+  EXPECT_LT(decel, 8.4);
+  EXPECT_TRUE(p.status().ok());
+}
+
 TYPED_TEST(PlantInterface, SteeringFollowsTheServoRateLimit) {
   Plant& p = *this->plant_;
   p.Reset(VehicleState{Pose2{}, 5.0, 0.0});
