@@ -55,6 +55,14 @@ DbwPlant::DbwPlant(DbwVehicleConfig config, DbwPlantOptions options, Bus& bus, P
   }
 }
 
+DbwPlant::DbwPlant(DbwVehicleConfig config, DbwPlantOptions options, std::unique_ptr<Bus> bus,
+                   std::unique_ptr<PoseChannel> pose, std::unique_ptr<Clock> clock)
+    : DbwPlant(std::move(config), options, *bus, *pose, *clock) {
+  owned_bus_ = std::move(bus);
+  owned_pose_ = std::move(pose);
+  owned_clock_ = std::move(clock);
+}
+
 double DbwPlant::DoTime() const { return phase_ == Phase::kIdle ? 0.0 : clock_.Now() - t0_; }
 
 void DbwPlant::DoReset(const plant::VehicleState& state) {

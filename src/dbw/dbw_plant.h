@@ -42,6 +42,7 @@
 #include <cstdint>
 #include <deque>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -75,6 +76,9 @@ class DbwPlant final : public plant::Plant {
   // `config` must be valid (DbwVehicleConfig::IsValid; throws std::invalid_argument otherwise). The bus,
   // pose channel and clock are not owned and must outlive the plant.
   DbwPlant(DbwVehicleConfig config, DbwPlantOptions options, Bus& bus, PoseChannel& pose, Clock& clock);
+  // The same, owning its links and clock (what the command-line program builds).
+  DbwPlant(DbwVehicleConfig config, DbwPlantOptions options, std::unique_ptr<Bus> bus,
+           std::unique_ptr<PoseChannel> pose, std::unique_ptr<Clock> clock);
 
   bool engaged() const { return phase_ == Phase::kEngaged; }
   const DbwLinkStats& stats() const { return stats_; }
@@ -103,6 +107,9 @@ class DbwPlant final : public plant::Plant {
   double NextWake(double target_s) const;
   double FrameDue() const;   // when the outbox's front frame may leave
 
+  std::unique_ptr<Bus> owned_bus_;            // set only by the owning constructor
+  std::unique_ptr<PoseChannel> owned_pose_;
+  std::unique_ptr<Clock> owned_clock_;
   DbwVehicleConfig config_;
   DbwPlantOptions options_;
   PedalMap pedal_map_;

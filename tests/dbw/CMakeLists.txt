@@ -7,3 +7,9 @@ autopath_test(dbw_bus_test
 autopath_test(dbw_plant_test
   SOURCES dbw_plant_test.cc
   DEPS autopath::dbw)
+autopath_test(dbw_udp_link_test
+  SOURCES udp_link_test.cc
+  DEPS autopath::dbw)
+# Not a test: prints the latency and jitter figures (`build/.../tests/dbw/dbw_udp_latency 20`).
+add_executable(dbw_udp_latency dbw_udp_latency.cc)
+target_link_libraries(dbw_udp_latency PRIVATE autopath::dbw autopath::warnings)
