@@ -363,6 +363,14 @@ void MujocoPlant::Impl::CheckAgainstParams() const {
   check(wheel_pos(kFrontLeft, 1) - wheel_pos(kFrontRight, 1), v.track_m, 1e-6, "track");
   check(wheel_pos(kRearLeft, 1) - wheel_pos(kRearRight, 1), v.track_m, 1e-6, "track");
   for (int w = 0; w < 4; ++w) check(m->geom_size[3 * tyre_geom[w]], v.wheel_radius_m, 1e-6, "wheel_radius");
+  // What the bicycle model shares with the multibody: spin inertia, rotor, steering compliance.
+  const VehicleModelConfig& c = config.model;
+  for (int w = 0; w < 4; ++w) {
+    check(m->body_inertia[3 * wheel_body[w] + 1], c.wheel_spin_inertia_kgm2, 1e-9, "wheel_spin_inertia");
+    const double rotor = w < 2 ? 0.5 * c.motor_rotor_inertia_kgm2 * v.reduction * v.reduction : 0.0;
+    check(m->dof_armature[spin_dof[w]], rotor, 1e-6, "motor_rotor_inertia");
+  }
+  for (int k = 0; k < 2; ++k) check(m->actuator_gainprm[mjNGAIN * steer_actuator[k]], c.steering_stiffness_nmprad, 1e-9, "steering_stiffness");
 }
 
 void MujocoPlant::Impl::ApplyControls() {

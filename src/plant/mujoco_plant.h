@@ -63,7 +63,8 @@ class MujocoPlant final : public Plant {
  public:
   // Loads the scene. Throws autopath::InputError for an invalid config or obstacle, a missing or
   // malformed model file (naming the file and, where MuJoCo gives one, the line), or a model whose
-  // mass, wheelbase, track or wheel radius disagree with config.model.vehicle.
+  // mass, wheelbase, track, wheel radius, spin inertias or steering stiffness disagree with
+  // config.model.
   explicit MujocoPlant(const MujocoPlantConfig& config = {}, const std::vector<Obstacle>& obstacles = {});
   ~MujocoPlant() override;
 

@@ -146,6 +146,27 @@ TEST(MujocoScene, TheCarHitsAnObstacleThroughContacts) {
   EXPECT_TRUE(plant.status().ok()) << plant.status().reason;
 }
 
+TEST(MujocoScene, RollingOverIsAFaultThatStaysUntilReset) {
+  // Spawned with the left half of the body inside a 1.2 m high box: the contact throws the car over.
+  std::vector<Obstacle> obstacles = {{"box", ObstacleKind::kBarricade, Pose2{1.4, 0.9, 0.0}, 0.0, 4.0, 1.0, 1.2}};
+  MujocoPlant plant(MujocoPlantConfig{}, obstacles);
+  EXPECT_FALSE(plant.status().ok());
+  EXPECT_NE(plant.status().reason.find("rolled over"), std::string::npos) << plant.status().reason;
+  // It keeps answering: the clock runs, the model is frozen.
+  const Measurement before = plant.Measure();
+  plant.Apply(Command{0.0, 1.0, 0.0});
+  plant.AdvanceTo(1.0);
+  EXPECT_NEAR(plant.time_s(), 1.0, 1e-12);
+  EXPECT_EQ(plant.Measure().pose.x_m, before.pose.x_m);
+  EXPECT_FALSE(plant.status().ok());
+  // Away from the box, Reset clears the fault.
+  plant.Reset(VehicleState{Pose2{-20.0, 0.0, 0.0}, 5.0, 0.0});
+  EXPECT_TRUE(plant.status().ok()) << plant.status().reason;
+  plant.AdvanceTo(1.0);
+  EXPECT_TRUE(plant.status().ok()) << plant.status().reason;
+  EXPECT_NEAR(plant.Measure().pose.x_m, -15.0, 0.3);
+}
+
 TEST(MujocoScene, InvalidObstacleIsAnInputErrorNamingIt) {
   std::vector<Obstacle> obstacles = {{"bad", ObstacleKind::kBarrel, Pose2{}, -0.3, 0.0, 0.0, 1.0}};
   try {
