@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <pugixml.hpp>
+#include <stdexcept>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -286,17 +287,23 @@ class Loader {
     return out;
   }
 
-  static double SpeedLimit(const Tags& tags) {
-    const std::string tagged = Tag(tags, "speed_limit");
+  double SpeedLimit(const Relation& rel) const {
+    const std::string tagged = Tag(rel.tags, "speed_limit");
     if (!tagged.empty()) {
+      std::size_t used = 0;
+      double kmh = 0.0;
       try {
-        return std::stod(tagged) / 3.6;
+        kmh = std::stod(tagged, &used);
       } catch (const std::exception&) {
-        // fall through to the defaults: a malformed tag is not a reason to refuse the whole map
+        used = 0;
       }
+      if (used != tagged.size() || !(kmh > 0.0)) {
+        Fail(rel.line, Name(rel), "speed_limit '" + tagged + "' is not a positive number of km/h");
+      }
+      return kmh / 3.6;
     }
-    if (Tag(tags, "subtype") == "highway") return 130.0 / 3.6;
-    return (Tag(tags, "location") == "nonurban" ? 100.0 : 50.0) / 3.6;
+    if (Tag(rel.tags, "subtype") == "highway") return 130.0 / 3.6;
+    return (Tag(rel.tags, "location") == "nonurban" ? 100.0 : 50.0) / 3.6;
   }
 
   static bool CarAllowed(const Tags& tags) {
@@ -313,7 +320,7 @@ class Loader {
     lane.subtype = Tag(rel.tags, "subtype", "road");
     lane.inverted = inverted;
     lane.car_allowed = CarAllowed(rel.tags);
-    lane.speed_limit_mps = SpeedLimit(rel.tags);
+    lane.speed_limit_mps = SpeedLimit(rel);
     lane.left = MakeBoundary(left, true);
     lane.right = MakeBoundary(right, false);
     for (const Member& m : rel.members) {

@@ -23,7 +23,7 @@
 // Errors (InputError naming file, line and element): broken XML, a node without lat/lon, a way that
 // references a missing node, a relation that references a missing way or relation, a lanelet without a
 // left or right bound, a bound with fewer than two nodes, half an origin (lat without lon or the
-// reverse), no origin and no nodes.
+// reverse), no origin and no nodes, a speed_limit tag that is not a positive number.
 #pragma once
 
 #include <optional>

@@ -213,6 +213,11 @@ TEST(Lanelet2Loader, BadMapsNameTheElement) {
     EXPECT_EQ(e.key(), "relation 100");
   }
   {
+    const InputError e = ErrorOf(Replace(kSmallMap, "<tag k='speed_limit' v='30' />", "<tag k='speed_limit' v='30 km/h' />"));
+    EXPECT_EQ(e.key(), "relation 102");
+    EXPECT_NE(e.message().find("speed_limit"), std::string::npos);
+  }
+  {
     Lanelet2Options half;
     half.origin_lat_deg = 49.0;
     const InputError e = ErrorOf(kSmallMap, half);

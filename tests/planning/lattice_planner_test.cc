@@ -217,6 +217,12 @@ TEST(LatticePlanner, PlansAcrossKarlsruheBetweenLaneletsFarApartByRoad) {
   const Pose2 start = w.map.point(start_lane, sl.num_points / 2).pose;
   const PlanResult r = w.planner.Plan(start);
   w.ExpectPathValid(r, false);
+  RecordProperty("start", sl.source_id);
+  RecordProperty("goal", gl.source_id);
+  RecordProperty("length_m", std::to_string(r.length_m));
+  RecordProperty("expansions", std::to_string(r.expansions));
+  RecordProperty("lane_changes", std::to_string(r.lane_changes));
+  RecordProperty("plan_ms", std::to_string(1e3 * r.time_s));
   EXPECT_GE(r.length_m, 300.0) << sl.source_id << " -> " << gl.source_id;
   EXPECT_NEAR(r.cost, w.planner.reverse_tree().cost_to_go(sl.first_point + sl.num_points / 2), 1e-6);
   EXPECT_NEAR(r.path.back().pose.x_m, goal.x_m, 1e-9);
