@@ -2,3 +2,8 @@ autopath_test(planning_test
   SOURCES drivable_curve_test.cc lattice_builder_test.cc reverse_tree_test.cc lattice_planner_test.cc
           paper_scenarios_test.cc
   DEPS autopath::planning autopath::config)
+
+# The bench command as a user runs it (needs the autopath program).
+autopath_test(bench_planners_test SOURCES bench_planners_test.cc DEPS nlohmann_json::nlohmann_json)
+target_compile_definitions(bench_planners_test PRIVATE AUTOPATH_BINARY="$<TARGET_FILE:autopath>")
+add_dependencies(bench_planners_test autopath)

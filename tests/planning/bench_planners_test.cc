@@ -1,0 +1,78 @@
+// `autopath bench planners` and `autopath bench map` as a user runs them: what they print and the JSON
+// form of the runs (issue 4, item 7).
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace {
+
+using ::testing::HasSubstr;
+
+struct Outcome {
+  int code = -1;
+  std::string output;
+};
+
+Outcome RunAutopath(const std::string& args) {
+  const std::string cmd = std::string("cd ") + AUTOPATH_SOURCE_DIR + " && " + AUTOPATH_BINARY + " " + args + " 2>&1";
+  Outcome o;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return o;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) o.output += buf.data();
+  const int status = ::pclose(pipe);
+  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return o;
+}
+
+TEST(BenchPlanners, LatticeOnScenariosAAndBWritesEveryRun) {
+  const std::filesystem::path json = std::filesystem::temp_directory_path() / "autopath_bench_planners_test.json";
+  std::filesystem::remove(json);
+  const Outcome o = RunAutopath("bench planners --planners lattice --runs 3 --json " + json.string());
+  ASSERT_EQ(o.code, 0) << o.output;
+  EXPECT_THAT(o.output, HasSubstr("paper_a  lattice   runs 3: found 3; solution time median"));
+  EXPECT_THAT(o.output, HasSubstr("paper_b  lattice   runs 3: no_path 3; no solution"));
+  std::ifstream in(json);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["runs"].size(), 6u);
+  for (const nlohmann::json& r : j["runs"]) {
+    EXPECT_EQ(r["planner"], "lattice");
+    EXPECT_TRUE(r["seed"].is_number_unsigned());
+    for (const char* key : {"first_solution_ms", "first_length_m", "final_ms", "final_length_m"}) ASSERT_TRUE(r.contains(key)) << key;
+    if (r["scenario"] == "paper_a") {
+      EXPECT_EQ(r["status"], "found");
+      EXPECT_GT(r["first_solution_ms"].get<double>(), 0.0);
+      EXPECT_NEAR(r["first_length_m"].get<double>(), 188.9, 1.0);   // the paper's Table I
+      EXPECT_EQ(r["final_length_m"], r["first_length_m"]);
+    } else {
+      EXPECT_EQ(r["scenario"], "paper_b");
+      EXPECT_EQ(r["status"], "no_path");
+      EXPECT_TRUE(r["first_solution_ms"].is_null());
+      EXPECT_TRUE(r["final_length_m"].is_null());
+    }
+  }
+  std::filesystem::remove(json);
+}
+
+TEST(BenchPlanners, UnknownPlannerIsBadInput) {
+  const Outcome o = RunAutopath("bench planners --planners lattice,warp");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_THAT(o.output, HasSubstr("--planners: unknown planner 'warp' (available: lattice)"));
+}
+
+TEST(BenchMap, ReportsTheKarlsruheMapSize) {
+  const Outcome o = RunAutopath(std::string("bench map ") + AUTOPATH_SHARED_DIR +
+                                "/maps/lanelet2_mapping_example.osm --origin-lat 49.0 --origin-lon 8.4 --runs 1");
+  ASSERT_EQ(o.code, 0) << o.output;
+  EXPECT_THAT(o.output, HasSubstr("371 lanelets -> 468 lanes"));
+  EXPECT_THAT(o.output, HasSubstr("map points (lattice nodes)"));
+}
+
+}  // namespace
