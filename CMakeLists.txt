@@ -35,6 +35,8 @@ add_subdirectory(src/control)
 add_subdirectory(src/sim)
 add_subdirectory(src/cli)
 add_subdirectory(src/planning)
+add_subdirectory(src/corridor)
+add_subdirectory(src/mpc)
 
 if(AUTOPATH_BUILD_TESTS)
   enable_testing()

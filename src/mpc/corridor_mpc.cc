@@ -1,0 +1,378 @@
+#include "mpc/corridor_mpc.h"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <stdexcept>
+
+#include "mpc/corridor_nlp.h"
+
+namespace autopath::mpc {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using V = CorridorNlp;
+
+double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+const char* IpoptStatusName(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option: return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
+    case Ipopt::Internal_Error: return "Internal_Error";
+  }
+  return "unknown";
+}
+
+MpcStatus StatusOf(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded:
+    case Ipopt::Solved_To_Acceptable_Level: return MpcStatus::kSolved;
+    case Ipopt::Maximum_Iterations_Exceeded:
+    case Ipopt::Maximum_CpuTime_Exceeded: return MpcStatus::kMaxIterations;
+    case Ipopt::Infeasible_Problem_Detected:
+    case Ipopt::Restoration_Failed: return MpcStatus::kInfeasible;
+    default: return MpcStatus::kSolverFailure;
+  }
+}
+
+bool Finite(const MpcState& s) {
+  return std::isfinite(s.pose.x_m) && std::isfinite(s.pose.y_m) && std::isfinite(s.pose.yaw_rad) &&
+         std::isfinite(s.speed_mps) && std::isfinite(s.steer_rad);
+}
+
+}  // namespace
+
+const char* ToString(MpcStatus status) {
+  switch (status) {
+    case MpcStatus::kSolved: return "solved";
+    case MpcStatus::kMaxIterations: return "max_iterations";
+    case MpcStatus::kInfeasible: return "infeasible";
+    case MpcStatus::kSolverFailure: return "solver_failure";
+    case MpcStatus::kInvalidInput: return "invalid_input";
+  }
+  return "unknown";
+}
+
+struct CorridorMpc::Solver {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
+  Ipopt::SmartPtr<CorridorNlp> nlp;
+};
+
+CorridorMpc::CorridorMpc(const MpcConfig& config) : config_(config) {
+  std::string error;
+  if (!config_.IsValid(&error)) throw std::invalid_argument(error);
+  solver_ = std::make_unique<Solver>();
+  solver_->nlp = new CorridorNlp(config_);
+  solver_->app = IpoptApplicationFactory();
+  Ipopt::OptionsList& o = *solver_->app->Options();
+  const bool options_ok = o.SetStringValue("sb", "yes") && o.SetIntegerValue("print_level", 0) &&
+                          o.SetStringValue("hessian_approximation", "exact") &&
+                          o.SetStringValue("linear_solver", "mumps") && o.SetIntegerValue("mumps_mem_percent", 5) &&
+                          o.SetStringValue("resto.mehrotra_algorithm", "no") &&
+                          o.SetIntegerValue("max_iter", config_.max_solver_iterations) &&
+                          o.SetNumericValue("max_cpu_time", config_.max_solver_time_s);
+  if (!options_ok) throw std::runtime_error("Ipopt refused an option");
+  if (solver_->app->Initialize("") != Ipopt::Solve_Succeeded) {
+    throw std::runtime_error("Ipopt failed to initialise");
+  }
+}
+
+CorridorMpc::~CorridorMpc() = default;
+CorridorMpc::CorridorMpc(CorridorMpc&&) noexcept = default;
+CorridorMpc& CorridorMpc::operator=(CorridorMpc&&) noexcept = default;
+
+void CorridorMpc::ResetWarmStart() { have_warm_ = false; }
+
+std::vector<Vec2> CorridorMpc::Centres(const std::vector<double>& z) const {
+  std::vector<Vec2> c(config_.horizon);
+  for (int k = 0; k < config_.horizon; ++k) {
+    const double* s = z.data() + V::kStageVars * k;
+    c[k] = Vec2(s[V::kX], s[V::kY]) + config_.centre_offset_m * Vec2(std::cos(s[V::kTheta]), std::sin(s[V::kTheta]));
+  }
+  return c;
+}
+
+double CorridorMpc::Violation(const std::vector<Vec2>& centres, const std::vector<corridor::CorridorStep>& steps) const {
+  double worst = 0.0;
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    worst = std::max({worst, steps[k].left.Excess(centres[k]) - config_.buffer_m,
+                      steps[k].right.Excess(centres[k]) - config_.buffer_m});
+  }
+  return worst;
+}
+
+double CorridorMpc::Moved(const std::vector<double>& a, const std::vector<double>& b) const {
+  double worst = 0.0;
+  for (int k = 0; k < config_.horizon; ++k) {
+    const int i = V::kStageVars * k;
+    worst = std::max(worst, std::hypot(a[i + V::kX] - b[i + V::kX], a[i + V::kY] - b[i + V::kY]));
+  }
+  return worst;
+}
+
+void CorridorMpc::ColdGuess(const MpcState& start, const std::vector<ReferencePoint>& reference) {
+  // A rollout of the model from the start that steers (pure pursuit, kLookaheadSteps ahead) towards
+  // the reference, within the bounds: dynamically consistent, so the first linearisation is about
+  // states the car can reach.
+  constexpr int kLookaheadSteps = 5;
+  CorridorNlp& nlp = *solver_->nlp;
+  const double d = config_.step_m, L = config_.wheelbase_m;
+  double x = start.pose.x_m, y = start.pose.y_m, th = start.pose.yaw_rad, v = start.speed_mps, psi = start.steer_rad;
+  for (int k = 0; k < config_.horizon; ++k) {
+    double* s = nlp.x0.data() + V::kStageVars * k;
+    const ReferencePoint& r = reference[std::min(k + kLookaheadSteps, config_.horizon - 1)];
+    const Vec2 to_target = r.pose.position() - Vec2(x, y);
+    const double alpha = WrapAngle(std::atan2(to_target.y(), to_target.x()) - th);
+    const double psi_want = std::atan(2.0 * L * std::sin(alpha) / std::max(to_target.norm(), d));
+    const double v_lo = std::sqrt(std::max(config_.min_speed_mps * config_.min_speed_mps,
+                                           v * v - config_.max_accel_mps2 * d));
+    const double v_hi = std::sqrt(v * v + config_.max_accel_mps2 * d);
+    const double v_next =
+        std::clamp(std::clamp(reference[k].speed_mps, v_lo, v_hi), config_.min_speed_mps, config_.max_speed_mps);
+    const double psi_lat = std::atan(config_.max_lat_accel_mps2 * L / (v_next * v_next));
+    const double psi_max = std::min(config_.max_steer_rad, psi_lat);
+    const double psi_next = std::clamp(std::clamp(psi_want, psi - config_.max_steer_step_rad, psi + config_.max_steer_step_rad),
+                                       -psi_max, psi_max);
+    const double x_next = x + d * std::cos(th), y_next = y + d * std::sin(th);
+    const double th_next = th + d * std::tan(psi_next) / L;
+    s[V::kA] = std::clamp((v_next * v_next - v * v) / (2.0 * d), -config_.max_accel_mps2, config_.max_accel_mps2);
+    s[V::kDpsi] = psi_next - psi;
+    s[V::kX] = x_next;
+    s[V::kY] = y_next;
+    s[V::kTheta] = th_next;
+    s[V::kV] = v_next;
+    s[V::kPsi] = psi_next;
+    s[V::kSigmaL] = 0.0;
+    s[V::kSigmaR] = 0.0;
+    x = x_next;
+    y = y_next;
+    th = th_next;
+    v = v_next;
+    psi = psi_next;
+  }
+  std::fill(nlp.z_l0.begin(), nlp.z_l0.end(), 0.0);
+  std::fill(nlp.z_u0.begin(), nlp.z_u0.end(), 0.0);
+  std::fill(nlp.lambda0.begin(), nlp.lambda0.end(), 0.0);
+  nlp.warm = false;
+}
+
+bool CorridorMpc::ShiftWarmStart(const MpcState& start) {
+  int nearest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j < warm_positions_.size(); ++j) {
+    const double dist = (warm_positions_[j] - start.pose.position()).norm();
+    if (dist < best) {
+      best = dist;
+      nearest = static_cast<int>(j);
+    }
+  }
+  const int N = config_.horizon;
+  if (best > kWarmStartMaxOffsetM || nearest >= N) return false;
+  const double th_ref = nearest == 0 ? solver_->nlp->start[2] : warm_x_[V::kStageVars * (nearest - 1) + V::kTheta];
+  if (std::abs(WrapAngle(start.pose.yaw_rad - th_ref)) > 0.5) return false;
+  CorridorNlp& nlp = *solver_->nlp;
+  const double d = config_.step_m, L = config_.wheelbase_m;
+  for (int k = 0; k < N; ++k) {
+    const int from = std::min(k + nearest, N - 1);
+    for (int i = 0; i < V::kStageVars; ++i) {
+      nlp.x0[V::kStageVars * k + i] = warm_x_[V::kStageVars * from + i];
+      nlp.z_l0[V::kStageVars * k + i] = warm_z_l_[V::kStageVars * from + i];
+      nlp.z_u0[V::kStageVars * k + i] = warm_z_u_[V::kStageVars * from + i];
+    }
+    for (int i = 0; i < V::kStageCons; ++i) nlp.lambda0[V::kStageCons * k + i] = warm_lambda_[V::kStageCons * from + i];
+    if (k + nearest >= N) {  // the tail: one straight step more at constant speed and steering
+      double* s = nlp.x0.data() + V::kStageVars * k;
+      const double* p = s - V::kStageVars;
+      s[V::kA] = 0.0;
+      s[V::kDpsi] = 0.0;
+      s[V::kX] = p[V::kX] + d * std::cos(p[V::kTheta]);
+      s[V::kY] = p[V::kY] + d * std::sin(p[V::kTheta]);
+      s[V::kTheta] = p[V::kTheta] + d * std::tan(p[V::kPsi]) / L;
+    }
+  }
+  nlp.warm = true;
+  return true;
+}
+
+void CorridorMpc::Fill(const std::vector<double>& z, const MpcState& start, MpcResult* result) const {
+  const int N = config_.horizon;
+  result->trajectory.assign(N + 1, MpcState{});
+  result->inputs.assign(N, MpcInput{});
+  result->trajectory[0] = start;
+  result->trajectory[0].pose.yaw_rad = WrapAngle(start.pose.yaw_rad);
+  for (int k = 0; k < N; ++k) {
+    const double* s = z.data() + V::kStageVars * k;
+    result->inputs[k] = {s[V::kA], s[V::kDpsi]};
+    result->trajectory[k + 1] = {Pose2{s[V::kX], s[V::kY], WrapAngle(s[V::kTheta])}, s[V::kV], s[V::kPsi]};
+  }
+}
+
+MpcResult CorridorMpc::Solve(const MpcState& start_in, double previous_accel_mps2,
+                             const std::vector<ReferencePoint>& reference, const corridor::Corridor& corridor) {
+  const auto t0 = Clock::now();
+  MpcResult result;
+  const int N = config_.horizon;
+  const auto invalid = [&](const std::string& why) {
+    result.status = MpcStatus::kInvalidInput;
+    result.message = why;
+    result.solve_time_s = Seconds(t0);
+    return result;
+  };
+  if (!corridor.has_path()) return invalid("the corridor has no path");
+  if (static_cast<int>(reference.size()) != N) {
+    return invalid("the reference has " + std::to_string(reference.size()) + " points, the horizon is " +
+                   std::to_string(N));
+  }
+  if (!Finite(start_in) || !std::isfinite(previous_accel_mps2)) return invalid("the start state is not finite");
+  for (const ReferencePoint& r : reference) {
+    if (!std::isfinite(r.pose.x_m) || !std::isfinite(r.pose.y_m) || !std::isfinite(r.pose.yaw_rad) ||
+        !std::isfinite(r.speed_mps)) {
+      return invalid("the reference is not finite");
+    }
+  }
+  try {
+    CorridorNlp& nlp = *solver_->nlp;
+    MpcState start = start_in;
+    start.speed_mps = std::clamp(start.speed_mps, 0.0, config_.max_speed_mps);
+    start.steer_rad = std::clamp(start.steer_rad, -config_.max_steer_rad, config_.max_steer_rad);
+    result.warm_started = have_warm_ && ShiftWarmStart(start);
+    if (result.warm_started) {
+      // Keep the heading continuous with the (unwrapped) warm start.
+      const double th_next = nlp.x0[V::kTheta];
+      start.pose.yaw_rad = th_next + WrapAngle(start.pose.yaw_rad - th_next);
+    } else {
+      ColdGuess(start, reference);
+    }
+    nlp.start[0] = start.pose.x_m;
+    nlp.start[1] = start.pose.y_m;
+    nlp.start[2] = start.pose.yaw_rad;
+    nlp.start[3] = start.speed_mps;
+    nlp.start[4] = start.steer_rad;
+    nlp.previous_accel = std::clamp(previous_accel_mps2, -config_.max_accel_mps2, config_.max_accel_mps2);
+    for (int k = 0; k < N; ++k) {
+      CorridorNlp::Stage& s = nlp.stages[k];
+      s.x_ref = reference[k].pose.x_m;
+      s.y_ref = reference[k].pose.y_m;
+      s.v_ref = std::clamp(reference[k].speed_mps, config_.min_speed_mps, config_.max_speed_mps);
+      s.track = reference[k].track;
+    }
+
+    const double inset = config_.inset_m + config_.buffer_m;
+    std::vector<double> accepted = nlp.x0;
+    std::vector<Vec2> centres = Centres(accepted);
+    std::vector<corridor::CorridorStep> steps = corridor.Linearize(centres, inset);
+    result.initial_violation_m = Violation(centres, steps);
+    bool solved_any = false;
+    Ipopt::OptionsList& o = *solver_->app->Options();
+    for (int it = 0; it < config_.scp_iterations; ++it) {
+      MpcIteration record;
+      for (int k = 0; k < N; ++k) {
+        CorridorNlp::Stage& s = nlp.stages[k];
+        const auto set = [&](const corridor::HalfPlane& h, double* alpha, double* beta, double* gamma) {
+          *alpha = h.alpha;
+          *beta = h.beta;
+          *gamma = h.gamma;
+          if (h.active && h.Excess(centres[k]) > config_.buffer_m) {
+            *gamma = h.alpha * centres[k].x() + h.beta * centres[k].y() - config_.buffer_m;
+            ++record.relaxed_sides;
+          }
+        };
+        set(steps[k].left, &s.alpha_l, &s.beta_l, &s.gamma_l);
+        set(steps[k].right, &s.alpha_r, &s.beta_r, &s.gamma_r);
+      }
+      if (nlp.warm) {
+        o.SetStringValue("warm_start_init_point", "yes");
+        o.SetStringValue("mehrotra_algorithm", "yes");
+        for (const char* name : {"warm_start_bound_push", "warm_start_mult_bound_push", "warm_start_bound_frac",
+                                 "warm_start_slack_bound_push", "warm_start_slack_bound_frac", "mu_init"}) {
+          o.SetNumericValue(name, 1e-6);
+        }
+      } else {
+        o.SetStringValue("warm_start_init_point", "no");
+        o.SetStringValue("mehrotra_algorithm", "no");
+        o.SetNumericValue("mu_init", 0.1);
+      }
+      const auto ts = Clock::now();
+      const Ipopt::ApplicationReturnStatus status = solver_->app->OptimizeTNLP(solver_->nlp);
+      record.solve_time_s = Seconds(ts);
+      record.solver_status = IpoptStatusName(status);
+      const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = solver_->app->Statistics();
+      if (Ipopt::IsValid(stats)) record.solver_iterations = stats->IterationCount();
+      const MpcStatus code = StatusOf(status);
+      if (code != MpcStatus::kSolved) {
+        result.iterations.push_back(record);
+        if (!solved_any) {
+          result.status = code;
+          result.message = std::string("SCP iteration 1 ended in ") + record.solver_status;
+        } else {
+          result.message = "SCP iteration " + std::to_string(it + 1) + " ended in " + record.solver_status +
+                           "; kept iteration " + std::to_string(it);
+        }
+        break;
+      }
+      solved_any = true;
+      const std::vector<Vec2> new_centres = Centres(nlp.x);
+      steps = corridor.Linearize(new_centres, inset);
+      record.violation_m = Violation(new_centres, steps);
+      record.moved_m = Moved(accepted, nlp.x);
+      result.iterations.push_back(record);
+      accepted = nlp.x;
+      centres = new_centres;
+      warm_x_ = nlp.x;
+      warm_z_l_ = nlp.z_l;
+      warm_z_u_ = nlp.z_u;
+      warm_lambda_ = nlp.lambda;
+      nlp.x0 = nlp.x;
+      nlp.z_l0 = nlp.z_l;
+      nlp.z_u0 = nlp.z_u;
+      nlp.lambda0 = nlp.lambda;
+      nlp.warm = true;
+      if (config_.stop_when_converged && record.moved_m < config_.converged_tol_m) {
+        result.converged = true;
+        break;
+      }
+    }
+    have_warm_ = solved_any;
+    if (solved_any) {
+      result.status = MpcStatus::kSolved;
+      if (result.message.empty()) {
+        result.message = std::to_string(result.iterations.size()) + " SCP iteration(s)" +
+                         (result.converged ? ", converged" : "");
+      }
+      Fill(accepted, start, &result);
+      result.corridor = steps;
+      result.centres = centres;
+      warm_positions_.clear();
+      for (const MpcState& s : result.trajectory) warm_positions_.push_back(s.pose.position());
+    }
+  } catch (const std::exception& e) {
+    have_warm_ = false;
+    result.status = MpcStatus::kSolverFailure;
+    result.message = std::string("exception in the solver: ") + e.what();
+  }
+  result.solve_time_s = Seconds(t0);
+  return result;
+}
+
+}  // namespace autopath::mpc

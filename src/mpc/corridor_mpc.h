@@ -1,0 +1,141 @@
+// The SCP corridor MPC (paper section III-C): one problem optimises a kinematically feasible
+// trajectory and the commands that drive it inside the corridor of section III-B. Each SCP iteration
+// solves the NLP of corridor_nlp.h with Ipopt (exact sparse derivatives, primal-dual warm start from
+// the previous iterate) and then re-linearises the corridor about the new solution, so the next
+// iteration uses the boundary points nearest it; k iterations, or fewer once the plan moves less than
+// converged_tol_m when stop_when_converged is set. Receding horizon: the caller applies the first
+// command; the rest of the solution, with its multipliers, shifted by the distance the car has
+// travelled, warm-starts the next Solve.
+//
+// Choices where the paper is silent:
+// - The corridor constrains the footprint's centre (rear axle + centre_offset_m along the heading),
+//   kept inset_m + buffer from the nearest boundary point, with the slack letting it into the buffer
+//   at a linear cost. A single point with the half width is an approximation of the rectangle: at the
+//   car's ends a corner can come closer to a point than the centre's distance suggests.
+// - The corridor is first linearised about the warm start (the previous solution shifted), or, on a
+//   cold start, about the reference path (the planner's path, "the raw planner solution").
+// - Recovery from an infeasible start: where the linearisation point lies beyond a half-plane's hard
+//   edge (gamma + buffer), that half-plane is moved out to pass through the point for this iteration
+//   (counted in MpcIteration::relaxed_sides), so the NLP stays feasible and the slack cost pulls the
+//   plan back in by up to the buffer per iteration. The reported violation is always measured against
+//   the unrelaxed corridor.
+// - Violation of an iteration: the largest distance by which a footprint centre of its solution lies
+//   beyond the hard edge (gamma + buffer) of the half-planes re-linearised about that solution.
+// - The start state is a parameter; its speed is clamped into [0, max_speed_mps] and its steering
+//   angle into +-max_steer_rad so the bounds are satisfiable. Stopping (v -> 0) is the caller's job:
+//   the spatial model needs v >= min_speed_mps > 0.
+// - Warm-start shift: the start is projected on the previous trajectory; the nearest state's index is
+//   the number of stages dropped. The tail is extended by one straight step at constant speed and
+//   steering, its multipliers copied from the last stage. A start more than warm_start_max_offset_m
+//   off the previous trajectory, or a failed previous tick, gives a cold start.
+// - The Ipopt wall-time limit (max_solver_time_s) is the one decision that depends on time; it is set
+//   well above a normal solve so results are reproducible.
+//
+// Ipopt is created and initialised once per CorridorMpc (Initialize(""), so no ipopt.opt is read);
+// the options are those of shared/MPC-IPOPT.md. Solve never throws. Not thread-safe.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/geometry.h"
+#include "corridor/corridor.h"
+#include "mpc/mpc_config.h"
+
+namespace autopath::mpc {
+
+struct MpcState {
+  Pose2 pose;                    // rear axle
+  double speed_mps = 0.0;
+  double steer_rad = 0.0;        // road-wheel angle psi
+};
+
+struct MpcInput {
+  double accel_mps2 = 0.0;       // a
+  double steer_step_rad = 0.0;   // delta psi over one step d
+};
+
+// One step of the reference: the pose the planner's path gives at s_0 + (k + 1) d (always given:
+// it seeds a cold start), the speed reference, and whether the pose is a lane centreline to track
+// (eq. (5)).
+struct ReferencePoint {
+  Pose2 pose;
+  double speed_mps = 0.0;
+  bool track = false;
+};
+
+enum class MpcStatus { kSolved, kMaxIterations, kInfeasible, kSolverFailure, kInvalidInput };
+
+// "solved", "max_iterations", "infeasible", "solver_failure", "invalid_input".
+const char* ToString(MpcStatus status);
+
+struct MpcIteration {
+  std::string solver_status;     // Ipopt's return status
+  int solver_iterations = 0;
+  double solve_time_s = 0.0;
+  double violation_m = 0.0;      // see the header comment
+  double moved_m = 0.0;          // largest move of a trajectory point against the previous iterate
+  int relaxed_sides = 0;         // half-planes moved out for recovery in this iteration
+};
+
+struct MpcResult {
+  MpcStatus status = MpcStatus::kSolverFailure;
+  std::string message;
+  std::vector<MpcState> trajectory;             // N + 1 states, [0] the start
+  std::vector<MpcInput> inputs;                 // N inputs, [0] the one to apply
+  std::vector<corridor::CorridorStep> corridor; // the half-planes of the last accepted solve, per state 1..N
+  std::vector<Vec2> centres;                    // footprint centres of states 1..N
+  double initial_violation_m = 0.0;             // violation of the first linearisation point
+  std::vector<MpcIteration> iterations;         // every SCP iteration run, the failed one included
+  bool converged = false;                       // stopped because the plan moved < converged_tol_m
+  bool warm_started = false;
+  double solve_time_s = 0.0;                    // wall time of the whole Solve
+
+  bool IsSolutionUsable() const { return status == MpcStatus::kSolved; }
+  // The command to apply now: acceleration a_0 and the steering angle psi_1 = psi_0 + delta psi_0.
+  double accel_command_mps2() const { return inputs.empty() ? 0.0 : inputs.front().accel_mps2; }
+  double steer_command_rad() const { return trajectory.size() < 2 ? 0.0 : trajectory[1].steer_rad; }
+};
+
+class CorridorNlp;
+
+class CorridorMpc {
+ public:
+  // Throws std::invalid_argument when `config` is not valid (the config layer validates it first).
+  explicit CorridorMpc(const MpcConfig& config);
+  ~CorridorMpc();
+  CorridorMpc(CorridorMpc&&) noexcept;
+  CorridorMpc& operator=(CorridorMpc&&) noexcept;
+
+  // One tick. `previous_accel_mps2` is the acceleration applied since the last tick (for the jerk
+  // limit); `reference` has horizon() points; `corridor` has its path set. Never throws.
+  MpcResult Solve(const MpcState& start, double previous_accel_mps2, const std::vector<ReferencePoint>& reference,
+                  const corridor::Corridor& corridor);
+
+  // Forgets the warm start (a new plan, a reset).
+  void ResetWarmStart();
+
+  const MpcConfig& config() const { return config_; }
+  int horizon() const { return config_.horizon; }
+
+  static constexpr double kWarmStartMaxOffsetM = 2.0;
+
+ private:
+  struct Solver;
+  void ColdGuess(const MpcState& start, const std::vector<ReferencePoint>& reference);
+  bool ShiftWarmStart(const MpcState& start);
+  std::vector<Vec2> Centres(const std::vector<double>& z) const;
+  double Violation(const std::vector<Vec2>& centres, const std::vector<corridor::CorridorStep>& steps) const;
+  double Moved(const std::vector<double>& a, const std::vector<double>& b) const;
+  void Fill(const std::vector<double>& z, const MpcState& start, MpcResult* result) const;
+
+  MpcConfig config_;
+  std::unique_ptr<Solver> solver_;
+  // The last accepted solution and its multipliers (the warm start of the next tick).
+  bool have_warm_ = false;
+  std::vector<double> warm_x_, warm_z_l_, warm_z_u_, warm_lambda_;
+  std::vector<Vec2> warm_positions_;            // rear-axle positions of states 0..N
+};
+
+}  // namespace autopath::mpc

@@ -1,0 +1,105 @@
+// The NLP of one SCP iteration of the corridor MPC as an Ipopt TNLP (internal to src/mpc): exact
+// sparse Jacobian and Hessian of the Lagrangian, each structural non-zero once, and a primal-dual
+// starting point that the SCP loop fills (shared/MPC-IPOPT.md).
+//
+// Variables, stage by stage (stage k = 0..N-1 holds the input u_k and the state x_(k+1) it leads to,
+// so the KKT matrix is banded): [a, dpsi, x, y, theta, v, psi, sigma_l, sigma_r]. The start state x_0
+// and the previous acceleration are parameters.
+// Constraints per stage: the five model equations, the left and right corridor half-planes (6)-(7),
+// lateral acceleration, steering rate and longitudinal jerk.
+//
+// Model (eq. (3), the physically sensible form of shared/MPC-IPOPT.md, rear-axle reference point):
+//   x_(k+1) = x_k + d cos(theta_k)          y_(k+1) = y_k + d sin(theta_k)
+//   theta_(k+1) = theta_k + d tan(psi_(k+1)) / L,   psi_(k+1) = psi_k + dpsi_k
+//   v_(k+1)^2 = v_k^2 + 2 a_k d             (the squared form, smooth; v >= v_min > 0)
+// L is the wheelbase: x, y is the rear axle (the planner's and the plant's reference point), about
+// which the kinematic bicycle turns with curvature tan(psi) / L; the paper's l (rear axle to centre of
+// mass) belongs to a centre-of-mass model and would over-steer this one by L / l.
+// Corridor: the footprint centre c_k = (x, y) + c (cos theta, sin theta), c = centre_offset_m, must
+// satisfy alpha c_k,x + beta c_k,y - sigma <= gamma, 0 <= sigma <= buffer.
+// Limits the paper's bounds stand for, with the time of a step taken as d / v_(k+1):
+//   |v^2 tan(psi) / L| <= a_lat,max     |dpsi_k| v_(k+1) <= rate_max d     |a_k - a_(k-1)| v_(k+1) <= jerk_max d
+#pragma once
+
+#include <IpTNLP.hpp>
+
+#include <vector>
+
+#include "mpc/mpc_config.h"
+
+namespace autopath::mpc {
+
+class CorridorNlp : public Ipopt::TNLP {
+ public:
+  static constexpr int kStageVars = 9;
+  static constexpr int kStageCons = 10;
+  enum Var { kA = 0, kDpsi, kX, kY, kTheta, kV, kPsi, kSigmaL, kSigmaR };
+
+  struct Stage {
+    // Corridor half-planes (alpha x + beta y <= gamma); gamma = +inf: no constraint.
+    double alpha_l = 0.0, beta_l = 0.0, gamma_l = 0.0;
+    double alpha_r = 0.0, beta_r = 0.0, gamma_r = 0.0;
+    double x_ref = 0.0, y_ref = 0.0, v_ref = 0.0;
+    bool track = false;                                   // w_(k,5) of eq. (5) on
+  };
+
+  explicit CorridorNlp(const MpcConfig& config);
+
+  int num_vars() const { return n_; }
+  int num_cons() const { return m_; }
+
+  // Problem data of the next solve.
+  double start[5] = {0, 0, 0, 0, 0};                      // x, y, theta, v, psi
+  double previous_accel = 0.0;
+  std::vector<Stage> stages;
+  // Starting point (primal always; the multipliers when warm).
+  std::vector<double> x0, z_l0, z_u0, lambda0;
+  bool warm = false;
+  // Written by finalize_solution.
+  std::vector<double> x, z_l, z_u, lambda;
+  double objective = 0.0;
+
+  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override;
+  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m,
+                       Ipopt::Number* g_l, Ipopt::Number* g_u) override;
+  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x_init, bool init_z, Ipopt::Number* z_L,
+                          Ipopt::Number* z_U, Ipopt::Index m, bool init_lambda, Ipopt::Number* lambda_init) override;
+  bool eval_f(Ipopt::Index n, const Ipopt::Number* z, bool new_x, Ipopt::Number& obj_value) override;
+  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* z, bool new_x, Ipopt::Number* grad_f) override;
+  bool eval_g(Ipopt::Index n, const Ipopt::Number* z, bool new_x, Ipopt::Index m, Ipopt::Number* g) override;
+  bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* z, bool new_x, Ipopt::Index m, Ipopt::Index nele_jac,
+                  Ipopt::Index* i_row, Ipopt::Index* j_col, Ipopt::Number* values) override;
+  bool eval_h(Ipopt::Index n, const Ipopt::Number* z, bool new_x, Ipopt::Number obj_factor, Ipopt::Index m,
+              const Ipopt::Number* lambda_in, bool new_lambda, Ipopt::Index nele_hess, Ipopt::Index* i_row,
+              Ipopt::Index* j_col, Ipopt::Number* values) override;
+  void finalize_solution(Ipopt::SolverReturn status, Ipopt::Index n, const Ipopt::Number* z, const Ipopt::Number* z_L,
+                         const Ipopt::Number* z_U, Ipopt::Index m, const Ipopt::Number* g,
+                         const Ipopt::Number* lambda_in, Ipopt::Number obj_value, const Ipopt::IpoptData* ip_data,
+                         Ipopt::IpoptCalculatedQuantities* ip_cq) override;
+
+  // Constraint values g(z) (for the tests' derivative checks and the residual of a solution).
+  void Constraints(const double* z, double* g) const;
+  // The bounds of g, as given to Ipopt.
+  void ConstraintBounds(double* g_l, double* g_u) const;
+
+ private:
+  // Sparse pattern with duplicates merged: emission e of the Jacobian / Hessian routine writes into
+  // slot slot[e]; rows/cols hold each slot's position once.
+  struct Pattern {
+    std::vector<int> rows, cols, slot;
+  };
+  template <typename Emit>
+  void EmitJacobian(const double* z, Emit&& emit) const;
+  template <typename Emit>
+  void EmitHessian(const double* z, double obj_factor, const double* lambda_in, Emit&& emit) const;
+  static Pattern MakePattern(const std::vector<std::pair<int, int>>& emitted, bool symmetric);
+
+  MpcConfig config_;
+  int n_ = 0;
+  int m_ = 0;
+  Pattern jac_;
+  Pattern hess_;
+};
+
+}  // namespace autopath::mpc

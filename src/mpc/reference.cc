@@ -1,0 +1,48 @@
+#include "mpc/reference.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace autopath::mpc {
+
+std::vector<ReferencePoint> BuildReference(const corridor::Corridor& corridor, const Vec2& position,
+                                           const SpeedProfile& speed, const MpcConfig& config) {
+  const std::vector<planning::PathPoint>& path = corridor.path();
+  std::vector<double> s(path.size(), 0.0);
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    s[i] = s[i - 1] + (path[i].pose.position() - path[i - 1].pose.position()).norm();
+  }
+  const double length = s.back();
+  const double s0 = corridor.ProjectS(position);
+  std::vector<ReferencePoint> ref(config.horizon);
+  std::size_t seg = 0;
+  for (int k = 0; k < config.horizon; ++k) {
+    const double sk = s0 + (k + 1) * config.step_m;
+    ReferencePoint& r = ref[k];
+    double curvature = 0.0;
+    if (sk >= length) {
+      const Pose2& last = path.back().pose;
+      r.pose = {last.x_m + (sk - length) * std::cos(last.yaw_rad), last.y_m + (sk - length) * std::sin(last.yaw_rad),
+                last.yaw_rad};
+      r.track = false;
+    } else {
+      while (seg + 2 < path.size() && s[seg + 1] < sk) ++seg;
+      const double len = s[seg + 1] - s[seg];
+      const double t = len > 0.0 ? std::clamp((sk - s[seg]) / len, 0.0, 1.0) : 0.0;
+      const Pose2& a = path[seg].pose;
+      const Pose2& b = path[seg + 1].pose;
+      r.pose = {a.x_m + t * (b.x_m - a.x_m), a.y_m + t * (b.y_m - a.y_m),
+                a.yaw_rad + t * WrapAngle(b.yaw_rad - a.yaw_rad)};
+      r.pose.yaw_rad = WrapAngle(r.pose.yaw_rad);
+      r.track = corridor.OnCentreline(static_cast<int>(seg)) && corridor.OnCentreline(static_cast<int>(seg + 1));
+      curvature = std::max(std::abs(path[seg].curvature_1pm), std::abs(path[seg + 1].curvature_1pm));
+    }
+    double v = speed.cruise_mps;
+    if (curvature > 1e-6) v = std::min(v, std::sqrt(speed.lat_accel_fraction * config.max_lat_accel_mps2 / curvature));
+    v = std::min(v, std::sqrt(2.0 * speed.stop_decel_mps2 * std::max(0.0, length - sk)));
+    r.speed_mps = std::max(v, config.min_speed_mps);
+  }
+  return ref;
+}
+
+}  // namespace autopath::mpc

@@ -1,0 +1,210 @@
+#include "mpc/corridor_mpc.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mpc/reference.h"
+#include "tests/corridor/test_road.h"
+
+namespace autopath::mpc {
+namespace {
+
+using testing_road::CentrelinePath;
+using testing_road::DetourPath;
+using testing_road::TwoLaneRoad;
+
+class CorridorMpcTest : public ::testing::Test {
+ protected:
+  CorridorMpcTest() : map_(TwoLaneRoad()), index_(map_), corridor_(map_, index_, corridor::CorridorConfig{}) {}
+
+  void SetPath(const std::vector<planning::PathPoint>& path, const std::vector<Obstacle>& obstacles = {}) {
+    std::string message;
+    ASSERT_TRUE(corridor_.SetPath(path, obstacles, &message)) << message;
+  }
+  std::vector<ReferencePoint> Reference(const MpcState& start, const MpcConfig& config, double cruise = 8.0) const {
+    return BuildReference(corridor_, start.pose.position(), SpeedProfile{cruise, 0.7, 1.0}, config);
+  }
+  static Obstacle Barrel(double x, double y) {
+    Obstacle b;
+    b.kind = ObstacleKind::kBarrel;
+    b.pose = {x, y, 0.0};
+    b.radius_m = 0.3;
+    return b;
+  }
+
+  map::RoadMap map_;
+  map::MapIndex index_;
+  corridor::Corridor corridor_;
+};
+
+TEST_F(CorridorMpcTest, TracksTheCentrelineOfAStraightLane) {
+  SetPath(CentrelinePath(0, 120));
+  MpcConfig config;
+  CorridorMpc mpc(config);
+  const MpcState start{{0.0, 1.75 + 0.4, 0.0}, 8.0, 0.0};  // 0.4 m left of the centreline
+  const MpcResult r = mpc.Solve(start, 0.0, Reference(start, config), corridor_);
+  ASSERT_TRUE(r.IsSolutionUsable()) << r.message;
+  ASSERT_EQ(r.trajectory.size(), 41u);
+  ASSERT_EQ(static_cast<int>(r.iterations.size()), config.scp_iterations);
+  for (const MpcIteration& it : r.iterations) EXPECT_EQ(it.solver_status, "Solve_Succeeded");
+  EXPECT_LT(std::abs(r.trajectory.back().pose.y_m - 1.75), 0.05);   // back on the centreline
+  EXPECT_LT(std::abs(r.trajectory.back().pose.yaw_rad), 0.02);
+  EXPECT_LT(r.steer_command_rad(), 0.0);                               // steering right towards it
+  for (std::size_t k = 0; k < r.trajectory.size(); ++k) {
+    EXPECT_NEAR(r.trajectory[k].pose.x_m, static_cast<double>(k), 0.01);   // 1 m steps along x
+    EXPECT_NEAR(r.trajectory[k].speed_mps, 8.0, 0.05);
+  }
+}
+
+TEST_F(CorridorMpcTest, BarrelInTheLaneStaysOutsideTheBuffer) {
+  const Obstacle barrel = Barrel(30.0, 2.2);
+  SetPath(DetourPath(0, 120), {barrel});
+  MpcConfig config;
+  CorridorMpc mpc(config);
+  // Start on the detour's way out: the barrel lies within the horizon.
+  const MpcState start{{6.0, 1.75, 0.0}, 6.0, 0.0};
+  const MpcResult r = mpc.Solve(start, 0.0, Reference(start, config, 6.0), corridor_);
+  ASSERT_TRUE(r.IsSolutionUsable()) << r.message;
+  double closest = 1e9;
+  for (std::size_t k = 0; k < r.centres.size(); ++k) {
+    // The half-planes about the solution hold within the buffer...
+    EXPECT_LE(r.corridor[k].left.Excess(r.centres[k]), config.buffer_m + 1e-6) << k;
+    EXPECT_LE(r.corridor[k].right.Excess(r.centres[k]), config.buffer_m + 1e-6) << k;
+    closest = std::min(closest, (r.centres[k] - barrel.pose.position()).norm() - barrel.radius_m);
+  }
+  // ...so the footprint centre keeps at least the inset (half width + margin) from the barrel, and
+  // actually passes it on the left.
+  EXPECT_GE(closest, config.inset_m - 1e-3);
+  EXPECT_EQ(r.iterations.back().violation_m, 0.0);
+  bool passed_left = false;
+  for (const Vec2& c : r.centres) passed_left |= std::abs(c.x() - 30.0) < 0.6 && c.y() > barrel.pose.y_m + 1.0;
+  EXPECT_TRUE(passed_left);
+}
+
+TEST_F(CorridorMpcTest, ScpIterationsNeverIncreaseTheViolation) {
+  // A cold start whose first linearisation point (the rollout towards the path) cuts too close past
+  // the barrel.
+  const Obstacle barrel = Barrel(20.0, 2.3);
+  SetPath(DetourPath(0, 120), {barrel});
+  MpcConfig config;
+  config.scp_iterations = 6;
+  CorridorMpc mpc(config);
+  const MpcState start{{8.0, 1.75, 0.0}, 6.0, 0.05};
+  const MpcResult r = mpc.Solve(start, 0.0, Reference(start, config, 6.0), corridor_);
+  ASSERT_TRUE(r.IsSolutionUsable()) << r.message;
+  ASSERT_EQ(r.iterations.size(), 6u);
+  EXPECT_GT(r.initial_violation_m, 0.0);  // the case is not trivial
+  double previous = r.initial_violation_m;
+  for (const MpcIteration& it : r.iterations) {
+    EXPECT_LE(it.violation_m, previous + 1e-9);
+    previous = it.violation_m;
+  }
+  EXPECT_LT(r.iterations.back().violation_m, r.initial_violation_m);
+}
+
+TEST_F(CorridorMpcTest, StartOutsideTheCorridorIsRecoveredThroughTheSlacks) {
+  SetPath(CentrelinePath(0, 120));
+  MpcConfig config;
+  CorridorMpc mpc(config);
+  // The rear axle 0.3 m beyond the right road edge, pointing slightly outwards.
+  MpcState start{{0.0, -0.3, -0.05}, 5.0, 0.0};
+  MpcResult r = mpc.Solve(start, 0.0, Reference(start, config, 5.0), corridor_);
+  ASSERT_TRUE(r.IsSolutionUsable()) << r.message;
+  EXPECT_GT(r.initial_violation_m, 0.5);
+  EXPECT_GT(r.iterations.front().relaxed_sides, 0);
+  // Over a few receding-horizon ticks (the car driven along the plan) the plan comes back inside.
+  for (int tick = 0; tick < 6 && r.IsSolutionUsable(); ++tick) {
+    start = r.trajectory[2];
+    r = mpc.Solve(start, r.accel_command_mps2(), Reference(start, config, 5.0), corridor_);
+  }
+  ASSERT_TRUE(r.IsSolutionUsable()) << r.message;
+  EXPECT_EQ(r.iterations.back().violation_m, 0.0);
+  EXPECT_GT(r.trajectory.back().pose.y_m, 1.0);
+}
+
+TEST_F(CorridorMpcTest, RecedingHorizonWarmStartsAndIsDeterministic) {
+  SetPath(DetourPath(0, 150), {Barrel(30.0, 2.2)});
+  MpcConfig config;
+  config.stop_when_converged = true;
+  const auto run = [&]() {
+    CorridorMpc mpc(config);
+    std::vector<MpcResult> results;
+    MpcState start{{2.0, 1.75, 0.0}, 6.0, 0.0};
+    double accel = 0.0;
+    for (int tick = 0; tick < 8; ++tick) {
+      results.push_back(mpc.Solve(start, accel, Reference(start, config, 6.0), corridor_));
+      if (!results.back().IsSolutionUsable()) break;
+      accel = results.back().accel_command_mps2();
+      start = results.back().trajectory[1];   // the car moved one step along the plan
+    }
+    return results;
+  };
+  const std::vector<MpcResult> a = run(), b = run();
+  ASSERT_EQ(a.size(), 8u);
+  ASSERT_EQ(b.size(), 8u);
+  EXPECT_FALSE(a[0].warm_started);
+  for (std::size_t t = 1; t < a.size(); ++t) {
+    EXPECT_TRUE(a[t].warm_started) << t;
+    EXPECT_LE(a[t].iterations.size(), static_cast<std::size_t>(config.scp_iterations));
+  }
+  for (std::size_t t = 0; t < a.size(); ++t) {
+    ASSERT_EQ(a[t].trajectory.size(), b[t].trajectory.size());
+    for (std::size_t k = 0; k < a[t].trajectory.size(); ++k) {
+      EXPECT_EQ(a[t].trajectory[k].pose.x_m, b[t].trajectory[k].pose.x_m);
+      EXPECT_EQ(a[t].trajectory[k].pose.y_m, b[t].trajectory[k].pose.y_m);
+      EXPECT_EQ(a[t].trajectory[k].steer_rad, b[t].trajectory[k].steer_rad);
+    }
+    EXPECT_EQ(a[t].iterations.size(), b[t].iterations.size());
+  }
+}
+
+TEST_F(CorridorMpcTest, HoldsTheLimits) {
+  SetPath(DetourPath(0, 120), {Barrel(30.0, 2.2)});
+  MpcConfig config;
+  CorridorMpc mpc(config);
+  const MpcState start{{4.0, 1.75, 0.0}, 10.0, 0.0};
+  const MpcResult r = mpc.Solve(start, 0.0, Reference(start, config, 12.0), corridor_);
+  ASSERT_TRUE(r.IsSolutionUsable()) << r.message;
+  const double tol = 1e-6;
+  for (int k = 0; k < config.horizon; ++k) {
+    const MpcState& s = r.trajectory[k + 1];
+    const double a = r.inputs[k].accel_mps2, a_prev = k == 0 ? 0.0 : r.inputs[k - 1].accel_mps2;
+    EXPECT_LE(std::abs(a), config.max_accel_mps2 + tol);
+    EXPECT_LE(std::abs(s.steer_rad), config.max_steer_rad + tol);
+    EXPECT_LE(std::abs(r.inputs[k].steer_step_rad), config.max_steer_step_rad + tol);
+    EXPECT_LE(s.speed_mps * s.speed_mps * std::abs(std::tan(s.steer_rad)) / config.wheelbase_m,
+              config.max_lat_accel_mps2 + tol);
+    EXPECT_LE(std::abs(r.inputs[k].steer_step_rad) * s.speed_mps, config.max_steer_rate_radps * config.step_m + tol);
+    EXPECT_LE(std::abs(a - a_prev) * s.speed_mps, config.max_jerk_mps3 * config.step_m + tol);
+    EXPECT_GE(s.speed_mps, config.min_speed_mps - tol);
+  }
+}
+
+TEST_F(CorridorMpcTest, RefusesBadInputWithAStatus) {
+  MpcConfig config;
+  CorridorMpc mpc(config);
+  const MpcState start{{0.0, 1.75, 0.0}, 5.0, 0.0};
+  MpcResult r = mpc.Solve(start, 0.0, {}, corridor_);
+  EXPECT_EQ(r.status, MpcStatus::kInvalidInput);
+  EXPECT_EQ(r.message, "the corridor has no path");
+  EXPECT_FALSE(r.IsSolutionUsable());
+  SetPath(CentrelinePath(0, 100));
+  r = mpc.Solve(start, 0.0, std::vector<ReferencePoint>(3), corridor_);
+  EXPECT_EQ(r.message, "the reference has 3 points, the horizon is 40");
+  MpcState nan_start = start;
+  nan_start.speed_mps = std::nan("");
+  r = mpc.Solve(nan_start, 0.0, Reference(start, config), corridor_);
+  EXPECT_EQ(r.status, MpcStatus::kInvalidInput);
+  EXPECT_STREQ(ToString(r.status), "invalid_input");
+
+  MpcConfig bad;
+  bad.horizon = 1;
+  std::string error;
+  EXPECT_FALSE(bad.IsValid(&error));
+  EXPECT_EQ(error, "Invalid configuration. MpcConfig::horizon = 1. Violated constraint: in [2, 200]");
+  EXPECT_THROW(CorridorMpc{bad}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace autopath::mpc
