@@ -206,9 +206,8 @@ struct MujocoPlant::Impl {
   // Indices into the model.
   int chassis_body = -1;
   int free_qpos = -1, free_dof = -1;
-  std::array<int, 4> wheel_body{}, tyre_geom{}, spin_dof{}, susp_qpos{};
+  std::array<int, 4> wheel_body{}, tyre_geom{}, spin_dof{};
   std::array<int, 2> steer_qpos{}, steer_actuator{}, drive_actuator{};
-  int floor_geom = -1;
 
   std::array<TyreSlipState, 4> slip{};
   std::array<double, 4> load{};
@@ -324,7 +323,6 @@ void MujocoPlant::Impl::Resolve() {
     wheel_body[w] = id(mjOBJ_BODY, "wheel_" + s);
     tyre_geom[w] = id(mjOBJ_GEOM, "tyre_" + s);
     spin_dof[w] = m->jnt_dofadr[id(mjOBJ_JOINT, "spin_" + s)];
-    susp_qpos[w] = m->jnt_qposadr[id(mjOBJ_JOINT, "susp_" + s)];
     if (m->geom_type[tyre_geom[w]] != mjGEOM_SPHERE && m->geom_type[tyre_geom[w]] != mjGEOM_ELLIPSOID) {
       throw InputError(car, 0, "tyre_" + s, "the tyre contact must be a sphere or an ellipsoid (shared/vehicle/TYRES.md)");
     }
@@ -335,7 +333,6 @@ void MujocoPlant::Impl::Resolve() {
     steer_actuator[k] = id(mjOBJ_ACTUATOR, "steer_" + s);
     drive_actuator[k] = id(mjOBJ_ACTUATOR, "drive_" + s);
   }
-  floor_geom = mj_name2id(m, mjOBJ_GEOM, "floor");
 }
 
 void MujocoPlant::Impl::CheckAgainstParams() const {
