@@ -9,7 +9,9 @@
 
 #include "manoeuvres.h"
 #include "plant/bicycle_plant.h"
+#include "plant/longitudinal_controller.h"
 #include "plant/mujoco_plant.h"
+#include "plant/tyre_model.h"
 
 namespace autopath::plant {
 namespace {
@@ -40,6 +42,43 @@ TEST_F(Fidelity, SteadyCorneringYawRateWithin10Percent) {
       EXPECT_GT(m.min_up_z, 0.995) << "v=" << v << " ay=" << ay;
     }
   }
+}
+
+TEST_F(Fidelity, RearSlipAngleIsATyresNotAKinematicCars) {
+  // TYRES.md: MuJoCo's plain friction gives slip angles ~10x too small. Rear axle slip angle at
+  // 15 m/s and 3 m/s^2: atan((vy - lr r) / vx) from the measurement, the same on both plants.
+  const double steer = SteerFor(bicycle_, 15.0, 3.0);
+  double slip[2];
+  Plant* plants[] = {&mujoco_, &bicycle_};
+  for (int i = 0; i < 2; ++i) {
+    SteadyCorner(*plants[i], 15.0, steer);
+    const Measurement m = plants[i]->Measure();
+    slip[i] = std::atan2(m.lateral_speed_mps - vehicle_.cg_to_rear_m * m.yaw_rate_radps, m.speed_mps);
+  }
+  std::printf("rear slip angle v=15 ay=3  mujoco=%.3f deg bicycle=%.3f deg  error=%.1f%%\n", slip[0] * 180.0 / M_PI,
+              slip[1] * 180.0 / M_PI, 100.0 * RelativeError(slip[0], slip[1]));
+  EXPECT_LT(slip[1], -0.005);  // the rear axle slides outwards by about a degree
+  EXPECT_LT(RelativeError(slip[0], slip[1]), 0.20);
+}
+
+TEST_F(Fidelity, UprightWithAllWheelsOnTheRoadThroughAManoeuvreMix) {
+  // Slalom, acceleration and braking (ScriptedRun): at every tick four tyres carry load and the
+  // chassis stays level within a few degrees.
+  mujoco_.Reset(VehicleState{Pose2{}, 6.0, 0.0});
+  double min_load = 1e9, min_up = 1.0;
+  for (int i = 0; i < 800; ++i) {
+    const double t = i * kTickS;
+    const double accel = t < 2.0 ? 1.5 : (t < 5.0 ? 0.0 : -3.0);
+    mujoco_.Apply(Command{t, accel, 0.12 * std::sin(1.5 * t)});
+    mujoco_.AdvanceTo(t + kTickS);
+    for (double load : mujoco_.wheel_loads_n()) min_load = std::min(min_load, load);
+    min_up = std::min(min_up, mujoco_.chassis_up_z());
+  }
+  std::printf("manoeuvre mix: smallest tyre load %.0f N, lowest up-axis z %.5f (tilt %.2f deg)\n", min_load, min_up,
+              std::acos(min_up) * 180.0 / M_PI);
+  EXPECT_GT(min_load, 500.0);
+  EXPECT_GT(min_up, std::cos(5.0 * M_PI / 180.0));
+  EXPECT_TRUE(mujoco_.status().ok()) << mujoco_.status().reason;
 }
 
 TEST_F(Fidelity, UndersteerGradientWithin30Percent) {
@@ -76,6 +115,27 @@ TEST_F(Fidelity, AccelerationRequestTrackedWithin10PercentAfter1s) {
     ASSERT_EQ(windows.size(), 30u);
     EXPECT_LT(worst, 0.15) << p->name();
   }
+}
+
+TEST_F(Fidelity, DriveSlipIsTheTyresSlipStiffness) {
+  // Accelerating at 1.5 m/s^2 the driven front tyres slip by about Fx / Kx (a percent or two, as
+  // real tyres do), the free-rolling rear ones hardly at all.
+  AccelerationWindows(mujoco_, 10.0, 1.5, 0.0, 2.0, 2.0);
+  const Measurement m = mujoco_.Measure();
+  const double r = vehicle_.wheel_radius_m;
+  const double front = 0.5 * (m.wheel_speed_radps[kFrontLeft] + m.wheel_speed_radps[kFrontRight]) * r / m.speed_mps - 1.0;
+  const double rear = 0.5 * (m.wheel_speed_radps[kRearLeft] + m.wheel_speed_radps[kRearRight]) * r / m.speed_mps - 1.0;
+  const VehicleModelConfig& c = bicycle_.config().model;
+  const TyreModel tyre(c.tyre);
+  const double transfer = c.vehicle.mass_kg * 1.5 * c.vehicle.cg_height_m / c.vehicle.wheelbase_m / 2.0;
+  const double fx = 0.5 * (c.equivalent_mass_kg() * 1.5 + LongitudinalController(c.longitudinal, c.vehicle, c.road_load,
+                                                                                c.equivalent_mass_kg())
+                                                             .RoadLoadForce(m.speed_mps));
+  const double expected = fx / tyre.SlipStiffness(c.static_front_wheel_load_n() - transfer);
+  std::printf("drive slip at 1.5 m/s^2: front %.2f%% (Fx/Kx %.2f%%), rear %.3f%%\n", 100.0 * front, 100.0 * expected,
+              100.0 * rear);
+  EXPECT_NEAR(front, expected, 0.25 * expected);
+  EXPECT_LT(std::abs(rear), 0.1 * expected);
 }
 
 TEST_F(Fidelity, BrakingFrom15AtThreeStopsWithin10PercentOfVSquaredOver2a) {
