@@ -54,6 +54,7 @@ std::vector<std::string> SplitList(const std::string& s) {
 
 // One planner run in the form issue 4 set for every planner of the Table I bench.
 struct RunRecord {
+  double time_ms = 0.0;   // the whole run, solution or not (printed, not in the JSON form)
   std::string scenario;
   std::string planner;
   std::uint64_t seed = 0;
@@ -107,6 +108,7 @@ std::vector<RunRecord> BenchLattice(const BenchWorld& w, int runs, double budget
   for (int i = 0; i < runs; ++i) {
     last = planner.Plan(w.scenario.start);
     RunRecord r;
+    r.time_ms = 1e3 * last.time_s;
     r.scenario = w.scenario.name;
     r.planner = "lattice";
     r.seed = w.scenario.seed + static_cast<std::uint64_t>(i);   // the lattice draws nothing: runs differ only in time
@@ -160,18 +162,21 @@ int BenchPlanners(const PlannersArgs& args) {
                 (world->scenario.goal.pose.position() - world->scenario.start.position()).norm());
     for (const std::string& planner : planners) {
       std::vector<RunRecord> runs = Planners().at(planner)(*world, args.runs, args.budget_s);
-      std::vector<double> times, lengths;
+      std::vector<double> times, lengths, run_times;
       std::map<std::string, int> statuses;
       for (const RunRecord& r : runs) {
         ++statuses[planning::ToString(r.status)];
+        run_times.push_back(r.time_ms);
         if (r.first_solution_ms) times.push_back(*r.first_solution_ms);
         if (r.final_length_m) lengths.push_back(*r.final_length_m);
       }
       std::string status;
       for (const auto& [s, n] : statuses) status += (status.empty() ? "" : ", ") + s + " " + std::to_string(n);
       if (times.empty()) {
-        std::printf("  %-8s %-9s runs %d: %s; no solution\n", world->scenario.name.c_str(), planner.c_str(),
-                    static_cast<int>(runs.size()), status.c_str());
+        const Stats t = StatsOf(run_times);
+        std::printf("  %-8s %-9s runs %d: %s; no solution (runs took median %.3f ms [min %.3f, max %.3f])\n",
+                    world->scenario.name.c_str(), planner.c_str(), static_cast<int>(runs.size()), status.c_str(),
+                    t.median, t.min, t.max);
       } else {
         const Stats t = StatsOf(times), l = StatsOf(lengths);
         std::printf("  %-8s %-9s runs %d: %s; solution time median %.3f ms [min %.3f, max %.3f]; length %.2f m\n",
