@@ -1,5 +1,5 @@
-// `autopath run SCENARIO [--controller NAME] [--plant mujoco|bicycle] [--seed N] [--out DIR]` and
-// `autopath validate FILE`.
+// `autopath run SCENARIO [--controller NAME] [--plant mujoco|bicycle] [--seed N] [--out DIR]
+// [--video FILE ...]` (the video flags: render/recorder_args.h) and `autopath validate FILE`.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -12,6 +12,7 @@
 #include "common/input_error.h"
 #include "config/controller_loader.h"
 #include "config/scenario_loader.h"
+#include "render/recorder_args.h"
 #include "sim/run_output.h"
 #include "sim/runner.h"
 #include "sim/world.h"
@@ -25,6 +26,7 @@ struct RunArgs {
   std::string plant = "mujoco";
   std::optional<std::uint64_t> seed;
   std::string out;
+  render::RecorderArgs video;
 };
 
 int Run(const RunArgs& args) {
@@ -43,7 +45,14 @@ int Run(const RunArgs& args) {
   setup.vehicle = vehicle;
   setup.control_period_s = 1.0 / controller_config.rate_hz;
   setup.clearance_m = [&truth](const Pose2& pose) { return truth.Distance(pose).distance_m; };
-  const sim::RunResult result = sim::RunClosedLoop(setup, *plant, *controller);
+  std::unique_ptr<render::VideoRecorder> recorder;
+  std::vector<sim::TickObserver*> observers;
+  if (args.video.any()) {
+    recorder = std::make_unique<render::VideoRecorder>(*plant, sc, map, setup.sensor_mount,
+                                                       render::ToRecorderOptions(args.video));
+    observers.push_back(recorder.get());
+  }
+  const sim::RunResult result = sim::RunClosedLoop(setup, *plant, *controller, observers);
 
   const std::string out = args.out.empty() ? "renders/" + sc.name : args.out;
   sim::WriteRunOutputs(out, result);
@@ -51,6 +60,7 @@ int Run(const RunArgs& args) {
   std::printf("%s: %s (%s) after %.1f s; %d collisions; min clearance %.2f m; wall %.2f s (%.0fx real time); wrote %s\n",
               sc.name.c_str(), m.success() ? "success" : "FAILED", m.end_reason.c_str(), m.sim_time_s, m.collisions,
               m.min_obstacle_distance_m, m.wall_time_s, m.wall_time_s > 0 ? m.sim_time_s / m.wall_time_s : 0.0, out.c_str());
+  if (recorder && !recorder->error().empty()) return 1;  // the recorder has said why on stderr
   return m.success() ? 0 : 1;
 }
 
@@ -65,6 +75,14 @@ void AddRunCommand(CLI::App& app, CommandFn* run) {
   cmd->add_option("--plant", args->plant, "vehicle plant")->check(CLI::IsMember(PlantNames()))->capture_default_str();
   cmd->add_option("--seed", args->seed, "overrides the scenario's seed");
   cmd->add_option("--out", args->out, "output folder for metrics.json and trajectory.csv (default renders/SCENARIO)");
+  render::RecorderArgs& v = args->video;
+  cmd->add_option("--video", v.video, "write an H.264 mp4 of the run to this file");
+  cmd->add_option("--camera", v.camera, "main view: chase, top or overview")->capture_default_str();
+  cmd->add_option("--inset", v.inset, "second view in an inset: chase, top or overview");
+  cmd->add_option("--size", v.size, "video frame size WxH")->capture_default_str();
+  cmd->add_option("--fps", v.fps, "video frames per second")->capture_default_str();
+  cmd->add_option("--quality", v.quality, "fast or full (shadows, reflections, anti-aliasing)")->capture_default_str();
+  cmd->add_option("--snapshot", v.snapshots, "T:FILE.png: the frame at sim time T as PNG (repeatable)");
   cmd->callback([args, run] { *run = [args] { return Run(*args); }; });
 }
 

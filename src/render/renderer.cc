@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/input_error.h"
+#include "plant/mujoco_errors.h"
 
 namespace autopath::render {
 namespace {
@@ -26,23 +27,6 @@ constexpr int kFullShadowSize = 2048; // shadow map side; MuJoCo's 4096 costs a 
 constexpr double kChaseNear_m = 0.3;
 constexpr double kFar_m = 2000.0;
 constexpr double kLineThickness_m = 0.02;  // boxes of polylines: at most this thick
-
-// MuJoCo reports errors through a global callback whose default prints, writes MUJOCO_LOG.TXT and
-// exits (DEPENDENCIES trap 4). While the renderer sets up, errors become exceptions.
-[[noreturn]] void ThrowMujocoError(const char* message) {
-  throw std::runtime_error(std::string("MuJoCo: ") + message);
-}
-
-class MujocoErrorScope {
- public:
-  MujocoErrorScope() : previous_(mju_user_error) { mju_user_error = ThrowMujocoError; }
-  ~MujocoErrorScope() { mju_user_error = previous_; }
-  MujocoErrorScope(const MujocoErrorScope&) = delete;
-  MujocoErrorScope& operator=(const MujocoErrorScope&) = delete;
-
- private:
-  void (*previous_)(const char*);
-};
 
 struct ModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
@@ -366,7 +350,7 @@ Renderer::Renderer(const mjModel* model, const RenderOptions& options) : impl_(s
       break;
   }
 
-  MujocoErrorScope errors;
+  plant::InstallMujocoErrorHandlers();  // MuJoCo errors throw plant::MujocoError (DEPENDENCIES trap 4)
   m.model.reset(mj_copyModel(nullptr, model));
   if (!m.model) throw std::runtime_error("render: mj_copyModel failed");
   mjModel* rm = m.model.get();

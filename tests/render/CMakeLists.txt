@@ -16,6 +16,11 @@ target_compile_definitions(render_test PRIVATE
   AUTOPATH_VIDEO_KILL_HELPER="$<TARGET_FILE:autopath_video_kill_helper>")
 add_dependencies(render_test autopath_video_kill_helper)
 
+autopath_test(render_recorder_test
+  SOURCES video_recorder_test.cc
+  DEPS autopath_render_test_support autopath::render_recorder autopath::config
+  LABELS render)
+
 # Rendered + encoded frames per second (not a test): build/<dir>/tests/render/autopath_bench_render
 add_executable(autopath_bench_render render_bench.cc)
 target_link_libraries(autopath_bench_render PRIVATE autopath_render_test_support benchmark::benchmark
