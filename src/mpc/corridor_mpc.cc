@@ -178,38 +178,53 @@ void CorridorMpc::ColdGuess(const MpcState& start, const std::vector<ReferencePo
 }
 
 bool CorridorMpc::ShiftWarmStart(const MpcState& start) {
-  int nearest = 0;
+  // Where the start lies along the previous trajectory, as a fractional state index tau.
+  const int N = config_.horizon;
+  double tau = 0.0;
   double best = std::numeric_limits<double>::infinity();
-  for (std::size_t j = 0; j < warm_positions_.size(); ++j) {
-    const double dist = (warm_positions_[j] - start.pose.position()).norm();
+  for (int j = 0; j < N; ++j) {
+    const Vec2 a = warm_positions_[j], ab = warm_positions_[j + 1] - a;
+    const double t = ab.squaredNorm() > 0.0 ? std::clamp((start.pose.position() - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0)
+                                            : 0.0;
+    const double dist = (a + t * ab - start.pose.position()).norm();
     if (dist < best) {
       best = dist;
-      nearest = static_cast<int>(j);
+      tau = j + t;
     }
   }
-  const int N = config_.horizon;
-  if (best > kWarmStartMaxOffsetM || nearest >= N) return false;
-  const double th_ref = nearest == 0 ? solver_->nlp->start[2] : warm_x_[V::kStageVars * (nearest - 1) + V::kTheta];
-  if (std::abs(WrapAngle(start.pose.yaw_rad - th_ref)) > 0.5) return false;
+  if (best > kWarmStartMaxOffsetM || tau > N - 2) return false;
   CorridorNlp& nlp = *solver_->nlp;
+  const int j0 = static_cast<int>(tau);
+  const double th_ref = j0 == 0 ? nlp.start[2] : warm_x_[V::kStageVars * (j0 - 1) + V::kTheta];
+  if (std::abs(WrapAngle(start.pose.yaw_rad - th_ref)) > 0.5) return false;
   const double d = config_.step_m, L = config_.wheelbase_m;
+  // New stage k is old stage k + tau, interpolated (primal and multipliers alike); past the old
+  // horizon, one straight step more at constant speed and steering with the last multipliers.
+  const auto blend = [&](const std::vector<double>& from, std::vector<double>* to, int width) {
+    for (int k = 0; k < N; ++k) {
+      const double i = k + tau;
+      const int lo = std::min(static_cast<int>(i), N - 1), hi = std::min(lo + 1, N - 1);
+      const double f = std::clamp(i - lo, 0.0, 1.0);
+      for (int e = 0; e < width; ++e) {
+        (*to)[width * k + e] = (1.0 - f) * from[width * lo + e] + f * from[width * hi + e];
+      }
+    }
+  };
+  blend(warm_x_, &nlp.x0, V::kStageVars);
+  blend(warm_z_l_, &nlp.z_l0, V::kStageVars);
+  blend(warm_z_u_, &nlp.z_u0, V::kStageVars);
+  blend(warm_lambda_, &nlp.lambda0, V::kStageCons);
   for (int k = 0; k < N; ++k) {
-    const int from = std::min(k + nearest, N - 1);
-    for (int i = 0; i < V::kStageVars; ++i) {
-      nlp.x0[V::kStageVars * k + i] = warm_x_[V::kStageVars * from + i];
-      nlp.z_l0[V::kStageVars * k + i] = warm_z_l_[V::kStageVars * from + i];
-      nlp.z_u0[V::kStageVars * k + i] = warm_z_u_[V::kStageVars * from + i];
-    }
-    for (int i = 0; i < V::kStageCons; ++i) nlp.lambda0[V::kStageCons * k + i] = warm_lambda_[V::kStageCons * from + i];
-    if (k + nearest >= N) {  // the tail: one straight step more at constant speed and steering
-      double* s = nlp.x0.data() + V::kStageVars * k;
-      const double* p = s - V::kStageVars;
-      s[V::kA] = 0.0;
-      s[V::kDpsi] = 0.0;
-      s[V::kX] = p[V::kX] + d * std::cos(p[V::kTheta]);
-      s[V::kY] = p[V::kY] + d * std::sin(p[V::kTheta]);
-      s[V::kTheta] = p[V::kTheta] + d * std::tan(p[V::kPsi]) / L;
-    }
+    if (k + tau <= N - 1) continue;
+    double* s = nlp.x0.data() + V::kStageVars * k;
+    const double* p = s - V::kStageVars;
+    s[V::kA] = 0.0;
+    s[V::kDpsi] = 0.0;
+    s[V::kX] = p[V::kX] + d * std::cos(p[V::kTheta]);
+    s[V::kY] = p[V::kY] + d * std::sin(p[V::kTheta]);
+    s[V::kTheta] = p[V::kTheta] + d * std::tan(p[V::kPsi]) / L;
+    s[V::kV] = p[V::kV];
+    s[V::kPsi] = p[V::kPsi];
   }
   nlp.warm = true;
   return true;

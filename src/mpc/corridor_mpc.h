@@ -24,9 +24,10 @@
 // - The start state is a parameter; its speed is clamped into [0, max_speed_mps] and its steering
 //   angle into +-max_steer_rad so the bounds are satisfiable. Stopping (v -> 0) is the caller's job:
 //   the spatial model needs v >= min_speed_mps > 0.
-// - Warm-start shift: the start is projected on the previous trajectory; the nearest state's index is
-//   the number of stages dropped. The tail is extended by one straight step at constant speed and
-//   steering, its multipliers copied from the last stage. A start more than warm_start_max_offset_m
+// - Warm-start shift: the start is projected on the previous trajectory, giving a fractional state
+//   index tau (the car moves about 0.4 m of a 1 m step per 20 Hz tick); the primal and the
+//   multipliers are shifted by tau, interpolated linearly between stages. Past the old horizon the
+//   tail continues straight at constant speed and steering, with the last stage's multipliers. A start more than warm_start_max_offset_m
 //   off the previous trajectory, or a failed previous tick, gives a cold start.
 // - The Ipopt wall-time limit (max_solver_time_s) is the one decision that depends on time; it is set
 //   well above a normal solve so results are reproducible.

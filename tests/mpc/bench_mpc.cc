@@ -1,0 +1,132 @@
+// MPC solve time per tick over a receding-horizon run (issue 6, item 4): the two-lane road with a
+// path that detours into the other lane around two barrels, 200 ticks at 20 Hz, the car moved along
+// each tick's plan by speed x 0.05 s. k = 4 fixed and the converged stop (k <= 4, plan moved < 1 mm)
+// run interleaved tick by tick in one process, each with its own MPC and warm starts, so both see the
+// same machine load. Reported as counters: median and 95th percentile of the wall time and of the
+// thread's CPU time per tick (ms), mean SCP iterations per tick, and ticks that were not solved.
+//
+// Run: build/<dir>/tests/mpc/autopath_bench_mpc
+#include <benchmark/benchmark.h>
+
+#include <time.h>
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+#include "mpc/corridor_mpc.h"
+#include "mpc/reference.h"
+#include "tests/corridor/test_road.h"
+
+namespace autopath::mpc {
+namespace {
+
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double Percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const std::size_t i = std::min(v.size() - 1, static_cast<std::size_t>(q * static_cast<double>(v.size() - 1) + 0.5));
+  return v[i];
+}
+
+// The state a fraction `t` of the way from trajectory[0] to trajectory[1].
+MpcState Advance(const MpcResult& r, double distance_m, double step_m) {
+  const double t = std::clamp(distance_m / step_m, 0.0, 1.0);
+  const MpcState& a = r.trajectory[0];
+  const MpcState& b = r.trajectory[1];
+  MpcState s;
+  s.pose = {a.pose.x_m + t * (b.pose.x_m - a.pose.x_m), a.pose.y_m + t * (b.pose.y_m - a.pose.y_m),
+            a.pose.yaw_rad + t * WrapAngle(b.pose.yaw_rad - a.pose.yaw_rad)};
+  s.speed_mps = a.speed_mps + t * (b.speed_mps - a.speed_mps);
+  s.steer_rad = b.steer_rad;
+  return s;
+}
+
+struct Run {
+  explicit Run(const MpcConfig& config) : mpc(config) {}
+  CorridorMpc mpc;
+  MpcState state{{0.0, 1.75, 0.0}, 8.0, 0.0};
+  double accel = 0.0;
+  std::vector<double> wall_ms, cpu_ms;
+  int iterations = 0;
+  int solver_iterations = 0;
+  int failed = 0;
+
+  void Tick(const corridor::Corridor& corridor, const SpeedProfile& speed) {
+    const std::vector<ReferencePoint> ref = BuildReference(corridor, state.pose.position(), speed, mpc.config());
+    const auto w0 = std::chrono::steady_clock::now();
+    const double c0 = ThreadCpuSeconds();
+    const MpcResult r = mpc.Solve(state, accel, ref, corridor);
+    cpu_ms.push_back(1e3 * (ThreadCpuSeconds() - c0));
+    wall_ms.push_back(1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count());
+    iterations += static_cast<int>(r.iterations.size());
+    for (const MpcIteration& it : r.iterations) solver_iterations += it.solver_iterations;
+    if (!r.IsSolutionUsable()) {
+      ++failed;
+      mpc.ResetWarmStart();
+      state.pose = ref.front().pose;  // keep the run going from the path
+      return;
+    }
+    accel = r.accel_command_mps2();
+    state = Advance(r, state.speed_mps * 0.05, mpc.config().step_m);
+  }
+};
+
+void BM_MpcTick(benchmark::State& st) {
+  const map::RoadMap road = testing_road::TwoLaneRoad(400.0);
+  const map::MapIndex index(road);
+  corridor::Corridor corridor(road, index, corridor::CorridorConfig{});
+  const auto lateral = [](double x) {
+    using testing_road::SmoothStep;
+    return 1.75 + 3.0 * (SmoothStep(x, 14.0, 26.0) - SmoothStep(x, 34.0, 46.0)) +
+           3.0 * (SmoothStep(x, 74.0, 86.0) - SmoothStep(x, 94.0, 106.0));
+  };
+  const auto lane = [&](double x) { return std::abs(lateral(x) - 1.75) < 0.05 ? 0 : -1; };
+  Obstacle b1, b2;
+  b1.kind = b2.kind = ObstacleKind::kBarrel;
+  b1.radius_m = b2.radius_m = 0.3;
+  b1.pose = {30.0, 2.0, 0.0};
+  b2.pose = {90.0, 1.5, 0.0};
+  std::string message;
+  if (!corridor.SetPath(testing_road::PathAlong(0.0, 300.0, lateral, lane), {b1, b2}, &message)) {
+    st.SkipWithError(message.c_str());
+    return;
+  }
+  const SpeedProfile speed{8.0, 0.7, 1.0};
+  MpcConfig fixed;
+  fixed.horizon = 40;
+  MpcConfig converged = fixed;
+  converged.stop_when_converged = true;
+  constexpr int kTicks = 200;
+  for (auto _ : st) {
+    Run a(fixed), b(converged);
+    for (int t = 0; t < kTicks; ++t) {
+      a.Tick(corridor, speed);
+      b.Tick(corridor, speed);
+    }
+    st.counters["k4_wall_median_ms"] = Percentile(a.wall_ms, 0.5);
+    st.counters["k4_wall_p95_ms"] = Percentile(a.wall_ms, 0.95);
+    st.counters["k4_cpu_median_ms"] = Percentile(a.cpu_ms, 0.5);
+    st.counters["k4_cpu_p95_ms"] = Percentile(a.cpu_ms, 0.95);
+    st.counters["k4_failed"] = a.failed;
+    st.counters["conv_wall_median_ms"] = Percentile(b.wall_ms, 0.5);
+    st.counters["conv_wall_p95_ms"] = Percentile(b.wall_ms, 0.95);
+    st.counters["conv_cpu_median_ms"] = Percentile(b.cpu_ms, 0.5);
+    st.counters["conv_cpu_p95_ms"] = Percentile(b.cpu_ms, 0.95);
+    st.counters["conv_scp_per_tick"] = static_cast<double>(b.iterations) / kTicks;
+    st.counters["conv_failed"] = b.failed;
+    st.counters["k4_ipopt_iters_per_tick"] = static_cast<double>(a.solver_iterations) / kTicks;
+    st.counters["conv_ipopt_iters_per_tick"] = static_cast<double>(b.solver_iterations) / kTicks;
+    st.counters["end_x_m"] = a.state.pose.x_m;
+  }
+}
+BENCHMARK(BM_MpcTick)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace autopath::mpc
+
+BENCHMARK_MAIN();
