@@ -5,3 +5,7 @@ autopath_module(config
 autopath_module(dbw_config
   SOURCES dbw_vehicle_loader.cc
   PUBLIC_DEPS autopath::config autopath::dbw)
+# The corridor and MPC section readers (owned with src/mpc): their own target so config does not pull in Ipopt.
+autopath_module(mpc_config
+  SOURCES mpc_config_loader.cc
+  PUBLIC_DEPS autopath::config autopath::mpc)

@@ -6,3 +6,6 @@ target_include_directories(autopath_mpc_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_executable(autopath_bench_mpc bench_mpc.cc)
 target_link_libraries(autopath_bench_mpc PRIVATE autopath::mpc benchmark::benchmark autopath::warnings)
 target_include_directories(autopath_bench_mpc PRIVATE ${PROJECT_SOURCE_DIR})
+autopath_test(autopath_mpc_config_test
+  SOURCES mpc_config_loader_test.cc
+  DEPS autopath::mpc_config)
