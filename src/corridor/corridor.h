@@ -116,7 +116,9 @@ class Corridor {
   // lane): where eq. (5) turns the tracking weight on.
   bool OnCentreline(int i) const { return on_centreline_[i]; }
 
-  // Arc length of the projection of `p` on the planner's path (clamped to [0, length]).
+  double length_m() const { return s_.empty() ? 0.0 : s_.back(); }
+
+  // Arc length of the projection of `p` on the planner's path (clamped to [0, length_m()]).
   double ProjectS(const Vec2& p) const;
 
   const std::vector<planning::PathPoint>& path() const { return path_; }

@@ -1,5 +1,5 @@
 autopath_test(autopath_mpc_test
-  SOURCES corridor_mpc_test.cc corridor_nlp_test.cc
+  SOURCES corridor_mpc_test.cc corridor_nlp_test.cc corridor_mpc_tracker_test.cc
   DEPS autopath::mpc PkgConfig::IPOPT)
 target_include_directories(autopath_mpc_test PRIVATE ${PROJECT_SOURCE_DIR})
 # The MPC's solve time per tick (issue 6, item 4); run by hand, not by ctest.
