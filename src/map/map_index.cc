@@ -1,6 +1,9 @@
 #include "map/map_index.h"
 
 #include <algorithm>
+// Boost 1.74's Geometry still includes its own deprecated boost/detail headers; the pragma message it
+// prints on every build is not ours to fix.
+#define BOOST_ALLOW_DEPRECATED_HEADERS
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
 #include <iterator>

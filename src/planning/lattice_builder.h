@@ -23,7 +23,8 @@ namespace autopath::planning {
 
 struct LatticeConfig {
   // 12 m is too tight for a 3.5 m lane at the default margin (radius 6.9 m < 7.0 m) and is kept for
-  // narrower lanes; 30 m keeps the lateral acceleration of a 3.5 m change at 11 m/s under 1.7 m/s^2.
+  // narrower lanes. The largest curvature of a 3.5 m change is 6 D / L^2: over 30 m it gives 2.8 m/s^2
+  // of lateral acceleration at 11 m/s (Table II allows 3), over 20 m the same at 7.5 m/s.
   std::vector<double> lane_change_lengths_m = {12.0, 20.0, 30.0};
   double lane_change_penalty_m = 2.0;
   double turn_radius_margin = 1.5;
