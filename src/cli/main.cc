@@ -4,6 +4,7 @@
 
 #include "cli/bench_planners.h"
 #include "cli/command.h"
+#include "cli/dbw_commands.h"
 #include "common/input_error.h"
 
 int main(int argc, char** argv) {
@@ -11,6 +12,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   autopath::cli::CommandFn run;
   autopath::cli::AddRunCommand(app, &run);
+  autopath::cli::AddDbwRunOptions(app);
+  autopath::cli::AddEmulateVehicleCommand(app, &run);
   autopath::cli::AddValidateCommand(app, &run);
   autopath::cli::AddBenchCommand(app, &run);
   try {
