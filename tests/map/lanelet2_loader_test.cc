@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
@@ -264,6 +265,19 @@ TEST(Lanelet2Loader, LoadsTheWholeKarlsruheExampleMap) {
   EXPECT_GT(with_successor, 300);
   EXPECT_GT(changeable, 20);
   EXPECT_EQ(map.regulatory_elements.size(), 9u);
+  int lights = 0;
+  for (const RegulatoryElement& reg : map.regulatory_elements) {
+    if (reg.kind != RegulatoryElement::Kind::kTrafficLight) continue;
+    ++lights;
+    EXPECT_FALSE(reg.ref_lines.empty()) << reg.source_id;   // the stop line
+    EXPECT_FALSE(reg.refers.empty()) << reg.source_id;      // the lights
+    EXPECT_FALSE(reg.lanes.empty()) << reg.source_id;       // the lanelets that obey it
+    for (int lane : reg.lanes) {
+      const auto& regs = map.lanes[lane].regulatory_elements;
+      EXPECT_NE(std::find(regs.begin(), regs.end(), static_cast<int>(&reg - map.regulatory_elements.data())), regs.end());
+    }
+  }
+  EXPECT_GE(lights, 5);
   EXPECT_EQ(map.parking_lots.size() + map.areas.size(), 76u);   // the multipolygons
   // The file's nodes span lat 49.00179 to 49.01115 and lon 8.41195 to 8.45876: about 0.87 to 4.30 km
   // east and 0.20 to 1.24 km north of (49.0, 8.4).
