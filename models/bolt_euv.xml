@@ -75,8 +75,15 @@
       <!-- Collision body: the 4.306 x 1.770 footprint (0.771 m rear overhang, 0.86 m front),
            from 0.17 m ground clearance; the cabin above it. -->
       <geom name="body_lower" type="box" pos="1.382 0 0.2365" size="2.153 0.885 0.39" material="bolt_paint"/>
-      <geom name="body_cabin" type="box" pos="1.25 0 0.965" size="1.35 0.78 0.3275" material="bolt_glass"/>
-      <geom class="bolt_visual" type="box" pos="1.25 0 1.272" size="1.2 0.74 0.02" material="bolt_paint"/>
+      <geom name="body_cabin" type="box" pos="1.2 0 0.965" size="1.3 0.76 0.3275" material="bolt_paint"/>
+      <!-- Glass: windscreen and rear window raked, side windows and a black roof band. -->
+      <geom class="bolt_visual" type="box" pos="2.52 0 0.93" size="0.02 0.72 0.3" euler="0 -0.75 0" material="bolt_glass"/>
+      <geom class="bolt_visual" type="box" pos="-0.12 0 0.98" size="0.02 0.7 0.24" euler="0 0.35 0" material="bolt_glass"/>
+      <geom class="bolt_visual" type="box" pos="1.2 0.762 1.02" size="1.15 0.005 0.2" material="bolt_glass"/>
+      <geom class="bolt_visual" type="box" pos="1.2 -0.762 1.02" size="1.15 0.005 0.2" material="bolt_glass"/>
+      <geom class="bolt_visual" type="box" pos="1.2 0 1.293" size="1.1 0.6 0.005" material="bolt_glass"/>
+      <geom class="bolt_visual" type="box" pos="3.2 0 0.628" size="0.33 0.8 0.01" euler="0 0.12 0" material="bolt_paint"/>
+      <geom class="bolt_visual" type="box" pos="3.54 0 0.3" size="0.012 0.5 0.06" material="bolt_trim"/>
       <geom class="bolt_visual" type="box" pos="3.53 0.62 0.45" size="0.01 0.17 0.05" material="bolt_head_lamp"/>
       <geom class="bolt_visual" type="box" pos="3.53 -0.62 0.45" size="0.01 0.17 0.05" material="bolt_head_lamp"/>
       <geom class="bolt_visual" type="box" pos="-0.775 0.66 0.5" size="0.01 0.14 0.06" material="bolt_tail_lamp"/>
