@@ -33,7 +33,12 @@
 //   well above a normal solve so results are reproducible.
 //
 // Ipopt is created and initialised once per CorridorMpc (Initialize(""), so no ipopt.opt is read);
-// the options are those of shared/MPC-IPOPT.md. Solve never throws. Not thread-safe.
+// the options are those of shared/MPC-IPOPT.md (sb yes, exact Hessian, mumps_mem_percent 5, and on
+// warm solves warm_start_init_point with every push/frac 1e-6 and mu_init 1e-6), with two findings:
+// mehrotra_algorithm is on for warm solves only (cold solves with it ran out of iterations on the
+// infeasible-start and cut-corner cases), and never in the restoration phase
+// (resto.mehrotra_algorithm no): Ipopt 3.11 segfaults in PDSearchDirCalculator::ComputeSearchDirection
+// when the restoration phase runs with Mehrotra's algorithm. Solve never throws. Not thread-safe.
 #pragma once
 
 #include <memory>
