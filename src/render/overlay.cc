@@ -45,10 +45,16 @@ Polyline LaneLine(std::vector<Vec2> points_m, LineStyle style, const Rgba& color
   return line;
 }
 
-Region CorridorRegion(const std::vector<Vec2>& left_m, const std::vector<Vec2>& right_m) {
+Region Band(const std::vector<Vec2>& left_m, const std::vector<Vec2>& right_m) {
   Region region;
   region.vertices_m = left_m;
   region.vertices_m.insert(region.vertices_m.end(), right_m.rbegin(), right_m.rend());
+  region.band_left_count = left_m.size();
+  return region;
+}
+
+Region CorridorRegion(const std::vector<Vec2>& left_m, const std::vector<Vec2>& right_m) {
+  Region region = Band(left_m, right_m);
   region.fill = palette::kCorridor;
   region.outline = palette::kCorridorEdge;
   region.outline_width_m = 0.08;
@@ -84,6 +90,60 @@ std::vector<TextLine> StatusText(double time_s, double speed_mps, double steer_r
           {"speed", Fixed(speed_mps, 2, "m/s")},
           {"steering", Fixed(steer_rad * 180.0 / M_PI, 1, "deg")},
           {"controller", status}};
+}
+
+namespace {
+
+// Arc length at each point over the whole length (all 0 for a line of length 0).
+std::vector<double> NormalisedArcLength(const std::vector<Vec2>& points) {
+  std::vector<double> u(points.size(), 0.0);
+  for (size_t i = 1; i < points.size(); ++i) u[i] = u[i - 1] + (points[i] - points[i - 1]).norm();
+  if (!u.empty() && u.back() > 0.0) {
+    for (double& x : u) x /= u.back();
+  }
+  return u;
+}
+
+bool IsConvex(const std::vector<Vec2>& v) {
+  const size_t n = v.size();
+  int sign = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 a = v[(i + 1) % n] - v[i], b = v[(i + 2) % n] - v[(i + 1) % n];
+    const double cross = a.x() * b.y() - a.y() * b.x();
+    if (std::abs(cross) <= 1e-12 * (a.squaredNorm() + b.squaredNorm())) continue;  // collinear
+    const int s = cross > 0.0 ? 1 : -1;
+    if (sign != 0 && s != sign) return false;
+    sign = s;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<std::array<Vec2, 3>> CoverTriangles(const Region& region) {
+  const std::vector<Vec2>& v = region.vertices_m;
+  std::vector<std::array<Vec2, 3>> triangles;
+  if (v.size() < 3) return triangles;
+  const size_t a = region.band_left_count;
+  if (a >= 1 && a < v.size() && (a >= 2 || v.size() - a >= 2)) {
+    const std::vector<Vec2> left(v.begin(), v.begin() + static_cast<long>(a));
+    const std::vector<Vec2> right(v.rbegin(), v.rbegin() + static_cast<long>(v.size() - a));
+    const std::vector<double> ul = NormalisedArcLength(left), ur = NormalisedArcLength(right);
+    size_t i = 0, j = 0;
+    while (i + 1 < left.size() || j + 1 < right.size()) {
+      if (j + 1 >= right.size() || (i + 1 < left.size() && ul[i + 1] <= ur[j + 1])) {
+        triangles.push_back({left[i], left[i + 1], right[j]});
+        ++i;
+      } else {
+        triangles.push_back({left[i], right[j + 1], right[j]});
+        ++j;
+      }
+    }
+    return triangles;
+  }
+  if (!IsConvex(v)) return triangles;
+  for (size_t i = 1; i + 1 < v.size(); ++i) triangles.push_back({v[0], v[i], v[i + 1]});
+  return triangles;
 }
 
 std::vector<std::vector<Vec2>> DrawnPieces(const Polyline& line) {

@@ -5,6 +5,7 @@
 // plane z = 0): the caller fills it each tick, the Renderer draws it; no MuJoCo in here.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -49,9 +50,13 @@ struct Polyline {
 
 // A simple polygon (either winding, convex or not) filled with `fill` when fill.a > 0 and outlined
 // with `outline` when outline_width_m > 0. Filled translucently over the ground and hidden behind
-// solid bodies.
+// solid bodies. A band (a corridor, a lane: the area between two lines) sets `band_left_count`: the
+// first band_left_count vertices are one side in order, the rest the other side coming back; it is
+// then filled as triangles between its two sides, which is much cheaper to draw than a general
+// polygon.
 struct Region {
   std::vector<Vec2> vertices_m;
+  size_t band_left_count = 0;
   Rgba fill{0.0f, 0.0f, 0.0f, 0.0f};
   Rgba outline = palette::kPath;
   double outline_width_m = 0.0;
@@ -85,6 +90,8 @@ struct Overlay {
 Polyline PlannedPath(std::vector<Vec2> points_m);
 // Road paint: 0.15 m wide, flush with the ground.
 Polyline LaneLine(std::vector<Vec2> points_m, LineStyle style, const Rgba& color);
+// The band between two lines given in the same direction (left forward, then right back).
+Region Band(const std::vector<Vec2>& left_m, const std::vector<Vec2>& right_m);
 // The corridor between two boundaries given in the same direction of travel: green, outlined.
 Region CorridorRegion(const std::vector<Vec2>& left_m, const std::vector<Vec2>& right_m);
 // The sensor's field of view as a circular sector at `sensor`: opening `fov_rad`, `range_m` deep.
@@ -94,6 +101,11 @@ enum class BoundarySide { kLeft, kRight };
 PointSet BoundaryPoints(std::vector<Vec2> points_m, BoundarySide side);
 // time, speed, steering angle (degrees at the road wheels) and the controller's status.
 std::vector<TextLine> StatusText(double time_s, double speed_mps, double steer_rad, const std::string& status);
+
+// Triangles covering `region` exactly once, when that is cheap to know: a band's zipper between its
+// two sides (by arc length along each), a convex polygon's fan. Empty for any other polygon (the
+// renderer then fills it by the even-odd rule with the stencil buffer) and for fewer than 3 points.
+std::vector<std::array<Vec2, 3>> CoverTriangles(const Region& region);
 
 // The straight pieces a polyline is drawn with, as a list of point runs: the whole line when solid
 // (closed lines repeat the first point at the end); when dashed, runs of dash_m every dash_m + gap_m

@@ -26,7 +26,8 @@ constexpr int kFullSamples = 4;       // 4x MSAA
 constexpr int kFullShadowSize = 2048; // shadow map side; MuJoCo's 4096 costs a third more on llvmpipe
 constexpr double kChaseNear_m = 0.3;
 constexpr double kFar_m = 2000.0;
-constexpr double kLineThickness_m = 0.02;  // boxes of polylines: at most this thick
+constexpr double kLineThickness_m = 0.02;
+constexpr double kPlaneGridQuads = 20.0;  // grid lines across a plane's half size  // boxes of polylines: at most this thick
 
 struct ModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
@@ -262,8 +263,6 @@ struct Renderer::Impl {
     glViewport(view.rect.left, view.rect.bottom, view.rect.width, view.rect.height);
     glEnable(GL_SCISSOR_TEST);
     glScissor(view.rect.left, view.rect.bottom, view.rect.width, view.rect.height);
-    glClearStencil(0);
-    glClear(GL_STENCIL_BUFFER_BIT);
     glMatrixMode(GL_PROJECTION);
     const Eigen::Matrix4d projection = view.Projection();
     glLoadMatrixd(projection.data());
@@ -280,7 +279,6 @@ struct Renderer::Impl {
     glDepthMask(GL_FALSE);
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(-1.0f, -4.0f);
-    glEnable(GL_STENCIL_TEST);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     auto fan = [](const Region& r) {
@@ -288,9 +286,29 @@ struct Renderer::Impl {
       for (const Vec2& v : r.vertices_m) glVertex3d(v.x(), v.y(), r.z_m);
       glEnd();
     };
+    bool stencil_cleared = false;
     for (const Region& r : regions) {
       if (!(r.fill.a > 0.0f) || r.vertices_m.size() < 3) continue;
-      // Pass 1: every fan triangle over a pixel flips its stencil; odd coverage is inside.
+      const std::vector<std::array<Vec2, 3>> cover = CoverTriangles(r);
+      glColor4f(r.fill.r, r.fill.g, r.fill.b, r.fill.a);
+      if (!cover.empty()) {
+        // Each pixel covered once: one blended pass.
+        glDisable(GL_STENCIL_TEST);
+        glBegin(GL_TRIANGLES);
+        for (const auto& t : cover) {
+          for (const Vec2& p : t) glVertex3d(p.x(), p.y(), r.z_m);
+        }
+        glEnd();
+        continue;
+      }
+      // Any other polygon, by the even-odd rule. Pass 1: every fan triangle over a pixel flips its
+      // stencil; odd coverage is inside.
+      if (!stencil_cleared) {
+        glClearStencil(0);
+        glClear(GL_STENCIL_BUFFER_BIT);  // within the scissor: this view only
+        stencil_cleared = true;
+      }
+      glEnable(GL_STENCIL_TEST);
       glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
       glStencilFunc(GL_ALWAYS, 0, 0xff);
       glStencilOp(GL_KEEP, GL_KEEP, GL_INVERT);
@@ -299,7 +317,6 @@ struct Renderer::Impl {
       glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
       glStencilFunc(GL_NOTEQUAL, 0, 0xff);
       glStencilOp(GL_ZERO, GL_ZERO, GL_ZERO);
-      glColor4f(r.fill.r, r.fill.g, r.fill.b, r.fill.a);
       fan(r);
     }
     glDisable(GL_STENCIL_TEST);
@@ -360,6 +377,15 @@ Renderer::Renderer(const mjModel* model, const RenderOptions& options) : impl_(s
   const bool full = options.quality == Quality::kFull;
   rm->vis.quality.offsamples = full ? kFullSamples : 0;
   rm->vis.quality.shadowsize = kFullShadowSize;
+  // MuJoCo draws a plane as a grid of size[2]-spaced quads (up to hundreds a side), lit per vertex:
+  // with only directional lights a coarse grid looks the same and costs a third less a frame.
+  bool all_directional = true;
+  for (int l = 0; l < rm->nlight; ++l) all_directional = all_directional && rm->light_directional[l];
+  for (int g = 0; g < rm->ngeom && all_directional; ++g) {
+    if (rm->geom_type[g] != mjGEOM_PLANE) continue;
+    mjtNum* size = rm->geom_size + 3 * g;
+    size[2] = std::max(size[2], std::max(size[0], size[1]) / kPlaneGridQuads);
+  }
 
   // RGBA, 24-bit depth, 8-bit stencil (the region fill needs it), 8-bit accumulation.
   m.osmesa = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
@@ -376,6 +402,16 @@ Renderer::Renderer(const mjModel* model, const RenderOptions& options) : impl_(s
     throw std::runtime_error("render: MuJoCo's offscreen buffer is " + std::to_string(m.con.offWidth) + "x" +
                              std::to_string(m.con.offHeight) + ", not the " + std::to_string(w) + "x" +
                              std::to_string(h) + " asked for");
+  }
+  if (!full) {
+    // MuJoCo samples textures trilinearly; on llvmpipe that is most of a textured ground's cost
+    // (seen: 42 ms a 1280x720 frame against 19 ms with one mip level sampled bilinearly).
+    for (int t = 0; t < m.con.ntexture; ++t) {
+      const bool cube = m.con.textureType[t] == mjTEXTURE_SKYBOX;
+      glBindTexture(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D, m.con.texture[t]);
+      glTexParameteri(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
+                      cube ? GL_LINEAR : GL_LINEAR_MIPMAP_NEAREST);
+    }
   }
   GLint stencil_bits = 0;
   glGetIntegerv(GL_STENCIL_BITS, &stencil_bits);

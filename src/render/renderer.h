@@ -11,9 +11,15 @@
 // Overlay primitives: polylines and points are mjvGeom user geoms appended to the mjvScene after
 // mjv_updateScene (flat boxes and spheres, lit and depth-tested like the model's geoms); filled
 // regions are drawn after mjr_render with fixed-function OpenGL into the same framebuffer, using
-// the same camera: a stencil pass with GL_INVERT fills any simple polygon (convex or not) by the
-// even-odd rule without triangulating it, then a translucent pass colours the marked pixels. The
-// text block is mjr_overlay in the frame's top-left corner.
+// the same camera and depth buffer. Bands (lanes, corridors) and convex polygons (the sensor cone)
+// go as triangles covering each pixel once (CoverTriangles), in one blended pass; any other polygon
+// is filled by the even-odd rule without triangulating it: a stencil pass with GL_INVERT over its
+// fan, then a blended pass over the marked pixels. The text block is mjr_overlay in the frame's
+// top-left corner.
+//
+// Speed on llvmpipe (tests/render/render_bench.cc): the renderer coarsens its copy's plane grids
+// when every light is directional (same look), and in kFast quality samples textures from one mip
+// level instead of trilinearly.
 //
 // Not thread-safe; one Renderer per thread. Several Renderers may live in one thread: each makes
 // its OSMesa context current before drawing.

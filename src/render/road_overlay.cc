@@ -15,9 +15,7 @@ std::vector<Region> RoadSurface(const map::RoadMap& map) {
   std::vector<Region> regions;
   for (const map::Lane& lane : map.lanes) {
     if (!lane.car_allowed || lane.left.points.size() < 2 || lane.right.points.size() < 2) continue;
-    Region region;
-    region.vertices_m = lane.left.points;
-    region.vertices_m.insert(region.vertices_m.end(), lane.right.points.rbegin(), lane.right.points.rend());
+    Region region = Band(lane.left.points, lane.right.points);
     region.fill = kAsphalt;
     region.z_m = kAsphaltZ_m;
     regions.push_back(std::move(region));

@@ -9,6 +9,11 @@ extern "C" {
 
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <thread>
+#include <vector>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -87,9 +92,76 @@ struct VideoWriter::Impl {
   std::unique_ptr<AVFrame, FrameDeleter> frame;
   std::unique_ptr<AVPacket, PacketDeleter> packet;
   std::unique_ptr<SwsContext, SwsDeleter> sws;
-  int frames = 0;
+  int frames = 0;            // handed to Write()
   bool finished = false;
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+
+  // The encoder runs on its own thread so that colour conversion and x264 overlap with rendering
+  // the next frame. Write() copies the frame into a free slot (at most kSlots frames wait) and
+  // returns; the worker converts, encodes and writes in order. Its first error is kept and thrown
+  // by the next Write() or Finish().
+  static constexpr size_t kSlots = 2;
+  std::mutex mutex;
+  std::condition_variable changed;
+  std::deque<std::vector<std::uint8_t>> queued;  // frames waiting, oldest first
+  std::vector<std::vector<std::uint8_t>> spare;  // buffers to reuse
+  bool closing = false;       // no more frames will come
+  std::string worker_error;
+  std::thread worker;
+
+  void Work() {
+    std::vector<std::uint8_t> rgb;
+    for (int index = 0;; ++index) {
+      {
+        std::unique_lock lock(mutex);
+        changed.wait(lock, [&] { return !queued.empty() || closing; });
+        if (queued.empty()) return;  // closing and drained
+        rgb = std::move(queued.front());
+        queued.pop_front();
+      }
+      try {
+        Convert(rgb.data(), index);
+        Encode(frame.get());
+      } catch (const std::exception& e) {
+        std::lock_guard lock(mutex);
+        worker_error = e.what();
+        queued.clear();
+        closing = true;
+        changed.notify_all();
+        return;
+      }
+      std::lock_guard lock(mutex);
+      spare.push_back(std::move(rgb));
+      changed.notify_all();
+    }
+  }
+
+  void Convert(const std::uint8_t* rgb, int index) {
+    Check(av_frame_make_writable(frame.get()), "av_frame_make_writable");
+    const std::uint8_t* src[1] = {rgb};
+    const int src_stride[1] = {3 * width};
+    sws_scale(sws.get(), src, src_stride, 0, height, frame->data, frame->linesize);
+    frame->pts = index;
+  }
+
+  // Lets the worker drain the queue and stop; returns its error, if any.
+  std::string StopWorker() {
+    {
+      std::lock_guard lock(mutex);
+      closing = true;
+    }
+    changed.notify_all();
+    if (worker.joinable()) worker.join();
+    return worker_error;
+  }
+
+  ~Impl() {
+    {
+      std::lock_guard lock(mutex);
+      queued.clear();  // not finished: what waits is dropped with the file
+    }
+    StopWorker();
+  }
 
   // Sends `f` (nullptr flushes) and writes every packet the encoder hands back.
   void Encode(const AVFrame* f) {
@@ -174,9 +246,11 @@ VideoWriter::VideoWriter(const std::filesystem::path& target, int width, int hei
   m.sws.reset(sws_getContext(width, height, AV_PIX_FMT_RGB24, width, height, AV_PIX_FMT_YUV420P, SWS_BILINEAR,
                              nullptr, nullptr, nullptr));
   if (!m.sws) throw std::runtime_error("video: sws_getContext failed");
+  m.worker = std::thread([&m] { m.Work(); });
 }
 
-VideoWriter::~VideoWriter() = default;  // without Finish(): OutputFile removes the temporary file
+// Without Finish(): the worker stops (Impl's destructor) and OutputFile removes the temporary file.
+VideoWriter::~VideoWriter() = default;
 
 void VideoWriter::Write(const Image& image) {
   Impl& m = *impl_;
@@ -187,12 +261,19 @@ void VideoWriter::Write(const Image& image) {
                                 std::to_string(image.height) + ", the video " + std::to_string(m.width) + "x" +
                                 std::to_string(m.height));
   }
-  Check(av_frame_make_writable(m.frame.get()), "av_frame_make_writable");
-  const std::uint8_t* src[1] = {image.rgb.data()};
-  const int src_stride[1] = {3 * m.width};
-  sws_scale(m.sws.get(), src, src_stride, 0, m.height, m.frame->data, m.frame->linesize);
-  m.frame->pts = m.frames;
-  m.Encode(m.frame.get());
+  {
+    std::unique_lock lock(m.mutex);
+    m.changed.wait(lock, [&] { return m.queued.size() < Impl::kSlots || !m.worker_error.empty(); });
+    if (!m.worker_error.empty()) throw std::runtime_error(m.worker_error);
+    std::vector<std::uint8_t> slot;
+    if (!m.spare.empty()) {
+      slot = std::move(m.spare.back());
+      m.spare.pop_back();
+    }
+    slot.assign(image.rgb.begin(), image.rgb.end());
+    m.queued.push_back(std::move(slot));
+  }
+  m.changed.notify_all();
   ++m.frames;
   const int every = std::max(1, static_cast<int>(m.options.progress_every_s * m.options.fps));
   if (m.options.progress && m.frames % every == 0) {
@@ -204,11 +285,13 @@ void VideoWriter::Write(const Image& image) {
 void VideoWriter::Finish() {
   Impl& m = *impl_;
   if (m.finished) throw std::logic_error("video: Finish() called twice");
+  m.finished = true;
+  const std::string error = m.StopWorker();
+  if (!error.empty()) throw std::runtime_error(error);
   m.Encode(nullptr);
   Check(av_write_trailer(m.format.get()), "writing the mp4 index");
   Check(avio_closep(&m.format->pb), "closing the file");
   m.file.Commit();
-  m.finished = true;
   if (m.options.progress) {
     std::fprintf(stderr, "video %s: done, %d frames, %.2f s at %d frames/s, %dx%d\n", m.file.target().c_str(),
                  m.frames, static_cast<double>(m.frames) / m.options.fps, m.options.fps, m.width, m.height);

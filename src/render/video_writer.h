@@ -35,13 +35,15 @@ class VideoWriter {
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
-  // Encodes `frame` as the next frame. Throws std::invalid_argument if its size is not the writer's,
-  // std::runtime_error if encoding or writing fails, std::logic_error after Finish().
+  // Queues `frame` as the next frame and returns (a worker thread converts and encodes it while the
+  // caller renders the next; at most two frames wait). Throws std::invalid_argument if its size is
+  // not the writer's, std::runtime_error if encoding or writing an earlier frame failed,
+  // std::logic_error after Finish().
   void Write(const Image& frame);
   // Flushes the encoder, writes the mp4 index and renames the file onto the target.
   void Finish();
 
-  int frames_written() const;
+  int frames_written() const;  // frames handed to Write()
   const std::filesystem::path& target() const;
 
  private:

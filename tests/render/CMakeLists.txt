@@ -23,5 +23,6 @@ autopath_test(render_recorder_test
 
 # Rendered + encoded frames per second (not a test): build/<dir>/tests/render/autopath_bench_render
 add_executable(autopath_bench_render render_bench.cc)
-target_link_libraries(autopath_bench_render PRIVATE autopath_render_test_support benchmark::benchmark
-  autopath::warnings)
+target_link_libraries(autopath_bench_render PRIVATE autopath::render_recorder autopath::config
+  mujoco::mujoco benchmark::benchmark autopath::warnings)
+target_compile_definitions(autopath_bench_render PRIVATE AUTOPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

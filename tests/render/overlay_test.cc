@@ -89,6 +89,35 @@ TEST(OverlayBuildersTest, CorridorWalksLeftForwardThenRightBack) {
   EXPECT_TRUE(corridor.vertices_m[2].isApprox(Vec2(5, -1)));
 }
 
+double Area(const std::vector<std::array<Vec2, 3>>& triangles) {
+  double area = 0.0;
+  for (const auto& t : triangles) {
+    const Vec2 a = t[1] - t[0], b = t[2] - t[0];
+    area += 0.5 * std::abs(a.x() * b.y() - a.y() * b.x());
+  }
+  return area;
+}
+
+TEST(CoverTrianglesTest, ABandIsZippedBetweenItsSidesWithoutOverlap) {
+  // 10 m x 2 m, the left side sampled every metre, the right side only at its ends.
+  std::vector<Vec2> left;
+  for (int i = 0; i <= 10; ++i) left.push_back({static_cast<double>(i), 1.0});
+  const Region band = Band(left, {{0.0, -1.0}, {10.0, -1.0}});
+  const auto triangles = CoverTriangles(band);
+  EXPECT_EQ(triangles.size(), 11u);  // (11 - 1) + (2 - 1)
+  EXPECT_NEAR(Area(triangles), 20.0, 1e-9);
+}
+
+TEST(CoverTrianglesTest, AConvexPolygonIsAFanAndAConcaveOneIsLeftToTheStencil) {
+  const Region cone = SensorConeRegion({0.0, 0.0, 0.0}, 10.0, M_PI / 2.0);
+  EXPECT_NEAR(Area(CoverTriangles(cone)), 0.25 * M_PI * 100.0, 0.01 * 25.0 * M_PI);
+  Region l_shape;
+  l_shape.vertices_m = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
+  EXPECT_TRUE(CoverTriangles(l_shape).empty());
+  const Region wide = SensorConeRegion({0.0, 0.0, 0.0}, 10.0, 1.5 * M_PI);  // not convex
+  EXPECT_TRUE(CoverTriangles(wide).empty());
+}
+
 TEST(OverlayBuildersTest, StatusTextShowsUnits) {
   const auto text = StatusText(12.345, 8.0, M_PI / 18.0, "tracking");
   ASSERT_EQ(text.size(), 4u);

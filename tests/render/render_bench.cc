@@ -1,53 +1,84 @@
 // Rendered and encoded frames per second, the cost of a video: 1280x720 and 640x360, full and fast
-// quality, side by side in one run. Each iteration moves the car, renders the chase view with a
-// road's worth of overlay (lane lines, path, corridor, sensor cone, boundary points, text) and
-// encodes the frame with libx264 (preset veryfast). "RenderOnly" and "EncodeOnly" split the cost.
+// quality, side by side in one run, on the scene a run films: the MuJoCo Bolt on the demo road
+// (scenarios/demo_curve.yaml: asphalt, lane lines, the parked car) with the lane follower's path,
+// the sensor cone and the status text, the car driving along its lane. RenderAndEncode is what
+// `autopath run --video` pays per frame; RenderOnly and EncodeOnly (libx264, preset veryfast)
+// split it.
 //
 //   build/<dir>/tests/render/autopath_bench_render
 //
-// items_per_second is frames per second (wall clock: llvmpipe and libx264 use every core).
+// items_per_second is frames per second of wall-clock time. CPU is the whole process's CPU time
+// per frame (llvmpipe and libx264 run threads on every core), so on a shared machine
+// 2 cores / CPU time is what the frame rate would be with both cores free.
 #include <benchmark/benchmark.h>
+#include <mujoco/mujoco.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <memory>
 
+#include "config/scenario_loader.h"
+#include "perception/perception.h"
+#include "plant/mujoco_plant.h"
 #include "render/renderer.h"
+#include "render/road_overlay.h"
 #include "render/video_writer.h"
-#include "test_scene.h"
+#include "sim/world.h"
 
 namespace autopath::render {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A two-lane road 200 m long with a gentle left bend, and what the stack would draw on it.
-Overlay RoadOverlay(double car_x_m) {
-  auto centre_y = [](double x) { return 0.0008 * x * x; };
-  std::vector<Vec2> right, middle, left, path, corridor_left, corridor_right;
-  for (double x = -50.0; x <= 150.0; x += 2.0) {
-    right.push_back({x, centre_y(x) - 3.5});
-    middle.push_back({x, centre_y(x)});
-    left.push_back({x, centre_y(x) + 3.5});
-    if (x >= car_x_m && x <= car_x_m + 60.0) {
-      path.push_back({x, centre_y(x) - 1.75});
-      corridor_left.push_back({x, centre_y(x) - 0.3});
-      corridor_right.push_back({x, centre_y(x) - 3.2});
-    }
+// The demo road, the Bolt placed along lane 0's centreline, and what a run draws.
+class DemoScene {
+ public:
+  DemoScene()
+      : sc_(config::LoadScenario(std::string(AUTOPATH_SOURCE_DIR) + "/scenarios/demo_curve.yaml")),
+        map_(sim::BuildMap(sc_)),
+        plant_(plant::MujocoPlantConfig{}, sc_.obstacles),
+        data_(mj_makeData(plant_.model())) {
+    mju_copy(data_->qpos, plant_.data()->qpos, plant_.model()->nq);
+    chassis_qpos_ = plant_.model()->jnt_qposadr[mj_name2id(plant_.model(), mjOBJ_JOINT, "chassis_free")];
+    road_.regions = RoadSurface(map_);
+    road_.polylines = LaneMarkings(map_);
   }
-  Overlay overlay;
-  overlay.polylines.push_back(LaneLine(right, LineStyle::kSolid, palette::kLaneWhite));
-  overlay.polylines.push_back(LaneLine(middle, LineStyle::kDashed, palette::kLaneYellow));
-  overlay.polylines.push_back(LaneLine(left, LineStyle::kSolid, palette::kLaneWhite));
-  overlay.polylines.push_back(PlannedPath(path));
-  overlay.regions.push_back(CorridorRegion(corridor_left, corridor_right));
-  overlay.regions.push_back(SensorConeRegion({car_x_m, centre_y(car_x_m) - 1.75, 0.0}, 40.0, 2.0));
-  overlay.points.push_back(BoundaryPoints(corridor_left, BoundarySide::kLeft));
-  overlay.points.push_back(BoundaryPoints(corridor_right, BoundarySide::kRight));
-  overlay.text = StatusText(car_x_m / 10.0, 10.0, 0.02, "tracking");
-  return overlay;
-}
+  ~DemoScene() { mj_deleteData(data_); }
+
+  const mjModel* model() const { return plant_.model(); }
+  mjData* data() { return data_; }
+
+  // Puts the car at map point `i` of lane 0 (wrapping round) and returns the overlay of that tick.
+  Overlay Place(int i) {
+    const map::Lane& lane = map_.lanes[0];
+    const int k = i % (lane.num_points - 40);
+    const Pose2 pose = map_.point(0, k).pose;
+    data_->qpos[chassis_qpos_] = pose.x_m;
+    data_->qpos[chassis_qpos_ + 1] = pose.y_m;
+    data_->qpos[chassis_qpos_ + 3] = std::cos(0.5 * pose.yaw_rad);
+    data_->qpos[chassis_qpos_ + 6] = std::sin(0.5 * pose.yaw_rad);
+    data_->qpos[chassis_qpos_ + 4] = data_->qpos[chassis_qpos_ + 5] = 0.0;
+    mj_kinematics(model(), data_);
+    mj_comPos(model(), data_);
+    mj_camlight(model(), data_);
+    Overlay overlay = road_;
+    std::vector<Vec2> path;
+    for (int j = k; j < k + 40; ++j) path.push_back(map_.point(0, j).pose.position());
+    overlay.polylines.push_back(PlannedPath(path));
+    overlay.regions.push_back(SensorConeRegion(perception::SensorPose(pose, {}), sc_.sensor.range_m, sc_.sensor.fov_rad));
+    overlay.text = StatusText(0.05 * i, 10.0, 0.02, "following the lane");
+    return overlay;
+  }
+
+ private:
+  scenario::Scenario sc_;
+  map::RoadMap map_;
+  plant::MujocoPlant plant_;
+  mjData* data_;
+  int chassis_qpos_ = 0;
+  Overlay road_;
+};
 
 RenderOptions Options(const benchmark::State& state) {
   RenderOptions options;
@@ -55,13 +86,14 @@ RenderOptions Options(const benchmark::State& state) {
   options.height = static_cast<int>(state.range(1));
   options.quality = state.range(2) == 0 ? Quality::kFull : Quality::kFast;
   options.camera.kind = CameraSpec::Kind::kChase;
-  options.camera.body = "car";
+  options.camera.body = "chassis";
   return options;
 }
 
 void Label(benchmark::State& state) {
   state.SetLabel(std::to_string(state.range(0)) + "x" + std::to_string(state.range(1)) +
                  (state.range(2) == 0 ? " full" : " fast"));
+  state.SetItemsProcessed(state.iterations());
 }
 
 fs::path BenchVideo() { return fs::temp_directory_path() / ("autopath_bench_" + std::to_string(::getpid()) + ".mp4"); }
@@ -73,49 +105,44 @@ VideoOptions Encoder() {
 }
 
 void BM_RenderAndEncode(benchmark::State& state) {
-  testing::TestScene scene(testing::CarOnPlaneXml());
+  DemoScene scene;
   const RenderOptions options = Options(state);
   Renderer renderer(scene.model(), options);
   auto writer = std::make_unique<VideoWriter>(BenchVideo(), options.width, options.height, Encoder());
-  double x = 0.0;
+  int i = 0;
   for (auto _ : state) {
-    scene.PlaceCar(x, 0.0008 * x * x - 1.75, std::atan(0.0016 * x));
-    writer->Write(renderer.Render(scene.data(), RoadOverlay(x)));
-    x += 0.3;
+    const Overlay overlay = scene.Place(i++);
+    writer->Write(renderer.Render(scene.data(), overlay));
   }
   writer.reset();  // not finished: the temporary file goes
-  state.SetItemsProcessed(state.iterations());
   Label(state);
 }
 
 void BM_RenderOnly(benchmark::State& state) {
-  testing::TestScene scene(testing::CarOnPlaneXml());
+  DemoScene scene;
   Renderer renderer(scene.model(), Options(state));
-  double x = 0.0;
+  int i = 0;
   for (auto _ : state) {
-    scene.PlaceCar(x, 0.0008 * x * x - 1.75, std::atan(0.0016 * x));
-    benchmark::DoNotOptimize(renderer.Render(scene.data(), RoadOverlay(x)).rgb.data());
-    x += 0.3;
+    const Overlay overlay = scene.Place(i++);
+    benchmark::DoNotOptimize(renderer.Render(scene.data(), overlay).rgb.data());
   }
-  state.SetItemsProcessed(state.iterations());
   Label(state);
 }
 
 void BM_EncodeOnly(benchmark::State& state) {
-  testing::TestScene scene(testing::CarOnPlaneXml());
+  DemoScene scene;
   const RenderOptions options = Options(state);
   Renderer renderer(scene.model(), options);
-  // Encoding a still repeatedly would flatter x264; cycle through 30 distinct rendered frames.
+  // Encoding one still over and over would flatter x264: cycle through 30 distinct frames.
   std::vector<Image> frames;
   for (int i = 0; i < 30; ++i) {
-    scene.PlaceCar(0.3 * i, -1.75, 0.0);
-    frames.push_back(renderer.Render(scene.data(), RoadOverlay(0.3 * i)));
+    const Overlay overlay = scene.Place(i);
+    frames.push_back(renderer.Render(scene.data(), overlay));
   }
   auto writer = std::make_unique<VideoWriter>(BenchVideo(), options.width, options.height, Encoder());
   size_t i = 0;
   for (auto _ : state) writer->Write(frames[i++ % frames.size()]);
   writer.reset();
-  state.SetItemsProcessed(state.iterations());
   Label(state);
 }
 
@@ -125,7 +152,7 @@ void Sizes(benchmark::internal::Benchmark* b) {
     b->Args({1280, 720, quality});
     b->Args({640, 360, quality});
   }
-  b->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+  b->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()->MinTime(2.0);
 }
 
 BENCHMARK(BM_RenderAndEncode)->Apply(Sizes);
