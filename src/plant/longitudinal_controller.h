@@ -29,7 +29,7 @@ struct LongitudinalControllerConfig {
   double accel_request_max_mps2 = 5.0;
   // Drive torque the stack may command at the axle; VehicleParams::max_axle_torque_nm by default.
   // Raising it to the motor's 2538 N m models a driver's full accelerator.
-  double axle_torque_limit_nm = 2000.0;
+  double axle_torque_limit_nm = VehicleParams{}.max_axle_torque_nm;
   double max_brake_torque_nm = 8000.0;     // all four wheels together
   double brake_front_share = 0.75;        // rear wheels stay below their grip down to -8 m/s^2
   double hold_brake_torque_nm = 3000.0;    // at standstill
@@ -62,7 +62,7 @@ class LongitudinalController {
   void Reset();
   LongitudinalOutput Step(const LongitudinalInput& in, double dt_s);
 
-  // Road load at speed v with normal load `load_n` on the road: rolling resistance + aero drag.
+  // Road load at speed v (0 when stopped): rolling resistance + aero drag [N].
   double RoadLoadForce(double speed_mps) const;
   double filtered_accel_mps2() const { return accel_filtered_; }
 

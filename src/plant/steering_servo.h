@@ -4,11 +4,13 @@
 // the two front wheels; see plant/ackermann.h).
 #pragma once
 
+#include "common/vehicle_params.h"
+
 namespace autopath::plant {
 
 struct SteeringServoConfig {
-  double max_angle_rad = 0.52;         // VehicleParams::max_steer_rad (paper Table II)
-  double max_rate_radps = 0.6;         // VehicleParams::max_steer_rate_radps
+  double max_angle_rad = VehicleParams{}.max_steer_rad;          // paper Table II
+  double max_rate_radps = VehicleParams{}.max_steer_rate_radps;
   double time_constant_s = 0.05;       // lag of the position loop inside the rate limit
 };
 

@@ -49,7 +49,9 @@ bool Check(const VehicleModelConfig& c, std::string* error, std::string* key) {
   k.Require(std::isfinite(l.accel_request_min_mps2) && l.accel_request_min_mps2 < 0.0,
             "longitudinal.accel_request_min_mps2", l.accel_request_min_mps2, "< 0");
   k.Positive(l.accel_request_max_mps2, "longitudinal.accel_request_max_mps2");
-  k.Positive(l.axle_torque_limit_nm, "longitudinal.axle_torque_limit_nm");
+  k.Require(std::isfinite(l.axle_torque_limit_nm) && l.axle_torque_limit_nm > 0.0 &&
+                l.axle_torque_limit_nm <= v.motor_torque_max_nm * v.reduction + 1e-9,
+            "longitudinal.axle_torque_limit_nm", l.axle_torque_limit_nm, "0 < limit <= motor torque x reduction");
   k.Positive(l.max_brake_torque_nm, "longitudinal.max_brake_torque_nm");
   k.Require(l.brake_front_share >= 0.0 && l.brake_front_share <= 1.0, "longitudinal.brake_front_share",
             l.brake_front_share, "0 <= share <= 1");
