@@ -76,6 +76,13 @@ bool Corridor::SetPath(const std::vector<planning::PathPoint>& path, const std::
     s_[i] = s_[i - 1] + (path_[i].pose.position() - path_[i - 1].pose.position()).norm();
   }
   if (s_.back() <= 0.0) return fail("the path has zero length");
+  box_min_ = box_max_ = path_.front().pose.position();
+  for (const planning::PathPoint& p : path_) {
+    box_min_ = box_min_.cwiseMin(p.pose.position());
+    box_max_ = box_max_.cwiseMax(p.pose.position());
+  }
+  box_min_.array() -= config_.search_radius_m;
+  box_max_.array() += config_.search_radius_m;
   SelectLanes();
 
   std::vector<int> used;
@@ -177,6 +184,8 @@ double Corridor::ProjectS(const Vec2& p) const {
 }
 
 void Corridor::AddPoint(BoundaryPoint point) {
+  // Cheap rejection before the projection on every path segment.
+  if ((point.position.array() < box_min_.array()).any() || (point.position.array() > box_max_.array()).any()) return;
   const Projection pr = Project(point.position);
   const int seg = pr.segment;
   const Vec2 a = path_[seg].pose.position();

@@ -148,6 +148,8 @@ class Corridor {
   std::vector<std::vector<int>> limits_;       // per path point: boundary ids (2 lane + side) in force
   std::vector<BoundaryPoint> points_;          // sorted by points_s_
   std::vector<double> points_s_;               // arc length of each point's projection on the path
+  Vec2 box_min_ = Vec2::Zero();                // the path's bounding box grown by search_radius_m
+  Vec2 box_max_ = Vec2::Zero();
 };
 
 }  // namespace autopath::corridor
