@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -17,6 +18,13 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 bool InCarGraph(const LatticeGraph& g, int node) { return !g.out_edges(node).empty() || !g.in_edges(node).empty(); }
+
+// A figure for a message: "1" and "0.25", not std::to_string's "1.000000".
+std::string Fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
 
 }  // namespace
 
@@ -62,7 +70,7 @@ bool LatticePlanner::SetDestination(const Destination& destination, std::string*
   }
   for (const auto& [lane, entry] : nearest_per_lane) destination_.emplace_back(entry.second, entry.first);
   if (destination_.empty()) {
-    return fail("no map point within " + std::to_string(destination.tolerance_m) +
+    return fail("no map point within " + Fmt(destination.tolerance_m) +
                 " m of the goal with a heading within the yaw tolerance");
   }
   tree_.SetDestination(destination_);
@@ -131,7 +139,7 @@ PlanResult LatticePlanner::Plan(const Pose2& start) const {
   if (!checker_->IsPoseFree(start)) return finish(PlanStatus::kInvalidStart, "the start pose is in collision");
   const std::vector<Connection> connections = ConnectStart(start);
   if (connections.empty()) {
-    return finish(PlanStatus::kInvalidStart, "no map point within " + std::to_string(config_.connect_radius_m) +
+    return finish(PlanStatus::kInvalidStart, "no map point within " + Fmt(config_.connect_radius_m) +
                                                  " m ahead of the start that a drivable curve reaches");
   }
 
@@ -153,7 +161,7 @@ PlanResult LatticePlanner::Plan(const Pose2& start) const {
   int best_node = -1;
   while (!queue.empty()) {
     if (std::chrono::duration<double>(Clock::now() - t0).count() > config_.time_budget_s) {
-      return finish(PlanStatus::kTimeout, "time budget of " + std::to_string(config_.time_budget_s) + " s ran out");
+      return finish(PlanStatus::kTimeout, "time budget of " + Fmt(config_.time_budget_s) + " s ran out");
     }
     const auto [f, neg_g, ref] = queue.top();
     queue.pop();
