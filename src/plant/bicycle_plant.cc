@@ -102,7 +102,8 @@ void BicyclePlant::StepOnce() {
 
   const double fx_body = fxf * c - fyf * s + fxr - drag;
   const double fy_body = fxf * s + fyf * c + fyr;
-  const double mz = lf * (fxf * s + fyf * c) - lr * fyr;
+  // The tyres' aligning moments (trail t0, linear tyres) act on the body's yaw as well.
+  const double mz = lf * (fxf * s + fyf * c) - lr * fyr - m.tyre.pneumatic_trail_m * (fyf + fyr);
 
   const double vx_new = std::max(0.0, vx_ + dt * (fx_body / m.equivalent_mass_kg() + vy_ * r_));
   const double vy_new = vy_ + dt * (fy_body / v.mass_kg - vx_ * r_);

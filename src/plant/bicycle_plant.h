@@ -7,7 +7,8 @@
 //   F_y = C_axle * s_y (+ the tyre model's low-speed damping), C_axle = 2 Ky(Fz_static),
 // with s_y the relaxation-length state of TyreModel (the same sigma_y as the MuJoCo tyres), so the
 // model is well-posed at standstill. The front axle steers by the servo angle plus the steering
-// compliance (pneumatic trail x F_y / steering stiffness, the same as the MuJoCo car's). Longitudinal:
+// compliance (pneumatic trail x F_y / steering stiffness, the same as the MuJoCo car's), and the
+// aligning moments (-trail x F_y of both axles) act on the yaw, as they do on the MuJoCo car. Longitudinal:
 // drive torque / R on the front axle, brakes as Coulomb forces, rolling resistance and aero drag, and
 // the rotating parts' inertia in the longitudinal mass. No longitudinal tyre slip, no saturation, no
 // load transfer: that is the point of the comparison with the MuJoCo plant. The car does not reverse.
