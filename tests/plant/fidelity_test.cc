@@ -44,6 +44,18 @@ TEST_F(Fidelity, SteadyCorneringYawRateWithin10Percent) {
   }
 }
 
+TEST_F(Fidelity, SteadyCorneringAtMotorwaySpeedWithin5Percent) {
+  // Beyond the speeds: where MuJoCo's plain friction was 25x too stiff (TYRES.md).
+  for (double ay : {1.0, 3.0}) {
+    const double steer = SteerFor(bicycle_, 30.0, ay);
+    const SteadyState b = SteadyCorner(bicycle_, 30.0, steer, 8.0);
+    const SteadyState m = SteadyCorner(mujoco_, 30.0, steer, 8.0);
+    std::printf("steady v=30.0 ay=%.1f steer=%.4f  r_mujoco=%.4f r_bicycle=%.4f  error=%.1f%%\n", ay, steer,
+                m.yaw_rate_radps, b.yaw_rate_radps, 100.0 * RelativeError(m.yaw_rate_radps, b.yaw_rate_radps));
+    EXPECT_LT(RelativeError(m.yaw_rate_radps, b.yaw_rate_radps), 0.05) << "ay=" << ay;
+  }
+}
+
 TEST_F(Fidelity, RearSlipAngleIsATyresNotAKinematicCars) {
   // TYRES.md: MuJoCo's plain friction gives slip angles ~10x too small. Rear axle slip angle at
   // 15 m/s and 3 m/s^2: atan((vy - lr r) / vx) from the measurement, the same on both plants.
