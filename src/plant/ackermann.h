@@ -1,6 +1,6 @@
 // Ackermann steering geometry: the bicycle-equivalent road-wheel angle delta (the one whose turning
 // radius at the rear-axle centre is L / tan(delta)) and the two front wheels' angles that share that
-// centre of turn. The measured steering angle of the MuJoCo car is the inverse map of its two wheels.
+// centre of turn; and the inverse map (MujocoPlant::road_wheel_steer_rad() of the wheels as they stand).
 #pragma once
 
 #include <cmath>
