@@ -19,7 +19,7 @@ struct PathPoint {
   Pose2 pose;                    // rear-axle pose
   double s_m = 0.0;              // arc length from the path's start
   double curvature_1pm = 0.0;    // signed, positive turning left
-  int lane = -1;                 // map lane the point belongs to (-1: the connection from the start pose)
+  int lane = -1;                 // map lane the point belongs to (the start connection: the lane it joins)
 };
 
 struct PlanResult {
