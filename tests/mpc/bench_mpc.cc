@@ -3,7 +3,8 @@
 // each tick's plan by speed x 0.05 s. k = 4 fixed and the converged stop (k <= 4, plan moved < 1 mm)
 // run interleaved tick by tick in one process, each with its own MPC and warm starts, so both see the
 // same machine load. Reported as counters: median and 95th percentile of the wall time and of the
-// thread's CPU time per tick (ms), mean SCP iterations per tick, and ticks that were not solved.
+// thread's CPU time per tick (ms), mean SCP and Ipopt iterations per tick, ticks that were not
+// solved, and SCP iterations whose corridor violation exceeded the previous iterate's.
 //
 // Run: build/<dir>/tests/mpc/autopath_bench_mpc
 #include <benchmark/benchmark.h>
@@ -54,6 +55,7 @@ struct Run {
   std::vector<double> wall_ms, cpu_ms;
   int iterations = 0;
   int solver_iterations = 0;
+  int violation_increases = 0;   // SCP iterations whose violation exceeded the previous one's
   int failed = 0;
 
   void Tick(const corridor::Corridor& corridor, const SpeedProfile& speed) {
@@ -64,7 +66,12 @@ struct Run {
     cpu_ms.push_back(1e3 * (ThreadCpuSeconds() - c0));
     wall_ms.push_back(1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count());
     iterations += static_cast<int>(r.iterations.size());
-    for (const MpcIteration& it : r.iterations) solver_iterations += it.solver_iterations;
+    double previous = r.initial_violation_m;
+    for (const MpcIteration& it : r.iterations) {
+      solver_iterations += it.solver_iterations;
+      if (it.solver_status.rfind("Solve", 0) == 0 && it.violation_m > previous + 1e-6) ++violation_increases;
+      previous = it.violation_m;
+    }
     if (!r.IsSolutionUsable()) {
       ++failed;
       mpc.ResetWarmStart();
@@ -121,6 +128,8 @@ void BM_MpcTick(benchmark::State& st) {
     st.counters["conv_failed"] = b.failed;
     st.counters["k4_ipopt_iters_per_tick"] = static_cast<double>(a.solver_iterations) / kTicks;
     st.counters["conv_ipopt_iters_per_tick"] = static_cast<double>(b.solver_iterations) / kTicks;
+    st.counters["k4_violation_increases"] = a.violation_increases;
+    st.counters["conv_violation_increases"] = b.violation_increases;
     st.counters["end_x_m"] = a.state.pose.x_m;
   }
 }
