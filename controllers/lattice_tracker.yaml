@@ -31,3 +31,4 @@ lattice_tracker:
     moved_threshold_m: 0.2
     min_replan_interval_s: 1.0
     check_horizon_m: 80.0
+    improvement_threshold_m: 1.0

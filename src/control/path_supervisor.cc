@@ -66,14 +66,20 @@ PathSupervisor::Update PathSupervisor::Step(double t_s, const plant::Measurement
     ++plans_;
     last_plan_t_s_ = t_s;
     u.last_plan = plan_(m.pose);
-    if (u.last_plan.IsSolutionUsable()) {
+    const int nearest = path_.empty() ? 0 : Nearest(m.pose.position()).second;
+    const bool keep_current = !path_.empty() && u.last_plan.IsSolutionUsable() && new_obstacle &&
+                              AheadIsFree(nearest) &&
+                              u.last_plan.length_m > path_.back().s_m - path_[nearest].s_m - config_.improvement_threshold_m;
+    if (keep_current) {
+      u.message = "kept the path (" + why + "): still clear, and no shorter one";
+    } else if (u.last_plan.IsSolutionUsable()) {
       path_ = u.last_plan.path;
       u.path_changed = true;
       u.message = "replanned (" + why + ")";
     } else {
       u.message = "plan failed (" + why + "): " + u.last_plan.message;
       // Keep the last good path while it is clear of everything known.
-      if (!path_.empty() && !AheadIsFree(Nearest(m.pose.position()).second)) {
+      if (!path_.empty() && !AheadIsFree(nearest)) {
         path_.clear();
         u.message += "; the last path is blocked";
       }

@@ -4,7 +4,10 @@
 // `stray_threshold_m`. The world is static once seen, so a path can only become blocked when an
 // obstacle appears: that replan covers it. When a replan fails the last good path is kept while it is
 // still clear of every known obstacle (checked up to `check_horizon_m` ahead); once it is not, the
-// supervisor has no path and says why.
+// supervisor has no path and says why. A replan for a new obstacle whose current path is still clear
+// replaces it only if the new path is shorter than what remains of the current one by
+// `improvement_threshold_m`: a car mid-manoeuvre keeps a path it can still drive rather than swerving to a
+// marginally better one.
 //
 // Choices: obstacles are static once seen (the scenarios' items do not move), so memory is keyed by id and
 // a report more than `moved_threshold_m` from the remembered pose counts as new; a stray replan waits
@@ -29,6 +32,7 @@ struct PathSupervisorConfig {
   double moved_threshold_m = 0.2;
   double min_replan_interval_s = 1.0;
   double check_horizon_m = 80.0;
+  double improvement_threshold_m = 1.0;
 };
 
 class PathSupervisor {

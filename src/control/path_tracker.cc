@@ -98,7 +98,11 @@ plant::Command PathTracker::Track(const plant::Measurement& m) {
   double steer = std::atan2(2.0 * vehicle_.wheelbase_m * std::sin(alpha), ld);
   const double max_step = vehicle_.max_steer_rate_radps * period_s_;
   steer = std::clamp(steer, last_steer_rad_ - max_step, last_steer_rad_ + max_step);
-  steer = std::clamp(steer, -vehicle_.max_steer_rad, vehicle_.max_steer_rad);
+  // Table II: the lateral acceleration v^2 tan(steer) / L of the kinematic car stays within the limit,
+  // whatever the path asks for.
+  const double max_steer = std::min(
+      vehicle_.max_steer_rad, std::atan(vehicle_.max_lat_accel_mps2 * vehicle_.wheelbase_m / std::max(1e-6, v * v)));
+  steer = std::clamp(steer, -max_steer, max_steer);
 
   // Speed: the reference's own rate of change along the path at the current speed (feedforward, so the
   // car keeps to a braking profile without lagging it) plus a proportional loop; jerk-limited.

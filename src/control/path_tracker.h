@@ -1,7 +1,8 @@
 // Tracks a reference path with pure pursuit for steering and a speed profile for the pedals: the
 // testbed's lane follower, and the path tracker that drives a planner's path before the corridor MPC
 // exists. Commands respect the vehicle's Table II limits: steering angle and rate, longitudinal
-// acceleration and jerk, and a lateral-acceleration cap on the speed through curves.
+// acceleration and jerk, and lateral acceleration (a cap on the speed through curves, and a clamp of
+// the steering angle to v^2 tan(steer) / L <= the limit when the path turns tighter than that).
 //
 // Choices: pure pursuit about the rear axle (the pose the plants measure), lookahead
 // max(lookahead_min_m, lookahead_time_s * v); the speed reference is the smallest of the cruise speed,

@@ -17,6 +17,7 @@ Obstacle Barrel(const std::string& id, double x, double y) {
 // A planner that returns a straight path along y = `y_` from the start, or fails when told to.
 struct FakePlanner {
   double y = 0.0;
+  int length_m = 100;
   bool fail = false;
   int calls = 0;
   planning::PlanResult operator()(const Pose2& start) {
@@ -28,7 +29,8 @@ struct FakePlanner {
       return r;
     }
     r.status = planning::PlanStatus::kFound;
-    for (int i = 0; i <= 100; ++i) r.path.push_back({{start.x_m + i, y, 0.0}, static_cast<double>(i), 0.0, 0});
+    for (int i = 0; i <= length_m; ++i) r.path.push_back({{start.x_m + i, y, 0.0}, static_cast<double>(i), 0.0, 0});
+    r.length_m = length_m;
     return r;
   }
 };
@@ -56,17 +58,28 @@ TEST(PathSupervisor, PlansFirstThenOnlyWhenSomethingChanges) {
   u = f.supervisor.Step(0.05, At(1, 0), {});
   EXPECT_FALSE(u.replanned);
   EXPECT_TRUE(u.has_path);
-  // A new obstacle: replan, and the checker now holds it.
+  // A new obstacle off the path: it replans, the checker now holds the obstacle, and the current path
+  // stays because it is still clear and the new one is no shorter than what remains of it.
   u = f.supervisor.Step(0.1, At(2, 0), {Barrel("b", 30, 5)});
-  EXPECT_EQ(u.message, "replanned (new obstacle seen)");
+  EXPECT_TRUE(u.replanned);
+  EXPECT_FALSE(u.path_changed);
+  EXPECT_EQ(u.message, "kept the path (new obstacle seen): still clear, and no shorter one");
   EXPECT_EQ(f.checker.obstacles().size(), 1u);
   // The same obstacle again, or barely moved: nothing.
   u = f.supervisor.Step(0.15, At(3, 0), {Barrel("b", 30.1, 5)});
   EXPECT_FALSE(u.replanned);
-  // Moved by more than the threshold: new.
+  // Moved by more than the threshold: new, and this time the planner finds a much shorter path.
+  f.planner.length_m = 50;
   u = f.supervisor.Step(0.2, At(4, 0), {Barrel("b", 31, 5)});
-  EXPECT_TRUE(u.replanned);
+  EXPECT_TRUE(u.path_changed);
+  EXPECT_EQ(u.message, "replanned (new obstacle seen)");
   EXPECT_EQ(f.planner.calls, 3);
+  // A new obstacle on the path: the path is replaced even by a longer one.
+  f.planner.length_m = 100;
+  f.planner.y = 3.0;
+  u = f.supervisor.Step(0.3, At(5, 0), {Barrel("on_path", 20, 0)});
+  EXPECT_TRUE(u.path_changed);
+  EXPECT_DOUBLE_EQ(f.supervisor.path().front().pose.y_m, 3.0);
 }
 
 TEST(PathSupervisor, ReplansWhenTheCarStraysButNotEveryTick) {
