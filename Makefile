@@ -26,11 +26,12 @@ test-fast: build
 
 demo: build
 	@mkdir -p renders
-	$(BUILD_DIR)/src/cli/autopath run $(DEMO_SCENARIO) --out renders/demo
+	$(BUILD_DIR)/src/cli/autopath run $(DEMO_SCENARIO) --out renders/demo --video renders/demo.mp4
 
 bench: build
 	$(BUILD_DIR)/tests/bench/autopath_bench_plant
 	$(BUILD_DIR)/tests/sim/autopath_bench_closed_loop
+	$(BUILD_DIR)/tests/render/autopath_bench_render
 
 clean:
 	rm -rf build

@@ -40,7 +40,7 @@ Polyline LaneLine(std::vector<Vec2> points_m, LineStyle style, const Rgba& color
   line.points_m = std::move(points_m);
   line.color = color;
   line.width_m = 0.15;
-  line.z_m = 0.01;
+  line.z_m = 0.015;
   line.style = style;
   return line;
 }

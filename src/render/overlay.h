@@ -88,7 +88,7 @@ struct Overlay {
 
 // Builders with the paper's colours and sizes.
 Polyline PlannedPath(std::vector<Vec2> points_m);
-// Road paint: 0.15 m wide, flush with the ground.
+// Road paint: 0.15 m wide, 15 mm high (over the asphalt of RoadSurface, 5 mm).
 Polyline LaneLine(std::vector<Vec2> points_m, LineStyle style, const Rgba& color);
 // The band between two lines given in the same direction (left forward, then right back).
 Region Band(const std::vector<Vec2>& left_m, const std::vector<Vec2>& right_m);

@@ -24,7 +24,7 @@ constexpr int kDecorGeomsPerBody = 4;
 constexpr int kDecorGeomsExtra = 200;
 constexpr int kFullSamples = 4;       // 4x MSAA
 constexpr int kFullShadowSize = 2048; // shadow map side; MuJoCo's 4096 costs a third more on llvmpipe
-constexpr double kChaseNear_m = 0.3;
+constexpr double kChaseNear_m = 1.0;  // the chase camera is 12 m behind the car, in the open
 constexpr double kFar_m = 2000.0;
 constexpr double kLineThickness_m = 0.02;
 constexpr double kPlaneGridQuads = 20.0;  // grid lines across a plane's half size  // boxes of polylines: at most this thick
@@ -121,8 +121,8 @@ struct Renderer::Impl {
   }
 
   // The free camera of `view` for the state `d`, and the clip planes that suit it: the nearer the
-  // near plane, the worse the depth resolution far away (24 bits), and lane paint lies 1 cm above
-  // the ground.
+  // near plane, the worse the depth resolution far away (24 bits), and lane paint lies 1 cm above the
+  // asphalt.
   mjvCamera CameraFor(const View& view, const mjData* d, double* znear_m, double* zfar_m) const {
     mjvCamera cam;
     mjv_defaultFreeCamera(model.get(), &cam);
@@ -278,7 +278,10 @@ struct Renderer::Impl {
     glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
     glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(-1.0f, -4.0f);
+    // No slope term: at the chase camera's grazing angles it would pull the asphalt over the paint
+    // 1 cm above it. The heights keep regions apart (asphalt 5 mm over the ground, paint 15 mm);
+    // the units term only settles exact ties.
+    glPolygonOffset(0.0f, -2.0f);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     auto fan = [](const Region& r) {

@@ -7,7 +7,7 @@ namespace {
 
 constexpr Rgba kAsphalt{0.16f, 0.16f, 0.17f, 1.0f};
 constexpr Rgba kCurbGrey{0.62f, 0.62f, 0.60f, 1.0f};
-constexpr double kAsphaltZ_m = 0.003;  // under the paint (0.01 m), over the ground plane
+constexpr double kAsphaltZ_m = 0.005;  // under the paint (0.015 m), over the ground plane
 
 }  // namespace
 

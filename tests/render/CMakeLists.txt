@@ -20,6 +20,8 @@ autopath_test(render_recorder_test
   SOURCES video_recorder_test.cc
   DEPS autopath_render_test_support autopath::render_recorder autopath::config
   LABELS render)
+target_compile_definitions(render_recorder_test PRIVATE AUTOPATH_CLI="$<TARGET_FILE:autopath>")
+add_dependencies(render_recorder_test autopath)
 
 # Rendered + encoded frames per second (not a test): build/<dir>/tests/render/autopath_bench_render
 add_executable(autopath_bench_render render_bench.cc)

@@ -4,6 +4,8 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -176,6 +178,43 @@ TEST(VideoRecorderTest, TheBicyclePlantIsFilmedInTheBoltScene) {
   EXPECT_EQ(testing::DecodeVideo(folder / "bicycle.mp4").frames.size(), 31u);  // the video is kept
   EXPECT_TRUE(fs::exists(folder / "start.png"));
   EXPECT_FALSE(fs::exists(folder / "never.png"));
+  fs::remove_all(folder);
+}
+
+// `autopath run --video` killed half-way (SIGKILL, as a CI timeout or an OOM kill would): nothing
+// at the target name, only the hidden partial file.
+TEST(VideoRecorderTest, AKilledRunOfTheProgramLeavesNoVideo) {
+  const fs::path folder = TestFolder();
+  const fs::path target = folder / "killed.mp4";
+  const std::string scenario = kRoot + "/scenarios/demo_curve.yaml";
+  const std::string out = (folder / "out").string();
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    execl(AUTOPATH_CLI, AUTOPATH_CLI, "run", scenario.c_str(), "--plant", "bicycle", "--out", out.c_str(), "--video",
+          target.c_str(), "--size", "160x96", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Wait until the video is being written, then kill.
+  auto partial_exists = [&] {
+    for (const auto& entry : fs::directory_iterator(folder)) {
+      if (entry.path().filename().string().starts_with(".killed.mp4.partial-")) return true;
+    }
+    return false;
+  };
+  bool writing = false;
+  for (int i = 0; i < 600 && !writing; ++i) {
+    writing = partial_exists();
+    if (!writing) usleep(50 * 1000);
+  }
+  usleep(300 * 1000);
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(writing) << "the program never started its video";
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before the kill; make it longer";
+  EXPECT_FALSE(fs::exists(target));
+  EXPECT_TRUE(partial_exists());
   fs::remove_all(folder);
 }
 
