@@ -169,32 +169,40 @@ void DbwPlant::Service(double now_s) {
 
 void DbwPlant::HandleFrame(const CanFrame& frame, double now_s) {
   ++stats_.frames_received;
-  last_report_s_[frame.id] = now_s;
   const bool watching = phase_ == Phase::kEnabling || phase_ == Phase::kEngaged;
   const bool engaged = phase_ == Phase::kEngaged;
+  // Only a frame that decodes counts as a fresh report (a wrong DLC, e.g. older firmware, does not).
+  const auto fresh = [&] { last_report_s_[frame.id] = now_s; };
   if (const auto r = DecodeSystemRpt(frame)) {
+    fresh();
     HandleSystemRpt(*r, frame.id, now_s);
   } else if (const auto v = DecodeVehicleSpeedRpt(frame)) {
+    fresh();
     if (v->speed_mps.valid()) measurement_.speed_mps = v->speed_mps.value;
   } else if (const auto w = DecodeWheelSpeedRpt(frame)) {
+    fresh();
     for (std::size_t i = 0; i < 4; ++i) {
       if (w->speed_radps[i].valid()) measurement_.wheel_speed_radps[i] = w->speed_radps[i].value;
     }
   } else if (const auto g2 = DecodeGlobalRpt2(frame)) {
+    fresh();
     if (watching && g2->system_fault_active) Fault("GLOBAL_RPT_2 SYSTEM_FAULT_ACTIVE");
     if (watching && g2->system_override_active) Fault("operator override: GLOBAL_RPT_2 SYSTEM_OVERRIDE_ACTIVE");
     if (engaged && g2->disable_all_systems) Fault("GLOBAL_RPT_2 DISABLE_ALL_SYSTEMS while engaged");
   } else if (const auto g1 = DecodeGlobalRpt(frame)) {
+    fresh();
     if (watching && g1->system_fault_active) Fault("GLOBAL_RPT PACMOD_SYSTEM_FAULT_ACTIVE");
     if (watching && g1->system_override_active) Fault("operator override: GLOBAL_RPT PACMOD_SYSTEM_OVERRIDE_ACTIVE");
     if (engaged && g1->usr_can_timeout) Fault("GLOBAL_RPT USR_CAN_TIMEOUT");
   } else if (const auto c = DecodeComponentRpt(frame)) {
+    fresh();
     if (component_check_.Check(c->counter, c->complement) != CounterCheck::Result::kValid && watching) {
       Fault("COMPONENT_RPT_00 bad COUNTER/COMPLEMENT (counter " + std::to_string(c->counter) + ", complement " +
             std::to_string(c->complement) + ")");
     }
     if (watching && c->system_fault_active == 1) Fault("COMPONENT_RPT_00 SYSTEM_FAULT_ACTIVE");
   } else if (const auto wd = DecodeWatchdogRpt2(frame)) {
+    fresh();
     if (watching) {
       if (wd->global_cmd_sanity_fault) Fault("WATCHDOG_RPT_2 GLOBAL_CMD_SANITY_FAULT (bad GLOBAL_CMD COUNTER/COMPLEMENT)");
       if (wd->global_cmd_timeout) Fault("WATCHDOG_RPT_2 GLOBAL_CMD_TIMEOUT");
@@ -203,6 +211,7 @@ void DbwPlant::HandleFrame(const CanFrame& frame, double now_s) {
       }
     }
   } else if (const auto e = DecodeEstopRpt(frame)) {
+    fresh();
     if (watching && e->pressed) Fault("ESTOP_RPT e-stop pressed");
     if (watching && e->fault) Fault("ESTOP_RPT ESTOP_FAULT");
   }

@@ -22,8 +22,9 @@ namespace {
 constexpr double kTick = 0.05;   // the stack's control period in these tests
 
 struct SimRig {
-  explicit SimRig(FaultInjection faults = {}, DbwPlantOptions plant_options = {})
-      : link(clock),
+  explicit SimRig(FaultInjection faults = {}, DbwPlantOptions plant_options = {}, DbwVehicleConfig vehicle_config = {})
+      : config(std::move(vehicle_config)),
+        link(clock),
         vehicle(VehicleOptions(faults), car, link.end(1), &pose),
         sim(vehicle, link, 1, clock),
         plant(config, plant_options, link.end(0), pose, clock) {
@@ -94,6 +95,8 @@ double LastCommandTime(const SimRig& rig) {
   const auto cmds = rig.Commands();
   return cmds.empty() ? 0.0 : cmds.back().time_s;
 }
+
+FaultInjection Override(double t);
 
 TEST(DbwPlant, HandshakeDisablesThenEnables) {
   SimRig rig;
@@ -210,6 +213,28 @@ TEST(DbwPlant, ClampsRequestsToTheVehicleLimitsBeforeTheBus) {
       first = false;
     }
   }
+}
+
+TEST(DbwPlant, LegacyStatusPathDrivesToo) {
+  DbwVehicleConfig legacy;
+  legacy.status_path = StatusPath::kGlobalRpt;
+  legacy.reports = DefaultReports(StatusPath::kGlobalRpt);
+  SimRig rig({}, {}, legacy);
+  rig.Drive(3.0, 1.0, 0.0);
+  ASSERT_TRUE(rig.plant.status().ok()) << rig.plant.status().reason;
+  EXPECT_TRUE(rig.plant.engaged());
+  bool saw_global_rpt = false, saw_global_rpt2 = false;
+  for (const TappedFrame& f : rig.link.tap()) {
+    saw_global_rpt = saw_global_rpt || f.frame.id == id::kGlobalRpt;
+    saw_global_rpt2 = saw_global_rpt2 || f.frame.id == id::kGlobalRpt2;
+  }
+  EXPECT_TRUE(saw_global_rpt);
+  EXPECT_FALSE(saw_global_rpt2);
+  // An override on this path is seen through GLOBAL_RPT or the system reports.
+  SimRig over(Override(1.5), {}, legacy);
+  over.Drive(6.0, 1.0, 0.0);
+  ASSERT_FALSE(over.plant.status().ok());
+  EXPECT_NE(over.plant.status().reason.find("operator override"), std::string::npos) << over.plant.status().reason;
 }
 
 TEST(DbwPlant, NonFiniteCommandIsRefusedWithAFault) {
