@@ -207,6 +207,34 @@ TEST(RendererTest, PictureInPictureShowsTheSecondCameraInTheTopRightInset) {
   EXPECT_FALSE(renderer.ProjectToPixel({0.0, 0.0, 0.0}, 2));  // no third view
 }
 
+TEST(RendererTest, SideBySideSplitsTheFrameBetweenTheTwoCameras) {
+  TestScene scene(testing::CarOnPlaneXml());
+  RenderOptions options = SmallOptions(CameraSpec::Kind::kChase);
+  options.layout = Layout::kSideBySide;
+  options.second_camera.kind = CameraSpec::Kind::kTop;
+  options.second_camera.body = "car";
+  Renderer renderer(scene.model(), options);
+  scene.PlaceCar(0.0, 0.0, 0.0);
+  Overlay overlay;
+  PointSet set = BoundaryPoints({{0.0, -5.0}}, BoundarySide::kLeft);  // beside the car: only the top view
+  set.radius_m = 0.8;
+  overlay.points.push_back(set);
+  const Image& image = renderer.Render(scene.data(), overlay);
+  const auto in_top = renderer.ProjectToPixel({0.0, -5.0, set.z_m}, 1);
+  ASSERT_TRUE(in_top);
+  EXPECT_GT(in_top->x(), kWidth / 2);
+  const Blob blob = FindPixels(image, testing::IsMagenta);
+  ASSERT_GT(blob.count, 3);
+  EXPECT_NEAR(blob.centroid.x(), in_top->x(), 1.0);
+  EXPECT_NEAR(blob.centroid.y(), in_top->y(), 1.0);
+  // The car: in the middle of the left half (chase) and of the right half (top).
+  EXPECT_GT(FindPixels(image, testing::IsRed, 0, 0, kWidth / 2, kHeight).count, 100);
+  EXPECT_GT(FindPixels(image, testing::IsRed, kWidth / 2, 0, kWidth, kHeight).count, 10);
+  const auto ahead = renderer.ProjectToPixel({10.0, 0.0, 0.0}, 0);
+  ASSERT_TRUE(ahead);
+  EXPECT_NEAR(ahead->x(), kWidth / 4.0, 1.0);
+}
+
 TEST(RendererTest, ShortOfSceneRoomItDropsOverlayGeomsAndSaysHowMany) {
   TestScene scene(testing::CarOnPlaneXml());
   RenderOptions options = SmallOptions(CameraSpec::Kind::kTop);
