@@ -1,6 +1,6 @@
 autopath_module(config
-  SOURCES yaml_reader.cc scenario_loader.cc controller_loader.cc
-  PUBLIC_DEPS autopath::common autopath::scenario autopath::control yaml-cpp)
+  SOURCES yaml_reader.cc scenario_loader.cc
+  PUBLIC_DEPS autopath::common autopath::scenario yaml-cpp)
 # The drive-by-wire vehicle loader (owned with src/dbw): its own target so config does not pull in dbw.
 autopath_module(dbw_config
   SOURCES dbw_vehicle_loader.cc
@@ -9,3 +9,7 @@ autopath_module(dbw_config
 autopath_module(mpc_config
   SOURCES mpc_config_loader.cc
   PUBLIC_DEPS autopath::config autopath::mpc)
+# The controller stack loader: above the control module and every section reader it uses.
+autopath_module(controller_config
+  SOURCES controller_loader.cc
+  PUBLIC_DEPS autopath::config autopath::mpc_config autopath::control)

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 
+#include "config/mpc_config_loader.h"
 #include "config/yaml_reader.h"
 
 namespace autopath::config {
@@ -73,6 +74,15 @@ control::PathSupervisorConfig ReadSupervisor(YamlMap m) {
   return c;
 }
 
+mpc::SpeedProfile ReadSpeedProfile(YamlMap m) {
+  mpc::SpeedProfile c;
+  c.cruise_mps = m.GetDouble("cruise_mps", Range{0.0, 40.0, true, false});
+  c.lat_accel_fraction = m.GetDouble("lat_accel_fraction", Range{0.0, 1.0, true, false});
+  c.stop_decel_mps2 = m.GetDouble("stop_decel_mps2", Range{0.0, 3.0, true, false});
+  m.Finish();
+  return c;
+}
+
 }  // namespace
 
 control::ControllerConfig LoadControllerConfigFromString(const std::string& text, const std::string& file_label) {
@@ -81,7 +91,8 @@ control::ControllerConfig LoadControllerConfigFromString(const std::string& text
   c.name = std::filesystem::path(file_label).stem().string();
   c.type = root.GetEnum("type", std::map<std::string, control::ControllerConfig::Type>{
                                     {"lane_follower", control::ControllerConfig::Type::kLaneFollower},
-                                    {"lattice_tracker", control::ControllerConfig::Type::kLatticeTracker}});
+                                    {"lattice_tracker", control::ControllerConfig::Type::kLatticeTracker},
+                                    {"corridor_mpc", control::ControllerConfig::Type::kCorridorMpc}});
   c.rate_hz = root.GetDouble("rate_hz", Range::Closed(1.0, 200.0));
   switch (c.type) {
     case control::ControllerConfig::Type::kLaneFollower: {
@@ -100,6 +111,21 @@ control::ControllerConfig LoadControllerConfigFromString(const std::string& text
       t.collision = ReadCollision(lt.Child("collision"));
       t.supervisor = ReadSupervisor(lt.Child("supervisor"));
       lt.Finish();
+      break;
+    }
+    case control::ControllerConfig::Type::kCorridorMpc: {
+      YamlMap cm = root.Child("corridor_mpc");
+      control::MpcStackConfig& t = c.corridor_mpc;
+      t.lattice = ReadLattice(cm.Child("lattice"));
+      t.planner = ReadPlanner(cm.Child("planner"));
+      t.collision = ReadCollision(cm.Child("collision"));
+      t.supervisor = ReadSupervisor(cm.Child("supervisor"));
+      t.corridor = ReadCorridorConfig(cm.Child("corridor"));
+      t.mpc = ReadMpcConfig(cm.Child("mpc"), VehicleParams{});
+      t.speed = ReadSpeedProfile(cm.Child("speed"));
+      t.fallback_tracker = ReadTracker(cm.Child("fallback_tracker"));
+      t.mpc_failure_grace_s = cm.GetDouble("mpc_failure_grace_s", Range::Closed(0.0, 10.0));
+      cm.Finish();
       break;
     }
   }

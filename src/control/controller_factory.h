@@ -8,16 +8,18 @@
 #include "control/controller.h"
 #include "control/lane_follower.h"
 #include "control/lattice_tracker.h"
+#include "control/mpc_stack.h"
 
 namespace autopath::control {
 
 struct ControllerConfig {
   std::string name;                    // the file's stem, e.g. "lane_follower"
-  enum class Type { kLaneFollower, kLatticeTracker };
+  enum class Type { kLaneFollower, kLatticeTracker, kCorridorMpc };
   Type type = Type::kLaneFollower;
   double rate_hz = 20.0;               // control ticks per second
   LaneFollowerConfig lane_follower;    // when type == kLaneFollower
   LatticeTrackerConfig lattice_tracker;  // when type == kLatticeTracker
+  MpcStackConfig corridor_mpc;         // when type == kCorridorMpc
 };
 
 std::unique_ptr<Controller> MakeController(const ControllerConfig& config);

@@ -1,5 +1,7 @@
 #include "control/path_tracker.h"
 
+#include "control/command_limits.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -95,14 +97,7 @@ plant::Command PathTracker::Track(const plant::Measurement& m) {
   const Vec2 d = target - p;
   const double alpha = WrapAngle(std::atan2(d.y(), d.x()) - m.pose.yaw_rad);
   const double ld = std::max(1e-3, d.norm());
-  double steer = std::atan2(2.0 * vehicle_.wheelbase_m * std::sin(alpha), ld);
-  const double max_step = vehicle_.max_steer_rate_radps * period_s_;
-  steer = std::clamp(steer, last_steer_rad_ - max_step, last_steer_rad_ + max_step);
-  // Table II: the lateral acceleration v^2 tan(steer) / L of the kinematic car stays within the limit,
-  // whatever the path asks for.
-  const double max_steer = std::min(
-      vehicle_.max_steer_rad, std::atan(vehicle_.max_lat_accel_mps2 * vehicle_.wheelbase_m / std::max(1e-6, v * v)));
-  steer = std::clamp(steer, -max_steer, max_steer);
+  const double steer = std::atan2(2.0 * vehicle_.wheelbase_m * std::sin(alpha), ld);
 
   // Speed: the reference's own rate of change along the path at the current speed (feedforward, so the
   // car keeps to a braking profile without lagging it) plus a proportional loop; jerk-limited.
@@ -110,13 +105,10 @@ plant::Command PathTracker::Track(const plant::Measurement& m) {
   const double feedforward = (SpeedReference(s_now + v * period_s_, v) - v_ref) / period_s_;
   double accel = feedforward + config_.speed_gain_1ps * (v_ref - v);
   if (remaining_m_ <= config_.stop_offset_m && v < 0.3) accel = -config_.stop_decel_mps2;  // hold at the end
-  accel = std::clamp(accel, -config_.max_decel_mps2, config_.max_accel_mps2);
-  const double max_da = vehicle_.max_long_jerk_mps3 * period_s_;
-  accel = std::clamp(accel, last_accel_mps2_ - max_da, last_accel_mps2_ + max_da);
 
-  last_accel_mps2_ = accel;
-  last_steer_rad_ = steer;
-  return {m.stamp_s, accel, steer};
+  last_ = LimitCommand({m.stamp_s, accel, steer}, last_, v, vehicle_, period_s_,
+                       {-config_.max_decel_mps2, config_.max_accel_mps2});
+  return last_;
 }
 
 }  // namespace autopath::control

@@ -1,8 +1,7 @@
 // Tracks a reference path with pure pursuit for steering and a speed profile for the pedals: the
 // testbed's lane follower, and the path tracker that drives a planner's path before the corridor MPC
-// exists. Commands respect the vehicle's Table II limits: steering angle and rate, longitudinal
-// acceleration and jerk, and lateral acceleration (a cap on the speed through curves, and a clamp of
-// the steering angle to v^2 tan(steer) / L <= the limit when the path turns tighter than that).
+// exists. Commands respect the vehicle's Table II limits: a cap on the speed through curves, and
+// LimitCommand (control/command_limits.h) on every command.
 //
 // Choices: pure pursuit about the rear axle (the pose the plants measure), lookahead
 // max(lookahead_min_m, lookahead_time_s * v); the speed reference is the smallest of the cruise speed,
@@ -65,8 +64,7 @@ class PathTracker {
   std::vector<double> s_m_;            // arc length per pose
   std::vector<double> curvature_1pm_;  // per pose
   int nearest_ = 0;
-  double last_accel_mps2_ = 0.0;
-  double last_steer_rad_ = 0.0;
+  plant::Command last_;                // the last command, for the jerk and steering-rate limits
   double remaining_m_ = 0.0;
   double cross_track_m_ = 0.0;
 };

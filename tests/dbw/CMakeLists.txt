@@ -15,5 +15,5 @@ add_executable(dbw_udp_latency dbw_udp_latency.cc)
 target_link_libraries(dbw_udp_latency PRIVATE autopath::dbw autopath::warnings)
 autopath_test(dbw_swap_test
   SOURCES swap_test.cc
-  DEPS autopath::dbw autopath::dbw_config autopath::sim autopath::control autopath::plant
+  DEPS autopath::dbw autopath::dbw_config autopath::controller_config autopath::sim autopath::control autopath::plant
   LABELS closed_loop)

@@ -2,8 +2,8 @@ autopath_test(sim_test SOURCES runner_test.cc run_output_test.cc DEPS autopath::
 
 # Closed-loop speed: real-time factor of whole runs per plant (Google Benchmark; not a test).
 add_executable(autopath_bench_closed_loop closed_loop_bench.cc)
-target_link_libraries(autopath_bench_closed_loop PRIVATE autopath::sim autopath::config benchmark::benchmark
+target_link_libraries(autopath_bench_closed_loop PRIVATE autopath::sim autopath::controller_config benchmark::benchmark
   autopath::warnings)
 target_compile_definitions(autopath_bench_closed_loop PRIVATE AUTOPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-autopath_test(closed_loop_test SOURCES closed_loop_test.cc DEPS autopath::sim autopath::config LABELS closed_loop)
+autopath_test(closed_loop_test SOURCES closed_loop_test.cc DEPS autopath::sim autopath::controller_config LABELS closed_loop)

@@ -62,6 +62,15 @@ TEST(ClosedLoop, LatticeTrackerOnTheBicyclePlant) {
   ExpectWithinTableII(m);
 }
 
+TEST(ClosedLoop, LatticeCorridorMpcStackDrivesScenarioAOnMujoco) {
+  // The lattice planner, the corridor and the SCP corridor MPC (k = 4) on the MuJoCo Bolt.
+  const RunMetrics m = RunScenario("paper_a", "lattice", true);
+  EXPECT_TRUE(m.success()) << m.end_reason;
+  EXPECT_EQ(m.collisions, 0);
+  EXPECT_GT(m.min_obstacle_distance_m, 0.2);
+  ExpectWithinTableII(m);
+}
+
 TEST(ClosedLoop, LatticeTrackerStopsInFrontOfScenarioBsBlockedRoad) {
   // No lattice path passes the 2 m gap: the stack must stop before the obstructions, not hit them.
   const RunMetrics m = RunScenario("paper_b", "lattice_tracker", true);

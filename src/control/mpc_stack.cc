@@ -1,0 +1,108 @@
+#include "control/mpc_stack.h"
+
+#include <stdexcept>
+
+#include "control/command_limits.h"
+
+namespace autopath::control {
+namespace {
+
+void CopyVisuals(const mpc::TrackerOutput& t, Visuals* v) {
+  v->path = t.path;
+  v->corridor_left = t.corridor_left;
+  v->corridor_right = t.corridor_right;
+  v->boundary_points_left = t.boundary_points_left;
+  v->boundary_points_right = t.boundary_points_right;
+}
+
+}  // namespace
+
+MpcStack::MpcStack(std::string name, const MpcStackConfig& config, double period_s)
+    : name_(std::move(name)), config_(config), period_s_(period_s) {
+  std::string error;
+  if (!config.lattice.IsValid(&error) || !config.planner.IsValid(&error) || !config.collision.IsValid(&error) ||
+      !config.mpc.IsValid(&error) || !config.corridor.IsValid(&error)) {
+    throw std::invalid_argument("MpcStack: " + error);
+  }
+}
+
+MpcStack::~MpcStack() = default;
+
+void MpcStack::DoReset(const ControllerContext& context) {
+  vehicle_ = context.vehicle;
+  mpc_.reset();
+  supervisor_.reset();
+  planner_.reset();
+  checker_.reset();
+  index_.reset();
+  graph_.emplace(planning::BuildLattice(*context.map, context.vehicle, config_.lattice));
+  index_.emplace(*context.map);
+  checker_.emplace(context.vehicle, config_.collision);
+  planner_.emplace(*graph_, *index_, *checker_, context.vehicle, config_.lattice, config_.planner);
+  const scenario::Goal& goal = context.scenario->goal;
+  planner_->SetDestination({goal.pose, goal.tolerance_m, goal.yaw_tolerance_rad});
+  supervisor_.emplace(config_.supervisor, &*checker_, [this](const Pose2& start) { return planner_->Plan(start); });
+  mpc_ = std::make_unique<mpc::CorridorMpcTracker>(*context.map, config_.mpc, config_.corridor, config_.speed);
+  fallback_.emplace(config_.fallback_tracker, context.vehicle, period_s_);
+  last_command_ = {};
+  last_good_mpc_t_s_ = -1.0;
+  last_good_trajectory_.clear();
+  fallback_active_ = false;
+}
+
+TickOutput MpcStack::Fallback(const TickInput& input, const std::string& why) {
+  TickOutput out;
+  const bool within_grace = last_good_mpc_t_s_ >= 0.0 && input.t_s - last_good_mpc_t_s_ <= config_.mpc_failure_grace_s;
+  if (!within_grace || last_good_trajectory_.size() < 2) {
+    out.status = {ControllerStatus::Code::kFailed, why};
+    return out;
+  }
+  if (!fallback_active_) {
+    TrackedPath path;
+    path.poses = last_good_trajectory_;
+    path.speed_limit_mps.assign(path.poses.size(), input.measurement.speed_mps);
+    fallback_->SetPath(std::move(path));
+    fallback_active_ = true;
+  }
+  out.command = fallback_->Track(input.measurement);
+  last_command_ = out.command;
+  if (fallback_->remaining_m() <= 0.0) {
+    out.status = {ControllerStatus::Code::kFailed, why + "; the last good MPC plan is used up"};
+    return out;
+  }
+  out.status.message = why + "; following the last good MPC plan";
+  for (const Pose2& p : last_good_trajectory_) out.visuals.path.push_back(p.position());
+  return out;
+}
+
+TickOutput MpcStack::DoTick(const TickInput& input) {
+  const plant::Measurement& m = input.measurement;
+  const PathSupervisor::Update u = supervisor_->Step(input.t_s, m, input.perceived);
+  if (!u.has_path) {
+    TickOutput out;
+    out.status = {ControllerStatus::Code::kFailed, u.message};
+    return out;
+  }
+  std::string message;
+  if (!mpc_->SetPlan(supervisor_->path(), supervisor_->known_obstacles(), &message)) {
+    return Fallback(input, "the corridor refused the path: " + message);
+  }
+  const mpc::TrackerOutput t = mpc_->Tick({m.pose, m.speed_mps, m.steer_rad}, last_command_.accel_mps2);
+  if (!t.ok()) return Fallback(input, t.message);
+
+  TickOutput out;
+  out.command = LimitCommand({m.stamp_s, t.accel_mps2, t.steer_rad}, last_command_, m.speed_mps, vehicle_, period_s_,
+                             {-config_.mpc.max_accel_mps2, config_.mpc.max_accel_mps2});
+  last_command_ = out.command;
+  out.status.message = u.replanned ? u.message : t.message;
+  CopyVisuals(t, &out.visuals);
+  if (t.code == mpc::TrackerOutput::Code::kDriving) {
+    last_good_mpc_t_s_ = input.t_s;
+    last_good_trajectory_.clear();
+    for (const mpc::MpcState& s : t.mpc.trajectory) last_good_trajectory_.push_back(s.pose);
+    fallback_active_ = false;
+  }
+  return out;
+}
+
+}  // namespace autopath::control

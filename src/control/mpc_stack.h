@@ -1,0 +1,74 @@
+// The aUToPath stack in closed loop (issue 6, item 3): a planner (the lattice planner now; the hybrid
+// planner as it lands) against the obstacles perception has reported, a PathSupervisor keeping the path
+// valid (replanning when an obstacle appears or the car strays, reusing the planner's reverse tree), and
+// the corridor MPC (sections III-B and III-C) turning the path into a trajectory and its commands.
+//
+// Fallbacks, as the brief asks: when the MPC fails on a tick, the car follows the last good MPC
+// trajectory with the path tracker while that trajectory lasts and at most `mpc_failure_grace_s`; when
+// the planner has no path (or the grace runs out), the stack reports kFailed with the reason and the
+// runner brings the car to a controlled stop.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "collision/collision_checker.h"
+#include "control/controller.h"
+#include "control/path_supervisor.h"
+#include "control/path_tracker.h"
+#include "corridor/corridor.h"
+#include "map/map_index.h"
+#include "mpc/corridor_mpc_tracker.h"
+#include "mpc/mpc_config.h"
+#include "mpc/reference.h"
+#include "planning/lattice_builder.h"
+#include "planning/lattice_planner.h"
+
+namespace autopath::control {
+
+struct MpcStackConfig {
+  planning::LatticeConfig lattice;
+  planning::LatticePlannerConfig planner;
+  collision::CollisionConfig collision;
+  PathSupervisorConfig supervisor;
+  mpc::MpcConfig mpc;
+  corridor::CorridorConfig corridor;
+  mpc::SpeedProfile speed;
+  PathTrackerConfig fallback_tracker;   // follows the last good MPC trajectory when the MPC fails
+  double mpc_failure_grace_s = 1.0;
+};
+
+class MpcStack final : public Controller {
+ public:
+  // `name` is the stack's name in logs and metrics. Throws std::invalid_argument for an invalid config.
+  MpcStack(std::string name, const MpcStackConfig& config, double period_s);
+  ~MpcStack() override;
+
+ private:
+  void DoReset(const ControllerContext& context) override;
+  TickOutput DoTick(const TickInput& input) override;
+  std::string DoName() const override { return name_; }
+
+  // Follows the last good MPC trajectory; kFailed once it is used up or the grace has passed.
+  TickOutput Fallback(const TickInput& input, const std::string& why);
+
+  std::string name_;
+  MpcStackConfig config_;
+  double period_s_;
+  VehicleParams vehicle_;
+  // Built at Reset, in this order (each refers to the ones before).
+  std::optional<planning::LatticeGraph> graph_;
+  std::optional<map::MapIndex> index_;
+  std::optional<collision::CollisionChecker> checker_;
+  std::optional<planning::LatticePlanner> planner_;
+  std::optional<PathSupervisor> supervisor_;
+  std::unique_ptr<mpc::CorridorMpcTracker> mpc_;
+  std::optional<PathTracker> fallback_;
+  plant::Command last_command_;        // the last command sent, for the time-domain limits
+  double last_good_mpc_t_s_ = -1.0;
+  std::vector<Pose2> last_good_trajectory_;
+  bool fallback_active_ = false;
+};
+
+}  // namespace autopath::control
