@@ -23,6 +23,7 @@ struct LatticeNode {
   int lane = -1;            // the map lane the node lies on (a sample: the lane of its parent point)
   int map_point = -1;       // -1 for a free-space sample
   double curvature_1pm = 0.0;
+  int source_map_point = -1;  // a sample: the map point it was drawn around (its lane's frame)
 };
 
 struct LatticeEdge {

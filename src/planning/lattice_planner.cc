@@ -19,14 +19,52 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 bool InCarGraph(const LatticeGraph& g, int node) { return !g.out_edges(node).empty() || !g.in_edges(node).empty(); }
 
-// A figure for a message: "1" and "0.25", not std::to_string's "1.000000".
-std::string Fmt(double v) {
+std::string Fmt(double v) { return FormatFigure(v); }
+
+}  // namespace
+
+std::string FormatFigure(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%g", v);
   return buf;
 }
 
-}  // namespace
+void AppendEdgeToPath(const LatticeEdge& e, PlanResult* result) {
+  result->lane_changes += e.kind == EdgeKind::kLaneChange;
+  for (std::size_t i = 0; i < e.poses.size(); ++i) {
+    PathPoint p{e.poses[i], 0.0, e.curvature_1pm[i], e.lanes[i]};
+    if (!result->path.empty()) {
+      const double ds = (p.pose.position() - result->path.back().pose.position()).norm();
+      if (ds < 1e-6) continue;   // the joint between two edges
+      p.s_m = result->path.back().s_m + ds;
+    }
+    result->path.push_back(p);
+  }
+}
+
+std::vector<std::pair<int, double>> DestinationNodes(const LatticeGraph& graph, const map::MapIndex& index,
+                                                     const collision::CollisionChecker& checker,
+                                                     const Destination& destination, std::string* error) {
+  std::vector<std::pair<int, double>> out;
+  if (!checker.IsPoseFree(destination.pose)) {
+    *error = "the goal pose is in collision";
+    return out;
+  }
+  std::map<int, std::pair<double, int>> nearest_per_lane;   // lane -> (distance, node)
+  for (int node : index.InRadius(destination.pose.position(), destination.tolerance_m)) {
+    const LatticeNode& n = graph.node(node);
+    if (!InCarGraph(graph, node)) continue;
+    if (std::abs(WrapAngle(n.pose.yaw_rad - destination.pose.yaw_rad)) > destination.yaw_tolerance_rad) continue;
+    const double d = (n.pose.position() - destination.pose.position()).norm();
+    auto it = nearest_per_lane.find(n.lane);
+    if (it == nearest_per_lane.end() || d < it->second.first) nearest_per_lane[n.lane] = {d, node};
+  }
+  for (const auto& [lane, entry] : nearest_per_lane) out.emplace_back(entry.second, entry.first);
+  if (out.empty()) {
+    *error = "no map point within " + Fmt(destination.tolerance_m) + " m of the goal with a heading within the yaw tolerance";
+  }
+  return out;
+}
 
 bool LatticePlannerConfig::IsValid(std::string* error) const {
   auto fail = [&](const std::string& m) {
@@ -58,21 +96,9 @@ bool LatticePlanner::SetDestination(const Destination& destination, std::string*
     if (message) *message = m;
     return false;
   };
-  if (!checker_->IsPoseFree(destination.pose)) return fail("the goal pose is in collision");
-  std::map<int, std::pair<double, int>> nearest_per_lane;   // lane -> (distance, node)
-  for (int node : index_->InRadius(destination.pose.position(), destination.tolerance_m)) {
-    const LatticeNode& n = graph_->node(node);
-    if (!InCarGraph(*graph_, node)) continue;
-    if (std::abs(WrapAngle(n.pose.yaw_rad - destination.pose.yaw_rad)) > destination.yaw_tolerance_rad) continue;
-    const double d = (n.pose.position() - destination.pose.position()).norm();
-    auto it = nearest_per_lane.find(n.lane);
-    if (it == nearest_per_lane.end() || d < it->second.first) nearest_per_lane[n.lane] = {d, node};
-  }
-  for (const auto& [lane, entry] : nearest_per_lane) destination_.emplace_back(entry.second, entry.first);
-  if (destination_.empty()) {
-    return fail("no map point within " + Fmt(destination.tolerance_m) +
-                " m of the goal with a heading within the yaw tolerance");
-  }
+  std::string error;
+  destination_ = DestinationNodes(*graph_, *index_, *checker_, destination, &error);
+  if (destination_.empty()) return fail(error);
   tree_.SetDestination(destination_);
   destination_error_.clear();
   return true;
@@ -198,19 +224,7 @@ PlanResult LatticePlanner::Plan(const Pose2& start) const {
     v = graph_->edge(ref).from;
   }
   std::reverse(refs.begin(), refs.end());
-  for (int ref : refs) {
-    const LatticeEdge& e = edge_of(ref);
-    result.lane_changes += e.kind == EdgeKind::kLaneChange;
-    for (std::size_t i = 0; i < e.poses.size(); ++i) {
-      PathPoint p{e.poses[i], 0.0, e.curvature_1pm[i], e.lanes[i]};
-      if (!result.path.empty()) {
-        const double ds = (p.pose.position() - result.path.back().pose.position()).norm();
-        if (ds < 1e-6) continue;   // the joint between two edges
-        p.s_m = result.path.back().s_m + ds;
-      }
-      result.path.push_back(p);
-    }
-  }
+  for (int ref : refs) AppendEdgeToPath(edge_of(ref), &result);
   result.length_m = result.path.back().s_m;
   result.cost = best;
   return finish(PlanStatus::kFound, "found");

@@ -49,6 +49,19 @@ struct LatticePlannerConfig {
   bool IsValid(std::string* error) const;
 };
 
+// The destination nodes of `destination` (see the Choices above) as (node, terminal cost), or empty with
+// `*error` saying why. Shared by the lattice and the hybrid planner.
+std::vector<std::pair<int, double>> DestinationNodes(const LatticeGraph& graph, const map::MapIndex& index,
+                                                     const collision::CollisionChecker& checker,
+                                                     const Destination& destination, std::string* error);
+
+// Appends `edge`'s poses to `result->path` (the joint with the previous edge once), with arc length,
+// and counts a lane change.
+void AppendEdgeToPath(const LatticeEdge& edge, PlanResult* result);
+
+// A figure for a message: "1" and "0.25", not std::to_string's "1.000000".
+std::string FormatFigure(double v);
+
 class LatticePlanner {
  public:
   // Everything given must outlive the planner; `index` must index the map the lattice was built on.

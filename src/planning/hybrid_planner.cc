@@ -1,0 +1,438 @@
+#include "planning/hybrid_planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <stdexcept>
+#include <tuple>
+#include <utility>
+
+// Boost 1.74's Geometry still includes its own deprecated boost/detail headers (see map_index.cc).
+#define BOOST_ALLOW_DEPRECATED_HEADERS
+#include <boost/geometry.hpp>
+#include <boost/geometry/index/rtree.hpp>
+
+#include "planning/drivable_curve.h"
+
+namespace autopath::planning {
+namespace {
+
+namespace bg = boost::geometry;
+namespace bgi = boost::geometry::index;
+using BPoint = bg::model::point<double, 2, bg::cs::cartesian>;
+using BBox = bg::model::box<BPoint>;
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+bool InCarGraph(const LatticeGraph& g, int node) { return !g.out_edges(node).empty() || !g.in_edges(node).empty(); }
+
+// A node's lane frame: its own map point, or the one a sample was drawn around.
+int FramePoint(const LatticeNode& n) { return n.map_point >= 0 ? n.map_point : n.source_map_point; }
+
+}  // namespace
+
+// Samples (graph node ids) in an R-tree that grows as samples are added.
+struct HybridPlanner::SampleIndex {
+  bgi::rtree<std::pair<BPoint, int>, bgi::quadratic<16>> rtree;
+};
+
+// What one Plan call keeps: the start, its connections, the searches' figures and the best solution.
+struct HybridPlanner::PlanState {
+  Pose2 start;
+  double t0 = 0.0;
+  std::vector<LatticeEdge> connections;   // from the start (-1) to a node
+  std::vector<char> connection_blocked;
+  std::vector<char> edge_free;             // graph edges found free in this plan
+  double best_cost = kInf;
+  double last_improvement_s = 0.0;
+  HybridPlanResult result;
+  bool out_of_time = false;
+  bool search_again = false;   // a search ended early because the graph changed under it
+
+  double Elapsed(const TimeSource& clock) const { return clock() - t0; }
+};
+
+bool HybridPlannerConfig::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& m) {
+    if (error) *error = "Invalid configuration. HybridPlannerConfig::" + m;
+    return false;
+  };
+  auto num = [](double v) { return FormatFigure(v); };
+  if (!(time_budget_s > 0.0)) return fail("time_budget_s = " + num(time_budget_s) + ". Violated constraint: x > 0");
+  if (!(no_improvement_s > 0.0)) return fail("no_improvement_s = " + num(no_improvement_s) + ". Violated constraint: x > 0");
+  if (!(connect_radius_m > 0.0)) return fail("connect_radius_m = " + num(connect_radius_m) + ". Violated constraint: x > 0");
+  if (!(connect_max_heading_rad > 0.0 && connect_max_heading_rad < M_PI_2)) {
+    return fail("connect_max_heading_rad = " + num(connect_max_heading_rad) + ". Violated constraint: 0 < x < pi/2");
+  }
+  if (!(sample_radius_m > 0.0)) return fail("sample_radius_m = " + num(sample_radius_m) + ". Violated constraint: x > 0");
+  if (!(sample_max_heading_rad > 0.0 && sample_max_heading_rad < M_PI_2)) {
+    return fail("sample_max_heading_rad = " + num(sample_max_heading_rad) + ". Violated constraint: 0 < x < pi/2");
+  }
+  if (max_connections < 1) return fail("max_connections = " + std::to_string(max_connections) + ". Violated constraint: x >= 1");
+  if (samples_per_batch < 1) return fail("samples_per_batch = " + std::to_string(samples_per_batch) + ". Violated constraint: x >= 1");
+  if (!(uniform_share >= 0.0 && uniform_share <= 1.0)) return fail("uniform_share = " + num(uniform_share) + ". Violated constraint: 0 <= x <= 1");
+  if (max_batches < 0) return fail("max_batches = " + std::to_string(max_batches) + ". Violated constraint: x >= 0");
+  if (max_samples < 0) return fail("max_samples = " + std::to_string(max_samples) + ". Violated constraint: x >= 0");
+  std::string sampler_error;
+  if (!sampler.IsValid(&sampler_error)) {
+    if (error) *error = sampler_error;
+    return false;
+  }
+  return true;
+}
+
+HybridPlanner::HybridPlanner(const LatticeGraph& lattice, const map::MapIndex& index,
+                             const collision::CollisionChecker& checker, const VehicleParams& vehicle,
+                             const LatticeConfig& lattice_config, const HybridPlannerConfig& config, TimeSource clock)
+    : graph_(lattice), tree_(graph_), index_(&index), checker_(&checker), lattice_(lattice_config), config_(config),
+      max_curvature_1pm_(1.0 / MinTurnRadius(vehicle, lattice_config)), rules_(index, vehicle),
+      sampler_(rules_, checker, config.sampler), clock_(std::move(clock)), rng_(config.seed),
+      samples_(std::make_unique<SampleIndex>()), is_invalid_(static_cast<std::size_t>(graph_.num_nodes()), 0) {
+  std::string error;
+  if (!lattice_config.IsValid(&error) || !config.IsValid(&error)) throw std::invalid_argument(error);
+  if (!clock_) {
+    clock_ = [] { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); };
+  }
+}
+
+HybridPlanner::~HybridPlanner() = default;
+
+bool HybridPlanner::SetDestination(const Destination& destination, std::string* message) {
+  std::string error;
+  destination_pose_ = destination;
+  destination_ = DestinationNodes(graph_, *index_, *checker_, destination, &error);
+  tree_.SetDestination(destination_);
+  destination_error_ = error;
+  if (message) *message = error;
+  return !destination_.empty();
+}
+
+std::vector<int> HybridPlanner::NodesNear(const Vec2& p, double radius_m) const {
+  std::vector<std::pair<double, int>> near;
+  const BBox box(BPoint(p.x() - radius_m, p.y() - radius_m), BPoint(p.x() + radius_m, p.y() + radius_m));
+  for (auto it = samples_->rtree.qbegin(bgi::intersects(box)); it != samples_->rtree.qend(); ++it) {
+    const double d = (graph_.node(it->second).pose.position() - p).norm();
+    if (d <= radius_m) near.emplace_back(d, it->second);
+  }
+  std::sort(near.begin(), near.end());
+  std::vector<int> out;
+  for (const auto& [d, node] : near) out.push_back(node);
+  for (int node : index_->InRadius(p, radius_m)) {
+    if (InCarGraph(graph_, node)) out.push_back(node);
+  }
+  return out;
+}
+
+std::optional<LatticeEdge> HybridPlanner::StartEdge(const Pose2& start, int node) const {
+  const LatticeNode& n = graph_.node(node);
+  if (std::abs(WrapAngle(n.pose.yaw_rad - start.yaw_rad)) > config_.connect_max_heading_rad) return std::nullopt;
+  const Vec2 d = n.pose.position() - start.position();
+  LatticeEdge e;
+  e.from = -1;
+  e.to = node;
+  e.kind = EdgeKind::kSample;
+  if (d.norm() < 0.05 && std::abs(WrapAngle(n.pose.yaw_rad - start.yaw_rad)) < 0.05) {
+    e.poses = {start, n.pose};
+    e.curvature_1pm = {n.curvature_1pm, n.curvature_1pm};
+    e.length_m = d.norm();
+  } else {
+    if (d.dot(start.heading()) <= 0.0) return std::nullopt;   // behind the vehicle
+    DrivableCurve curve = HermiteCurve(start, n.pose, lattice_.curve_step_m);
+    if (!(curve.max_abs_curvature_1pm <= max_curvature_1pm_)) return std::nullopt;
+    if (!rules_.IsPathLegal(curve.poses, /*skip_first=*/true)) return std::nullopt;
+    e.length_m = curve.length_m;
+    e.poses = std::move(curve.poses);
+    e.curvature_1pm = std::move(curve.curvature_1pm);
+  }
+  e.cost = e.length_m;
+  e.lanes.assign(e.poses.size(), n.lane);
+  return e;
+}
+
+void HybridPlanner::AddInvalid(int node, PlanState& st) {
+  if (is_invalid_[node]) return;
+  is_invalid_[node] = 1;
+  invalid_.push_back(node);
+  if (st.result.trace) st.result.trace->invalid_nodes.push_back(graph_.node(node).pose);
+}
+
+bool HybridPlanner::EdgeFree(const LatticeEdge& edge) const {
+  if (!checker_->IsPathFree(edge.poses)) return false;
+  // The model samples an edge every edge_resolution_m; its own poses are points of the path too.
+  for (std::size_t i = 1; i + 1 < edge.poses.size(); ++i) {
+    if (!checker_->IsPoseFree(edge.poses[i])) return false;
+  }
+  return true;
+}
+
+void HybridPlanner::BlockEdge(int ref, const LatticeEdge& edge, PlanState& st) {
+  ++st.result.edges_in_collision;
+  AddInvalid(edge.to, st);
+  if (ref >= 0) {
+    AddInvalid(edge.from, st);
+    graph_.DisableEdge(ref);
+    tree_.OnEdgeDisabled(ref);
+  } else {
+    st.connection_blocked[static_cast<std::size_t>(-1 - ref)] = 1;
+  }
+}
+
+// Assembles the path of `refs` into `path` and returns -1 if the collision model finds it free as a
+// whole; else the index of the first edge whose prefix of the path is not (prefixes fail
+// monotonically, so a bisection finds it).
+int HybridPlanner::FirstBlockedPrefix(const std::vector<int>& refs, const std::function<const LatticeEdge&(int)>& edge_of,
+                                      PlanResult* path) const {
+  std::vector<std::size_t> ends;   // path size after each edge
+  for (int ref : refs) {
+    AppendEdgeToPath(edge_of(ref), path);
+    ends.push_back(path->path.size());
+  }
+  auto prefix_free = [&](std::size_t k) {
+    std::vector<Pose2> poses;
+    for (std::size_t i = 0; i < ends[k]; ++i) poses.push_back(path->path[i].pose);
+    return checker_->IsPathFree(poses);
+  };
+  if (prefix_free(ends.size() - 1)) return -1;
+  std::size_t lo = 0, hi = ends.size() - 1;   // the first failing prefix is in [lo, hi]
+  while (lo < hi) {
+    const std::size_t mid = (lo + hi) / 2;
+    if (prefix_free(mid)) lo = mid + 1;
+    else hi = mid;
+  }
+  return static_cast<int>(lo);
+}
+
+// One forward search over the current graph (Algorithm 2, FindPath's inner loop). False when the
+// budget ran out during it.
+bool HybridPlanner::Search(PlanState& st) {
+  const int n = graph_.num_nodes();
+  std::vector<double> g(static_cast<std::size_t>(n), kInf);
+  std::vector<int> parent(static_cast<std::size_t>(n), 0);
+  std::vector<char> reached(static_cast<std::size_t>(n), 0);
+  using Entry = std::tuple<double, double, int>;   // f, -g (deeper first on ties), edge ref
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+  // Queue entries refer to graph edges (>= 0) or start connections (-1 - k).
+  auto edge_of = [&](int ref) -> const LatticeEdge& {
+    return ref >= 0 ? graph_.edge(ref) : st.connections[static_cast<std::size_t>(-1 - ref)];
+  };
+  for (int k = 0; k < static_cast<int>(st.connections.size()); ++k) {
+    const double h = tree_.cost_to_go(st.connections[k].to);
+    if (!st.connection_blocked[k] && h < kInf) queue.push({st.connections[k].cost + h, -st.connections[k].cost, -1 - k});
+  }
+  HybridPlanResult& r = st.result;
+  while (!queue.empty()) {
+    if (st.Elapsed(clock_) > config_.time_budget_s) return false;
+    const auto [f, neg_g, ref] = queue.top();
+    queue.pop();
+    if (f >= st.best_cost) break;   // nothing left can improve the solution
+    const LatticeEdge& edge = edge_of(ref);
+    const int v = edge.to;
+    if (reached[v] || (ref >= 0 && !edge.enabled)) continue;
+    const double gv = -neg_g, h = tree_.cost_to_go(v);
+    if (!(h < kInf)) continue;
+    if (gv + h > f + 1e-9) {   // the cost-to-go rose in a repair since this entry was queued
+      queue.push({gv + h, neg_g, ref});
+      continue;
+    }
+    bool free = ref >= 0 && st.edge_free[ref];
+    if (!free) {
+      free = EdgeFree(edge);
+      if (r.trace.has_value()) {
+        const bool to_sample = graph_.node(v).map_point < 0 || (edge.from >= 0 && graph_.node(edge.from).map_point < 0);
+        r.trace->edges_checked.push_back({edge.poses, !free, to_sample});
+      }
+    }
+    if (!free) {
+      BlockEdge(ref, edge, st);
+      continue;
+    }
+    if (ref >= 0) st.edge_free[ref] = 1;
+    reached[v] = 1;
+    g[v] = gv;
+    parent[v] = ref;
+    ++r.expansions;
+    if (tree_.is_destination(v) && gv + tree_.terminal_cost(v) < st.best_cost) {
+      std::vector<int> refs;
+      for (int u = v;;) {
+        refs.push_back(parent[u]);
+        if (parent[u] < 0) break;
+        u = graph_.edge(parent[u]).from;
+      }
+      std::reverse(refs.begin(), refs.end());
+      PlanResult candidate;
+      // The whole path is checked as its user will check it: the model samples it every
+      // edge_resolution_m from its start, not at each edge's own phase. Where that finds a collision
+      // the edits below invalidate this search's tree, so the search starts over.
+      const int bad = FirstBlockedPrefix(refs, edge_of, &candidate);
+      if (bad >= 0) {
+        BlockEdge(refs[static_cast<std::size_t>(bad)], edge_of(refs[static_cast<std::size_t>(bad)]), st);
+        st.search_again = true;
+        return true;
+      }
+      st.best_cost = gv + tree_.terminal_cost(v);
+      r.path = std::move(candidate.path);
+      r.lane_changes = candidate.lane_changes;
+      r.length_m = r.path.back().s_m;
+      r.cost = st.best_cost;
+      st.last_improvement_s = st.Elapsed(clock_);
+      st.result.improvements.push_back({st.last_improvement_s, r.length_m, r.cost});
+    }
+    for (int e : graph_.out_edges(v)) {
+      const LatticeEdge& out = graph_.edge(e);
+      if (!out.enabled || reached[out.to]) continue;
+      const double ho = tree_.cost_to_go(out.to);
+      if (ho < kInf) queue.push({gv + out.cost + ho, -(gv + out.cost), e});
+    }
+  }
+  return true;
+}
+
+void HybridPlanner::AddSample(PlanState& st, const Sample& s) {
+  const map::RoadMap& map = index_->map();
+  LatticeNode node{s.pose, map.points[s.source_map_point].lane, -1, 0.0, s.source_map_point};
+  const int id = graph_.AddNode(node);
+  is_invalid_.push_back(0);
+  tree_.OnNodeAdded(id);
+  const Vec2 p = s.pose.position(), h = s.pose.heading();
+  int connected = 0;
+  for (int other : NodesNear(p, config_.sample_radius_m)) {
+    if (connected >= config_.max_connections) break;
+    const LatticeNode& o = graph_.node(other);
+    const Vec2 d = o.pose.position() - p;
+    if (d.norm() < 0.5) continue;
+    if (std::abs(WrapAngle(o.pose.yaw_rad - s.pose.yaw_rad)) > config_.sample_max_heading_rad) continue;
+    const bool ahead = d.dot(h) > 0.0 && d.dot(o.pose.heading()) > 0.0;
+    const bool behind = d.dot(h) < 0.0 && d.dot(o.pose.heading()) < 0.0;
+    if (!ahead && !behind) continue;
+    const int from = ahead ? id : other, to = ahead ? other : id;
+    DrivableCurve curve = HermiteCurve(graph_.node(from).pose, graph_.node(to).pose, lattice_.curve_step_m);
+    if (!(curve.max_abs_curvature_1pm <= max_curvature_1pm_) || !rules_.IsPathLegal(curve.poses)) continue;
+    LatticeEdge e;
+    e.from = from;
+    e.to = to;
+    e.kind = EdgeKind::kSample;
+    e.length_m = e.cost = curve.length_m;
+    e.poses = std::move(curve.poses);
+    e.curvature_1pm = std::move(curve.curvature_1pm);
+    for (std::size_t i = 0; i < e.poses.size(); ++i) {
+      e.lanes.push_back(graph_.node(2 * i < e.poses.size() ? from : to).lane);
+    }
+    tree_.OnEdgeAdded(graph_.AddEdge(std::move(e)));
+    st.edge_free.push_back(0);
+    ++connected;
+  }
+  samples_->rtree.insert({BPoint(p.x(), p.y()), id});
+  if ((p - st.start.position()).norm() <= config_.connect_radius_m) {
+    if (std::optional<LatticeEdge> e = StartEdge(st.start, id)) {
+      st.connections.push_back(std::move(*e));
+      st.connection_blocked.push_back(0);
+    }
+  }
+  ++st.result.samples_added;
+  if (st.result.trace) st.result.trace->samples.push_back({s.pose, s.uniform, s.retracted});
+}
+
+// Algorithm 3, Sample: one batch of draws.
+void HybridPlanner::SampleBatch(PlanState& st) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Vec2 goal = destination_pose_.pose.position();
+  for (int i = 0; i < config_.samples_per_batch; ++i) {
+    if (st.Elapsed(clock_) > config_.time_budget_s) {
+      st.out_of_time = true;
+      return;
+    }
+    if (graph_.num_nodes() - static_cast<int>(index_->map().points.size()) >= config_.max_samples) return;
+    std::optional<Sample> s;
+    if (invalid_.empty() || u(rng_) < config_.uniform_share) {
+      s = sampler_.DrawUniform(rng_);
+      if (s && st.best_cost < kInf) {
+        const Vec2 p = s->pose.position();
+        if ((p - st.start.position()).norm() + (p - goal).norm() > st.best_cost) s.reset();
+      }
+    } else {
+      std::uniform_int_distribution<std::size_t> pick(0, invalid_.size() - 1);
+      const LatticeNode& centre = graph_.node(invalid_[pick(rng_)]);
+      s = sampler_.DrawGaussian(centre.pose, FramePoint(centre), rng_);
+    }
+    if (!s) {
+      ++st.result.samples_rejected;
+      if (st.result.trace) ++st.result.trace->samples_rejected;
+      continue;
+    }
+    AddSample(st, *s);
+  }
+}
+
+HybridPlanResult HybridPlanner::Plan(const Pose2& start) {
+  PlanState st;
+  st.start = start;
+  st.t0 = clock_();
+  const std::int64_t checks0 = checker_->pose_checks();
+  if (config_.record_trace) st.result.trace.emplace();
+  auto finish = [&](PlanStatus status, std::string message) {
+    HybridPlanResult& r = st.result;
+    r.status = status;
+    r.message = std::move(message);
+    if (status != PlanStatus::kFound) {
+      r.path.clear();
+      r.length_m = r.cost = 0.0;
+      r.lane_changes = 0;
+    }
+    r.collision_checks = checker_->pose_checks() - checks0;
+    r.time_s = st.Elapsed(clock_);
+    return std::move(st.result);
+  };
+  if (destination_.empty()) return finish(PlanStatus::kInvalidGoal, destination_error_);
+  if (!checker_->IsPoseFree(start)) return finish(PlanStatus::kInvalidStart, "the start pose is in collision");
+  for (int node : NodesNear(start.position(), config_.connect_radius_m)) {
+    if (std::optional<LatticeEdge> e = StartEdge(start, node)) st.connections.push_back(std::move(*e));
+  }
+  st.connection_blocked.assign(st.connections.size(), 0);
+  if (st.connections.empty()) {
+    // Nothing reachable from here yet: sample around the nearest map point (the start may then be
+    // joined through samples).
+    AddInvalid(rules_.NearestPoint(start.position()), st);
+  }
+  st.edge_free.assign(static_cast<std::size_t>(graph_.num_edges()), 0);
+  int batches = 0;
+  std::string why;
+  for (;;) {
+    st.search_again = false;
+    const bool in_time = Search(st);
+    ++st.result.iterations;
+    if (in_time && st.search_again) continue;
+    const bool found = st.best_cost < kInf;
+    if (!in_time || st.out_of_time) {
+      why = "the time budget of " + FormatFigure(config_.time_budget_s) + " s ran out";
+      break;
+    }
+    if (found && config_.stop_rule == HybridPlannerConfig::StopRule::kFirstSolution) {
+      why = "first solution";
+      break;
+    }
+    if (found && config_.stop_rule == HybridPlannerConfig::StopRule::kNoImprovement &&
+        st.Elapsed(clock_) - st.last_improvement_s >= config_.no_improvement_s) {
+      why = "no improvement for " + FormatFigure(config_.no_improvement_s) + " s";
+      break;
+    }
+    if (config_.max_batches > 0 && batches >= config_.max_batches) {
+      why = "the limit of " + std::to_string(config_.max_batches) + " sample batches";
+      break;
+    }
+    if (graph_.num_nodes() - static_cast<int>(index_->map().points.size()) >= config_.max_samples) {
+      why = "the limit of " + std::to_string(config_.max_samples) + " samples";
+      break;
+    }
+    SampleBatch(st);
+    ++batches;
+  }
+  if (st.best_cost < kInf) {
+    return finish(PlanStatus::kFound, "found (" + std::to_string(st.result.improvements.size()) +
+                                          " solutions; stopped at " + why + ")");
+  }
+  return finish(PlanStatus::kNoPath, "no collision-free path found; stopped at " + why);
+}
+
+}  // namespace autopath::planning

@@ -1,0 +1,267 @@
+// The hybrid planner (issue 5, item 1): detours through samples where the lattice is blocked, the
+// paper's scenarios A and B, determinism, the time budget through a deterministic clock, unreachable
+// goals, starts off the lattice, and every returned path re-checked with the collision model.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "config/scenario_loader.h"
+#include "map/map_index.h"
+#include "map/procedural_map.h"
+#include "planning/hybrid_planner.h"
+#include "planning/lattice_planner.h"
+#include "test_maps.h"
+
+namespace autopath::planning {
+namespace {
+
+Obstacle Barrel(double x, double y, double radius_m = 0.3) {
+  Obstacle o;
+  o.id = "barrel";
+  o.kind = ObstacleKind::kBarrel;
+  o.pose = {x, y, 0.0};
+  o.radius_m = radius_m;
+  o.height_m = 0.9;
+  return o;
+}
+
+Obstacle Barricade(double x, double y, double length_m, double width_m) {
+  Obstacle o;
+  o.id = "barricade";
+  o.kind = ObstacleKind::kBarricade;
+  o.pose = {x, y, 0.0};
+  o.length_m = length_m;
+  o.width_m = width_m;
+  o.height_m = 1.0;
+  return o;
+}
+
+// A clock that advances a fixed step each time it is read: budgets end after a known amount of work.
+HybridPlanner::TimeSource StepClock(double step_s) {
+  auto t = std::make_shared<double>(0.0);
+  return [t, step_s] { return *t += step_s; };
+}
+
+struct World {
+  World(const map::RoadMap& m, const std::vector<Obstacle>& obstacles)
+      : map(m), index(map), graph(BuildLattice(map, vehicle, lattice)), checker(vehicle, {}) {
+    checker.SetObstacles(obstacles);
+  }
+
+  std::unique_ptr<HybridPlanner> Planner(const HybridPlannerConfig& config, const Destination& goal,
+                                         HybridPlanner::TimeSource clock = {}) const {
+    auto p = std::make_unique<HybridPlanner>(graph, index, checker, vehicle, lattice, config, std::move(clock));
+    std::string message;
+    EXPECT_TRUE(p->SetDestination(goal, &message)) << message;
+    return p;
+  }
+
+  // Every point clear, the whole polyline clear, drivable curvature, s adding up.
+  void ExpectPathValid(const PlanResult& r) const {
+    ASSERT_TRUE(r.IsSolutionUsable()) << r.message;
+    ASSERT_GE(r.path.size(), 2u);
+    std::vector<Pose2> poses;
+    for (std::size_t i = 0; i < r.path.size(); ++i) {
+      EXPECT_TRUE(checker.IsPoseFree(r.path[i].pose)) << "point " << i;
+      EXPECT_GE(r.path[i].lane, 0);
+      EXPECT_LE(std::abs(r.path[i].curvature_1pm), 1.0 / MinTurnRadius(vehicle, lattice) + 1e-9);
+      if (i > 0) {
+        const double ds = (r.path[i].pose.position() - r.path[i - 1].pose.position()).norm();
+        EXPECT_LE(ds, 1.6);
+        EXPECT_NEAR(r.path[i].s_m - r.path[i - 1].s_m, ds, 1e-9);
+      }
+      poses.push_back(r.path[i].pose);
+    }
+    EXPECT_TRUE(checker.IsPathFree(poses));
+    EXPECT_NEAR(r.length_m, r.path.back().s_m, 1e-9);
+  }
+
+  VehicleParams vehicle;
+  LatticeConfig lattice;
+  map::RoadMap map;
+  map::MapIndex index;
+  LatticeGraph graph;
+  collision::CollisionChecker checker;
+};
+
+double MaxOffset(const PlanResult& r, double centre_y) {
+  double m = 0.0;
+  for (const PathPoint& p : r.path) m = std::max(m, std::abs(p.pose.y_m - centre_y));
+  return m;
+}
+
+HybridPlannerConfig Config(std::uint64_t seed = 1) {
+  HybridPlannerConfig c;
+  c.seed = seed;
+  c.time_budget_s = 5.0;
+  c.stop_rule = HybridPlannerConfig::StopRule::kFirstSolution;
+  return c;
+}
+
+// One 3.5 m lane between road edges: a barrel near the left edge blocks the centreline, and the car
+// fits past on the right. The lattice has no lane to change to.
+TEST(HybridPlanner, BlockedLaneIsDetouredThroughSamples) {
+  const World w(map::BuildProceduralMap(testing::Road(1, 80.0, {map::LineType::kRoadEdge, map::LineType::kRoadEdge})),
+                {Barrel(40.0, 1.75 + 1.2)});
+  const Destination goal{{75.0, 1.75, 0.0}};
+  LatticePlanner lattice(w.graph, w.index, w.checker, w.vehicle, w.lattice, {});
+  ASSERT_TRUE(lattice.SetDestination(goal));
+  EXPECT_EQ(lattice.Plan({5.0, 1.75, 0.0}).status, PlanStatus::kNoPath);
+
+  const HybridPlanResult r = w.Planner(Config(), goal)->Plan({5.0, 1.75, 0.0});
+  w.ExpectPathValid(r);
+  EXPECT_GT(r.samples_added, 0);
+  EXPECT_GT(r.iterations, 1);
+  EXPECT_GT(MaxOffset(r, 1.75), 0.2);   // it left the centreline to pass
+  // Body on the road: the rear axle never further right than the half width minus half the car.
+  for (const PathPoint& p : r.path) EXPECT_GE(p.pose.y_m, 0.5 * w.vehicle.width_m - 1e-6);
+}
+
+// A solid line between two lanes: a detour into the other lane would cross it, so there is none.
+TEST(HybridPlanner, SamplesDoNotCrossASolidLine) {
+  const World w(map::BuildProceduralMap(testing::Road(2, 80.0, {map::LineType::kRoadEdge, map::LineType::kSolid, map::LineType::kRoadEdge})),
+                {Barricade(40.0, 1.75, 2.0, 3.4)});
+  HybridPlannerConfig c = Config();
+  c.max_batches = 20;
+  const HybridPlanResult r = w.Planner(c, {{75.0, 1.75, 0.0}})->Plan({5.0, 1.75, 0.0});
+  EXPECT_EQ(r.status, PlanStatus::kNoPath) << r.message;
+  EXPECT_GT(r.samples_added, 0);
+}
+
+TEST(HybridPlanner, SameSeedSameResultOtherSeedOtherSamples) {
+  const World w(map::BuildProceduralMap(testing::Road(1, 80.0, {map::LineType::kRoadEdge, map::LineType::kRoadEdge})),
+                {Barrel(40.0, 1.75 + 1.2)});
+  HybridPlannerConfig c = Config(7);
+  c.stop_rule = HybridPlannerConfig::StopRule::kBudget;
+  c.max_batches = 6;
+  c.time_budget_s = 1e9;   // the batch limit ends it, whatever the machine's speed
+  const Destination goal{{75.0, 1.75, 0.0}};
+  const HybridPlanResult a = w.Planner(c, goal)->Plan({5.0, 1.75, 0.0});
+  const HybridPlanResult b = w.Planner(c, goal)->Plan({5.0, 1.75, 0.0});
+  ASSERT_TRUE(a.IsSolutionUsable()) << a.message;
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (std::size_t i = 0; i < a.path.size(); ++i) {
+    EXPECT_EQ(a.path[i].pose.x_m, b.path[i].pose.x_m);
+    EXPECT_EQ(a.path[i].pose.y_m, b.path[i].pose.y_m);
+  }
+  ASSERT_EQ(a.improvements.size(), b.improvements.size());
+  for (std::size_t i = 0; i < a.improvements.size(); ++i) EXPECT_EQ(a.improvements[i].length_m, b.improvements[i].length_m);
+  EXPECT_EQ(a.samples_added, b.samples_added);
+  EXPECT_EQ(a.samples_rejected, b.samples_rejected);
+  c.seed = 8;
+  const HybridPlanResult other = w.Planner(c, goal)->Plan({5.0, 1.75, 0.0});
+  EXPECT_TRUE(other.samples_added != a.samples_added || other.length_m != a.length_m);
+}
+
+// The road is closed across both lanes: no path, and the search ends at the budget of a clock that
+// advances 1 ms a read (so the budget is a fixed amount of work), however many samples it drew.
+TEST(HybridPlanner, UnreachableGoalEndsInNoPathAtTheBudget) {
+  const World w(map::BuildProceduralMap(testing::TwoLanes(80.0)), {Barricade(40.0, 3.5, 2.0, 7.4)});
+  HybridPlannerConfig c = Config();
+  c.time_budget_s = 0.5;
+  const HybridPlanResult r = w.Planner(c, {{75.0, 1.75, 0.0}}, StepClock(1e-3))->Plan({5.0, 1.75, 0.0});
+  EXPECT_EQ(r.status, PlanStatus::kNoPath);
+  EXPECT_NE(r.message.find("time budget of 0.5 s ran out"), std::string::npos) << r.message;
+  EXPECT_TRUE(r.path.empty());
+  EXPECT_GT(r.samples_added, 0);
+  EXPECT_GE(r.time_s, 0.5);
+  EXPECT_LE(r.time_s, 0.5 + 0.01);   // the budget is read before every queue pop and every draw
+  // With the real clock too: it returns (the ctest timeout would catch a hang).
+  c.time_budget_s = 0.2;
+  EXPECT_EQ(w.Planner(c, {{75.0, 1.75, 0.0}})->Plan({5.0, 1.75, 0.0}).status, PlanStatus::kNoPath);
+}
+
+TEST(HybridPlanner, KeepsImprovingWithinTheBudgetAndReportsEachSolution) {
+  const World w(map::BuildProceduralMap(testing::Road(1, 80.0, {map::LineType::kRoadEdge, map::LineType::kRoadEdge})),
+                {Barrel(40.0, 1.75 + 1.2)});
+  HybridPlannerConfig c = Config();
+  c.stop_rule = HybridPlannerConfig::StopRule::kBudget;
+  c.time_budget_s = 0.08;
+  const HybridPlanResult r = w.Planner(c, {{75.0, 1.75, 0.0}}, StepClock(1e-4))->Plan({5.0, 1.75, 0.0});
+  w.ExpectPathValid(r);
+  ASSERT_FALSE(r.improvements.empty());
+  for (std::size_t i = 1; i < r.improvements.size(); ++i) {
+    EXPECT_LT(r.improvements[i].cost, r.improvements[i - 1].cost);
+    EXPECT_GE(r.improvements[i].time_s, r.improvements[i - 1].time_s);
+  }
+  EXPECT_NEAR(r.improvements.back().length_m, r.length_m, 1e-9);
+  EXPECT_GE(r.time_s, 0.08);
+  EXPECT_LE(r.time_s, 0.08 + 0.01);
+}
+
+// A car straddling the dashed line mid lane change: the lattice planner's start connection finds no
+// lane it reaches; the hybrid planner connects to either lane ahead.
+TEST(HybridPlanner, StartsFromACarMidLaneChange) {
+  const World w(map::BuildProceduralMap(testing::TwoLanes(80.0)), {});
+  const Pose2 start{10.0, 3.3, 0.25};
+  LatticePlanner lattice(w.graph, w.index, w.checker, w.vehicle, w.lattice, {});
+  ASSERT_TRUE(lattice.SetDestination({{75.0, 1.75, 0.0}}));
+  EXPECT_EQ(lattice.Plan(start).status, PlanStatus::kInvalidStart);
+  const HybridPlanResult r = w.Planner(Config(), {{75.0, 1.75, 0.0}})->Plan(start);
+  w.ExpectPathValid(r);
+  EXPECT_NEAR(r.path.front().pose.y_m, 3.3, 1e-9);
+}
+
+TEST(HybridPlanner, InvalidStartGoalAndConfig) {
+  const World w(map::BuildProceduralMap(testing::TwoLanes(80.0)), {Barrel(40.0, 1.75)});
+  HybridPlanner p(w.graph, w.index, w.checker, w.vehicle, w.lattice, Config());
+  EXPECT_EQ(p.Plan({5.0, 1.75, 0.0}).status, PlanStatus::kInvalidGoal);
+  std::string message;
+  EXPECT_FALSE(p.SetDestination({{40.0, 1.75, 0.0}}, &message));
+  EXPECT_EQ(message, "the goal pose is in collision");
+  ASSERT_TRUE(p.SetDestination({{75.0, 1.75, 0.0}}));
+  EXPECT_EQ(p.Plan({39.0, 1.75, 0.0}).status, PlanStatus::kInvalidStart);
+  HybridPlannerConfig bad = Config();
+  bad.uniform_share = 1.5;
+  std::string error;
+  EXPECT_FALSE(bad.IsValid(&error));
+  EXPECT_EQ(error, "Invalid configuration. HybridPlannerConfig::uniform_share = 1.5. Violated constraint: 0 <= x <= 1");
+  bad = Config();
+  bad.sampler.sigma_lat_m = 0.0;
+  EXPECT_THROW(HybridPlanner(w.graph, w.index, w.checker, w.vehicle, w.lattice, bad), std::invalid_argument);
+}
+
+struct PaperWorld : World {
+  explicit PaperWorld(const scenario::Scenario& s) : World(map::BuildProceduralMap(*s.road), s.obstacles), scenario(s) {}
+  Destination goal() const { return {scenario.goal.pose, scenario.goal.tolerance_m, scenario.goal.yaw_tolerance_rad}; }
+  scenario::Scenario scenario;
+};
+
+scenario::Scenario Load(const std::string& name) {
+  return config::LoadScenario(std::string(AUTOPATH_SOURCE_DIR) + "/scenarios/" + name + ".yaml");
+}
+
+TEST(HybridPlanner, ScenarioAFindsTheLatticePath) {
+  const PaperWorld w(Load("paper_a"));
+  LatticePlanner lattice(w.graph, w.index, w.checker, w.vehicle, w.lattice, {});
+  ASSERT_TRUE(lattice.SetDestination(w.goal()));
+  const PlanResult l = lattice.Plan(w.scenario.start);
+  ASSERT_TRUE(l.IsSolutionUsable()) << l.message;
+  const HybridPlanResult r = w.Planner(Config(), w.goal())->Plan(w.scenario.start);
+  w.ExpectPathValid(r);
+  EXPECT_EQ(r.iterations, 1);
+  EXPECT_EQ(r.samples_added, 0);
+  EXPECT_NEAR(r.length_m, l.length_m, 1e-9);
+  EXPECT_EQ(r.lane_changes, l.lane_changes);
+}
+
+// Through the 2 m gap, for every one of 20 seeds.
+TEST(HybridPlanner, ScenarioBPassesTheGapForEverySeed) {
+  const PaperWorld w(Load("paper_b"));
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    HybridPlannerConfig c = Config(seed);
+    c.max_batches = 200;   // far more than needed; a cap on the work, not a time
+    c.time_budget_s = 60.0;
+    const HybridPlanResult r = w.Planner(c, w.goal())->Plan(w.scenario.start);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    w.ExpectPathValid(r);
+    EXPECT_GT(r.samples_added, 0);
+    bool through_gap = false;
+    for (const PathPoint& p : r.path) through_gap |= std::abs(p.pose.x_m - 80.0) < 1.0 && std::abs(p.pose.y_m - 3.5) < 0.05;
+    EXPECT_TRUE(through_gap);
+  }
+}
+
+}  // namespace
+}  // namespace autopath::planning
