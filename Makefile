@@ -2,7 +2,8 @@
 PRESET ?= release
 BUILD_DIR := build/$(PRESET)
 JOBS ?= $(shell nproc)
-DEMO_SCENARIO ?= scenarios/demo_curve.yaml
+DEMO_SCENARIO ?= scenarios/paper_a.yaml
+DEMO_CONTROLLER ?= lattice
 
 .PHONY: all setup configure build test test-fast demo bench clean
 
@@ -26,7 +27,8 @@ test-fast: build
 
 demo: build
 	@mkdir -p renders
-	$(BUILD_DIR)/src/cli/autopath run $(DEMO_SCENARIO) --out renders/demo --video renders/demo.mp4
+	$(BUILD_DIR)/src/cli/autopath run $(DEMO_SCENARIO) --controller $(DEMO_CONTROLLER) --out renders/demo \
+	  --video renders/demo.mp4
 
 bench: build
 	$(BUILD_DIR)/tests/bench/autopath_bench_plant
