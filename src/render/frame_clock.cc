@@ -19,6 +19,5 @@ int FrameClock::FramesDue(double t_s) {
   return due;
 }
 
-double FrameClock::next_frame_time_s() const { return static_cast<double>(next_frame_) / fps_; }
 
 }  // namespace autopath::render

@@ -15,7 +15,6 @@ class FrameClock {
   // than already asked give 0.
   int FramesDue(double t_s);
   int frames_due_so_far() const { return next_frame_; }
-  double next_frame_time_s() const;
 
  private:
   int fps_;

@@ -89,6 +89,13 @@ struct View {
 
 }  // namespace
 
+#if defined(__SANITIZE_ADDRESS__)
+// Mesa 22.3's OSMesa keeps the framebuffer OSMesaMakeCurrent makes for each context's buffer after the
+// context is destroyed (about 100 bytes a renderer, all allocated inside libOSMesa): not ours to free,
+// so LeakSanitizer is told to ignore allocations made there. Only in sanitizer builds.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+#endif
+
 struct Renderer::Impl {
   RenderOptions options;
   std::unique_ptr<mjModel, ModelDeleter> model;  // the renderer's own copy
@@ -497,7 +504,6 @@ std::optional<Eigen::Vector2d> Renderer::ProjectToPixel(const Eigen::Vector3d& w
   return Eigen::Vector2d(x, impl_->options.height - y_up);
 }
 
-const RenderOptions& Renderer::options() const { return impl_->options; }
 int Renderer::dropped_geoms() const { return impl_->dropped; }
 
 }  // namespace autopath::render

@@ -56,7 +56,6 @@ class Renderer {
   // in front of the camera.
   std::optional<Eigen::Vector2d> ProjectToPixel(const Eigen::Vector3d& world_m, int view = 0) const;
 
-  const RenderOptions& options() const;
   // Overlay primitives left out of the last frame because the scene was full (max_overlay_geoms).
   int dropped_geoms() const;
 

@@ -83,6 +83,7 @@ struct VideoRecorder::Impl {
   bool have_prev = false;
   std::vector<bool> snapshot_taken;
   std::string error;
+  bool warned_dropped = false;
 
   void Report(const std::string& what) {
     std::fprintf(stderr, "video: %s\n", what.c_str());
@@ -155,7 +156,13 @@ struct VideoRecorder::Impl {
     overlay.polylines.insert(overlay.polylines.end(), tick.overlay.polylines.begin(), tick.overlay.polylines.end());
     overlay.points.insert(overlay.points.end(), tick.overlay.points.begin(), tick.overlay.points.end());
     overlay.text = StatusText(t_s, tick.speed_mps, tick.steer_rad, tick.status);
-    return renderer->Render(draw.get(), overlay);
+    const Image& image = renderer->Render(draw.get(), overlay);
+    if (renderer->dropped_geoms() > 0 && !warned_dropped) {
+      std::fprintf(stderr, "video: %d overlay items left out of a frame at %.2f s (scene full)\n",
+                   renderer->dropped_geoms(), t_s);
+      warned_dropped = true;
+    }
+    return image;
   }
 
   // Frames and snapshots due in (prev_t, now_s].

@@ -18,7 +18,7 @@ TEST(FrameClockTest, FineTicksGiveOneFramePerPeriod) {
   }
   EXPECT_EQ(frames, 31);  // frames 0 .. 30 at 0, 1/30, ..., 1 s
   EXPECT_EQ(ticks_with_frames, 31);
-  EXPECT_NEAR(clock.next_frame_time_s(), 31.0 / 30.0, 1e-12);
+  EXPECT_EQ(clock.frames_due_so_far(), 31);
 }
 
 TEST(FrameClockTest, CoarseTicksRepeatFramesSoVideoTimeIsSimTime) {
