@@ -33,22 +33,14 @@ int Run(const RunArgs& args) {
   scenario::Scenario sc = config::LoadScenario(args.scenario);
   if (args.seed) sc.seed = *args.seed;
   const control::ControllerConfig controller_config = config::LoadControllerConfig(ResolveController(args.controller));
-  const VehicleParams vehicle;
-  const map::RoadMap map = sim::BuildMap(sc);
-  const collision::CollisionChecker truth = sim::GroundTruthCollision(sc, vehicle);
-  std::unique_ptr<plant::Plant> plant = MakePlant(args.plant, sc);
+  const sim::World world(sc);
+  std::unique_ptr<plant::Plant> plant = MakePlant(args.plant, world.scenario());
   std::unique_ptr<control::Controller> controller = control::MakeController(controller_config);
-
-  sim::RunSetup setup;
-  setup.scenario = &sc;
-  setup.map = &map;
-  setup.vehicle = vehicle;
-  setup.control_period_s = 1.0 / controller_config.rate_hz;
-  setup.clearance_m = [&truth](const Pose2& pose) { return truth.Distance(pose).distance_m; };
+  const sim::RunSetup setup = world.Setup(1.0 / controller_config.rate_hz);
   std::unique_ptr<render::VideoRecorder> recorder;
   std::vector<sim::TickObserver*> observers;
   if (args.video.any()) {
-    recorder = std::make_unique<render::VideoRecorder>(*plant, sc, map, setup.sensor_mount,
+    recorder = std::make_unique<render::VideoRecorder>(*plant, world.scenario(), world.map(), setup.sensor_mount,
                                                        render::ToRecorderOptions(args.video));
     observers.push_back(recorder.get());
   }

@@ -23,4 +23,20 @@ collision::CollisionChecker GroundTruthCollision(const scenario::Scenario& scena
   return checker;
 }
 
+World::World(scenario::Scenario scenario, const VehicleParams& vehicle)
+    : scenario_(std::move(scenario)),
+      vehicle_(vehicle),
+      map_(BuildMap(scenario_)),
+      truth_(GroundTruthCollision(scenario_, vehicle)) {}
+
+RunSetup World::Setup(double control_period_s) const {
+  RunSetup setup;
+  setup.scenario = &scenario_;
+  setup.map = &map_;
+  setup.vehicle = vehicle_;
+  setup.control_period_s = control_period_s;
+  setup.clearance_m = [this](const Pose2& pose) { return truth_.Distance(pose).distance_m; };
+  return setup;
+}
+
 }  // namespace autopath::sim

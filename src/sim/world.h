@@ -6,6 +6,7 @@
 #include "collision/collision_checker.h"
 #include "map/road_map.h"
 #include "scenario/scenario.h"
+#include "sim/runner.h"
 
 namespace autopath::sim {
 
@@ -15,5 +16,28 @@ map::RoadMap BuildMap(const scenario::Scenario& scenario);
 // A collision model of the car against all of the scenario's obstacles, with no safety margin: what
 // the car really touches.
 collision::CollisionChecker GroundTruthCollision(const scenario::Scenario& scenario, const VehicleParams& vehicle);
+
+// A scenario with its map and ground-truth collision model, ready to run: what every caller of the
+// runner (the program, the tests, the benchmarks) builds the same way.
+class World {
+ public:
+  // Throws InputError for a map file that cannot be read or parsed.
+  explicit World(scenario::Scenario scenario, const VehicleParams& vehicle = {});
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const scenario::Scenario& scenario() const { return scenario_; }
+  const map::RoadMap& map() const { return map_; }
+  const collision::CollisionChecker& truth() const { return truth_; }
+
+  // A run setup over this world at `control_period_s`; it refers to the world, which must outlive it.
+  RunSetup Setup(double control_period_s) const;
+
+ private:
+  scenario::Scenario scenario_;
+  VehicleParams vehicle_;
+  map::RoadMap map_;
+  collision::CollisionChecker truth_;
+};
 
 }  // namespace autopath::sim

@@ -18,13 +18,8 @@ void RunLoop(benchmark::State& state, MakePlant make_plant) {
   const scenario::Scenario sc = config::LoadScenario(std::string(AUTOPATH_SOURCE_DIR) + "/scenarios/demo_curve.yaml");
   const control::ControllerConfig cc =
       config::LoadControllerConfig(std::string(AUTOPATH_SOURCE_DIR) + "/controllers/lane_follower.yaml");
-  const map::RoadMap map = sim::BuildMap(sc);
-  const collision::CollisionChecker truth = sim::GroundTruthCollision(sc, VehicleParams{});
-  sim::RunSetup setup;
-  setup.scenario = &sc;
-  setup.map = &map;
-  setup.control_period_s = 1.0 / cc.rate_hz;
-  setup.clearance_m = [&truth](const Pose2& p) { return truth.Distance(p).distance_m; };
+  const sim::World world(sc);
+  const sim::RunSetup setup = world.Setup(1.0 / cc.rate_hz);
   double sim_s = 0.0;
   for (auto _ : state) {
     auto plant = make_plant(sc);

@@ -17,8 +17,7 @@ const std::string kRoot = AUTOPATH_SOURCE_DIR;
 RunMetrics RunScenario(const std::string& scenario, const std::string& controller, bool mujoco) {
   const scenario::Scenario sc = config::LoadScenario(kRoot + "/scenarios/" + scenario + ".yaml");
   const control::ControllerConfig cc = config::LoadControllerConfig(kRoot + "/controllers/" + controller + ".yaml");
-  const map::RoadMap map = BuildMap(sc);
-  const collision::CollisionChecker truth = GroundTruthCollision(sc, VehicleParams{});
+  const World world(sc);
   std::unique_ptr<plant::Plant> plant;
   if (mujoco) {
     plant = std::make_unique<plant::MujocoPlant>(plant::MujocoPlantConfig{}, sc.obstacles);
@@ -26,12 +25,7 @@ RunMetrics RunScenario(const std::string& scenario, const std::string& controlle
     plant = std::make_unique<plant::BicyclePlant>();
   }
   auto ctrl = control::MakeController(cc);
-  RunSetup setup;
-  setup.scenario = &sc;
-  setup.map = &map;
-  setup.control_period_s = 1.0 / cc.rate_hz;
-  setup.clearance_m = [&truth](const Pose2& p) { return truth.Distance(p).distance_m; };
-  return RunClosedLoop(setup, *plant, *ctrl).metrics;
+  return RunClosedLoop(world.Setup(1.0 / cc.rate_hz), *plant, *ctrl).metrics;
 }
 
 void ExpectWithinTableII(const RunMetrics& m) {

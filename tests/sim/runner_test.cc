@@ -30,19 +30,11 @@ scenario::Scenario StraightRoad(double length_m) {
 }
 
 struct Fixture {
-  explicit Fixture(scenario::Scenario s)
-      : sc(std::move(s)), map(BuildMap(sc)), truth(GroundTruthCollision(sc, VehicleParams{})) {}
+  explicit Fixture(scenario::Scenario s) : world(std::move(s)) {}
   RunResult Run(plant::Plant& plant, control::Controller& controller, double period = 0.05) {
-    RunSetup setup;
-    setup.scenario = &sc;
-    setup.map = &map;
-    setup.control_period_s = period;
-    setup.clearance_m = [this](const Pose2& p) { return truth.Distance(p).distance_m; };
-    return RunClosedLoop(setup, plant, controller);
+    return RunClosedLoop(world.Setup(period), plant, controller);
   }
-  scenario::Scenario sc;
-  map::RoadMap map;
-  collision::CollisionChecker truth;
+  World world;
 };
 
 TEST(RunClosedLoop, ReachesTheGoalOnAClearRoadWithinTheLimits) {
