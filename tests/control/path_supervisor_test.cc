@@ -2,17 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/obstacles.h"
+
 namespace autopath::control {
 namespace {
 
-Obstacle Barrel(const std::string& id, double x, double y) {
-  Obstacle o;
-  o.id = id;
-  o.kind = ObstacleKind::kBarrel;
-  o.pose = {x, y, 0.0};
-  o.radius_m = 0.3;
-  return o;
-}
+Obstacle Barrel(const std::string& id, double x, double y) { return testing::MakeBarrel(x, y, 0.3, id); }
 
 // A planner that returns a straight path along y = `y_` from the start, or fails when told to.
 struct FakePlanner {

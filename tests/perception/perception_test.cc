@@ -2,27 +2,15 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/obstacles.h"
+
 namespace autopath::perception {
 namespace {
 
-Obstacle Barrel(const std::string& id, double x, double y) {
-  Obstacle o;
-  o.id = id;
-  o.kind = ObstacleKind::kBarrel;
-  o.pose = {x, y, 0.0};
-  o.radius_m = 0.3;
-  o.height_m = 1.0;
-  return o;
-}
+Obstacle Barrel(const std::string& id, double x, double y) { return testing::MakeBarrel(x, y, 0.3, id); }
 
 Obstacle Box(const std::string& id, double x, double y, double yaw, double length, double width) {
-  Obstacle o;
-  o.id = id;
-  o.kind = ObstacleKind::kParkedCar;
-  o.pose = {x, y, yaw};
-  o.length_m = length;
-  o.width_m = width;
-  return o;
+  return testing::MakeBox(x, y, yaw, length, width, ObstacleKind::kParkedCar, id);
 }
 
 std::vector<std::string> Ids(const std::vector<Obstacle>& v) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "../support/kinematic_plant.h"
+#include "../support/obstacles.h"
 #include "control/lane_follower.h"
 #include "sim/world.h"
 
@@ -96,12 +97,7 @@ TEST(RunClosedLoop, APlantFaultEndsTheRunWithItsReason) {
 
 TEST(RunClosedLoop, CountsACollisionAndFailsTheRun) {
   scenario::Scenario sc = StraightRoad(120.0);
-  Obstacle barrel;
-  barrel.id = "b";
-  barrel.kind = ObstacleKind::kBarrel;
-  barrel.pose = {50.0, 1.75, 0.0};
-  barrel.radius_m = 0.3;
-  sc.obstacles.push_back(barrel);
+  sc.obstacles.push_back(testing::MakeBarrel(50.0, 1.75));
   Fixture f(sc);
   testing::KinematicPlant plant;  // drives through it: no physics
   control::LaneFollower follower({}, 0.05);
@@ -126,12 +122,7 @@ TEST(RunClosedLoop, EndsAtTheTimeLimit) {
 TEST(RunClosedLoop, PerceptionSeesOnlyInsideTheCone) {
   scenario::Scenario sc = StraightRoad(120.0);
   sc.sensor = {20.0, 1.0};
-  Obstacle barrel;
-  barrel.id = "b";
-  barrel.kind = ObstacleKind::kBarrel;
-  barrel.pose = {60.0, 5.25, 0.0};  // in the other lane
-  barrel.radius_m = 0.3;
-  sc.obstacles.push_back(barrel);
+  sc.obstacles.push_back(testing::MakeBarrel(60.0, 5.25));  // in the other lane
   Fixture f(sc);
   testing::KinematicPlant plant;
   control::LaneFollower follower({}, 0.05);
