@@ -21,6 +21,7 @@
 #include "map/lanelet2_loader.h"
 #include "map/map_index.h"
 #include "planning/lattice_builder.h"
+#include "planning/hybrid_planner.h"
 #include "planning/lattice_planner.h"
 #include "sim/world.h"
 
@@ -128,8 +129,48 @@ std::vector<RunRecord> BenchLattice(const BenchWorld& w, int runs, double budget
   return out;
 }
 
+// One planner per run (its samples and edits persist across its plans), seeded scenario seed + run; the
+// reverse tree is built before each run's timing, as the paper precomputes it.
+std::vector<RunRecord> BenchHybrid(const BenchWorld& w, int runs, double budget_s) {
+  const scenario::Goal& goal = w.scenario.goal;
+  std::vector<RunRecord> out;
+  planning::HybridPlanResult last;
+  double tree_ms = 0.0;
+  for (int i = 0; i < runs; ++i) {
+    planning::HybridPlannerConfig config;
+    config.time_budget_s = budget_s;
+    config.seed = w.scenario.seed + static_cast<std::uint64_t>(i);
+    planning::HybridPlanner planner(w.graph, *w.index, *w.checker, w.vehicle, w.lattice_config, config);
+    const Clock::time_point t0 = Clock::now();
+    planner.SetDestination({goal.pose, goal.tolerance_m, goal.yaw_tolerance_rad});
+    tree_ms += MsSince(t0);
+    last = planner.Plan(w.scenario.start);
+    RunRecord r;
+    r.time_ms = 1e3 * last.time_s;
+    r.scenario = w.scenario.name;
+    r.planner = "hybrid";
+    r.seed = config.seed;
+    r.status = last.status;
+    if (last.IsSolutionUsable()) {
+      r.first_solution_ms = 1e3 * last.improvements.front().time_s;
+      r.first_length_m = last.improvements.front().length_m;
+      r.final_ms = 1e3 * last.improvements.back().time_s;
+      r.final_length_m = last.improvements.back().length_m;
+    }
+    out.push_back(r);
+  }
+  if (runs > 0) {
+    std::printf("  hybrid: reverse tree %.2f ms a run; last run: %s; %d searches, %d samples (%d rejected), %lld "
+                "expansions, %lld edges in collision, %lld collision checks, %zu solutions\n",
+                tree_ms / runs, last.message.c_str(), last.iterations, last.samples_added, last.samples_rejected,
+                static_cast<long long>(last.expansions), static_cast<long long>(last.edges_in_collision),
+                static_cast<long long>(last.collision_checks), last.improvements.size());
+  }
+  return out;
+}
+
 const std::map<std::string, PlannerBench>& Planners() {
-  static const std::map<std::string, PlannerBench> kPlanners{{"lattice", BenchLattice}};
+  static const std::map<std::string, PlannerBench> kPlanners{{"lattice", BenchLattice}, {"hybrid", BenchHybrid}};
   return kPlanners;
 }
 
@@ -263,7 +304,7 @@ void AddBenchCommand(CLI::App& app, CommandFn* run) {
 
   auto pa = std::make_shared<PlannersArgs>();
   CLI::App* planners = bench->add_subcommand("planners", "the paper's Table I: planners on scenarios A and B");
-  planners->add_option("--planners", pa->planners, "comma-separated planners (available: lattice)")->capture_default_str();
+  planners->add_option("--planners", pa->planners, "comma-separated planners (available: lattice, hybrid)")->capture_default_str();
   planners->add_option("--scenarios", pa->scenarios, "comma-separated scenario names or files")->capture_default_str();
   planners->add_option("--runs", pa->runs, "runs per scenario and planner")->check(CLI::Range(1, 10000))->capture_default_str();
   planners->add_option("--budget-s", pa->budget_s, "time budget of each plan")->check(CLI::PositiveNumber)->capture_default_str();
