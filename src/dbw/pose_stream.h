@@ -1,5 +1,5 @@
 // The localisation input of the drive-by-wire plant: on the car the localisation stack, here a small
-// UDP stream the emulated car sends (one sample per datagram, 30 Hz with its reports).
+// UDP stream the emulated car sends (one sample per datagram, 100 Hz by default: vehicle_side.h).
 //
 // Datagram layout (88 bytes, big-endian; f64 = IEEE-754 binary64):
 //   bytes 0-3    magic "APOS"

@@ -36,6 +36,7 @@ void VehicleSide::Start(double now_s) {
   driver_brake_pedal_ = 0.0;
   next_physics_s_ = 0.0;
   next_report_s_ = 0.0;
+  next_pose_s_ = 0.0;
   inbox_.clear();
   outbox_.clear();
   stats_ = {};
@@ -56,7 +57,7 @@ void VehicleSide::OnFrame(const CanFrame& frame, double now_s) {
 
 double VehicleSide::NextEventTime() const {
   if (!started_) return std::numeric_limits<double>::infinity();
-  double t = std::min(next_physics_s_, next_report_s_);
+  double t = std::min({next_physics_s_, next_report_s_, pose_ != nullptr ? next_pose_s_ : FaultInjection::kNever});
   if (!inbox_.empty()) t = std::min(t, inbox_.front().first);
   if (!outbox_.empty()) t = std::min(t, outbox_.front().first);
   if (!override_) t = std::min(t, options_.faults.override_at_s);
@@ -70,7 +71,8 @@ void VehicleSide::RunUntil(double now_s) {
     const double t_in = inbox_.empty() ? FaultInjection::kNever : inbox_.front().first;
     const double t_out = outbox_.empty() ? FaultInjection::kNever : outbox_.front().first;
     const double t_override = override_ ? FaultInjection::kNever : options_.faults.override_at_s;
-    const double t = std::min({t_in, t_out, t_override, next_physics_s_, next_report_s_});
+    const double t_pose = pose_ != nullptr ? next_pose_s_ : FaultInjection::kNever;
+    const double t = std::min({t_in, t_out, t_override, next_physics_s_, next_report_s_, t_pose});
     if (t > until) return;
     if (t == t_in) {
       const CanFrame f = inbox_.front().second;
@@ -87,6 +89,9 @@ void VehicleSide::RunUntil(double now_s) {
       CheckRules(t);
       SendReports(t);
       next_report_s_ += options_.vehicle.command_period_s;
+    } else if (t == t_pose) {
+      SendPose(t);
+      next_pose_s_ += options_.pose_period_s;
     } else {
       const CanFrame f = outbox_.front().second;
       outbox_.pop_front();
@@ -220,18 +225,6 @@ void VehicleSide::Emit(const CanFrame& frame, double t) {
 void VehicleSide::SendReports(double t) {
   const DbwVehicleConfig& v = options_.vehicle;
   const plant::Measurement m = plant_.Measure();
-  if (pose_ != nullptr) {
-    PoseSample p;
-    p.sequence = pose_sequence_++;
-    p.sender_time_s = t;
-    p.pose = m.pose;
-    p.speed_mps = m.speed_mps;
-    p.lateral_speed_mps = m.lateral_speed_mps;
-    p.yaw_rate_radps = m.yaw_rate_radps;
-    p.long_accel_mps2 = m.long_accel_mps2;
-    p.lat_accel_mps2 = m.lat_accel_mps2;
-    pose_->Send(p);
-  }
   if (t >= options_.faults.reports_stop_at_s) return;
 
   const bool any_enabled = systems_[0].enabled || systems_[1].enabled || systems_[2].enabled;
@@ -299,6 +292,20 @@ void VehicleSide::SendReports(double t) {
     for (std::size_t i = 0; i < 4; ++i) w.speed_radps[i] = SignalValue::Of(m.wheel_speed_radps[i]);
     Emit(EncodeWheelSpeedRpt(w), t);
   }
+}
+
+void VehicleSide::SendPose(double t) {
+  const plant::Measurement m = plant_.Measure();
+  PoseSample p;
+  p.sequence = pose_sequence_++;
+  p.sender_time_s = t;
+  p.pose = m.pose;
+  p.speed_mps = m.speed_mps;
+  p.lateral_speed_mps = m.lateral_speed_mps;
+  p.yaw_rate_radps = m.yaw_rate_radps;
+  p.long_accel_mps2 = m.long_accel_mps2;
+  p.lat_accel_mps2 = m.lat_accel_mps2;
+  pose_->Send(p);
 }
 
 void SimulatedVehicle::RunEvents(double now_s) {

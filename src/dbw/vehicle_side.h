@@ -19,7 +19,8 @@
 //
 // Reports go out every command period in this order: WATCHDOG_RPT_2 (once a second, and at once when one
 // of its flags changes), GLOBAL_RPT_2 or GLOBAL_RPT, COMPONENT_RPT_00, ESTOP_RPT, ACCEL_RPT, BRAKE_RPT,
-// STEERING_RPT, VEHICLE_SPEED_RPT, WHEEL_SPEED_RPT (those the vehicle file lists), then a pose sample.
+// STEERING_RPT, VEHICLE_SPEED_RPT, WHEEL_SPEED_RPT (those the vehicle file lists). The pose stream is
+// not CAN: it runs at its own rate (pose_period_s) and no CAN fault touches it.
 //
 // Fault injection (FaultInjection): a share of CAN frames lost in each direction (seeded), an added delay
 // in each direction, reports that stop at a time, a corrupt COUNTER/COMPLEMENT on every GLOBAL_CMD from a
@@ -60,6 +61,7 @@ struct VehicleSideOptions {
   DbwVehicleConfig vehicle;
   FaultInjection faults;
   double physics_step_s = 0.005;
+  double pose_period_s = 0.01;     // the localisation stream runs at 100 Hz, apart from the CAN reports
   double driver_brake_mps2 = 2.5;
   plant::VehicleState initial;
 };
@@ -115,6 +117,7 @@ class VehicleSide {
   bool ready() const;
   void StepPhysics(double t);
   void SendReports(double t);
+  void SendPose(double t);
   void Emit(const CanFrame& frame, double t);
 
   VehicleSideOptions options_;
@@ -142,6 +145,7 @@ class VehicleSide {
 
   double next_physics_s_ = 0.0;       // vehicle time
   double next_report_s_ = 0.0;
+  double next_pose_s_ = 0.0;
   std::deque<std::pair<double, CanFrame>> inbox_;    // vehicle time a frame takes effect
   std::deque<std::pair<double, CanFrame>> outbox_;   // vehicle time a report leaves
   VehicleSideStats stats_;

@@ -37,8 +37,9 @@ double SegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
   return (p - (a + t * ab)).norm();
 }
 
-// The largest distance from a point of `path` to the polyline `other`.
-double WorstDistance(const std::vector<sim::TickRecord>& path, const std::vector<sim::TickRecord>& other) {
+// The largest distance from a point of `path` to the polyline `other`; `where` gets that point.
+double WorstDistance(const std::vector<sim::TickRecord>& path, const std::vector<sim::TickRecord>& other,
+                     Vec2* where) {
   double worst = 0.0;
   for (const sim::TickRecord& r : path) {
     double best = std::numeric_limits<double>::infinity();
@@ -46,7 +47,10 @@ double WorstDistance(const std::vector<sim::TickRecord>& path, const std::vector
       best = std::min(best, SegmentDistance(r.measurement.pose.position(), other[i - 1].measurement.pose.position(),
                                             other[i].measurement.pose.position()));
     }
-    worst = std::max(worst, best);
+    if (best > worst) {
+      worst = best;
+      *where = r.measurement.pose.position();
+    }
   }
   return worst;
 }
@@ -95,9 +99,15 @@ TEST(DbwSwap, PaperAThroughMujocoAndThroughTheDbwPlant) {
 
   EXPECT_TRUE(b.metrics.reached_goal) << "dbw: " << b.metrics.end_reason;
   EXPECT_EQ(b.metrics.collisions, 0);
-  const double worst = std::max(WorstDistance(b.log, a.log), WorstDistance(a.log, b.log));
-  std::printf("swap on paper_a: mujoco %.1f s, dbw %.1f s; worst path difference %.3f m; dbw min clearance %.2f m\n",
-              a.metrics.sim_time_s, b.metrics.sim_time_s, worst, b.metrics.min_obstacle_distance_m);
+  Vec2 where_b = Vec2::Zero(), where_a = Vec2::Zero();
+  const double worst_b = WorstDistance(b.log, a.log, &where_b);
+  const double worst_a = WorstDistance(a.log, b.log, &where_a);
+  const double worst = std::max(worst_a, worst_b);
+  const Vec2 where = worst_b >= worst_a ? where_b : where_a;
+  std::printf("swap on paper_a: mujoco %.1f s (min clearance %.2f m), dbw %.1f s (min clearance %.2f m); worst path "
+              "difference %.3f m at (%.1f, %.2f)\n",
+              a.metrics.sim_time_s, a.metrics.min_obstacle_distance_m, b.metrics.sim_time_s,
+              b.metrics.min_obstacle_distance_m, worst, where.x(), where.y());
   RecordProperty("worst_path_difference_m", std::to_string(worst));
   EXPECT_LT(worst, 0.5);
   // Nothing past the vehicle limits reached the car.
