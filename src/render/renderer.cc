@@ -23,9 +23,12 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr int kDecorGeomsPerBody = 4;
 constexpr int kDecorGeomsExtra = 200;
 constexpr int kFullSamples = 4;       // 4x MSAA
-constexpr int kFullShadowSize = 2048; // shadow map side; MuJoCo's 4096 costs a third more on llvmpipe
+constexpr int kFullShadowSize = 4096;  // MuJoCo's default; 2048 shows acne on thin geoms (lane paint)
 constexpr double kChaseNear_m = 1.0;  // the chase camera is 12 m behind the car, in the open
 constexpr double kFar_m = 2000.0;
+// MuJoCo draws the skybox as depth-tested geometry well inside the far plane: a far plane only a
+// little beyond the ground (seen: ground at 120 m, far plane 170 m) hides the ground behind the sky.
+constexpr double kSkyboxClearance = 4.0;
 constexpr double kLineThickness_m = 0.02;
 constexpr double kPlaneGridQuads = 20.0;  // grid lines across a plane's half size  // boxes of polylines: at most this thick
 
@@ -163,7 +166,7 @@ struct Renderer::Impl {
         cam.azimuth = 90.0;  // image up is north (+y), right is east (+x)
         cam.elevation = -90.0;
         *znear_m = 0.25 * s.top_height_m;
-        *zfar_m = s.top_height_m + 50.0;
+        *zfar_m = kSkyboxClearance * s.top_height_m;
         break;
       }
       case CameraSpec::Kind::kOverview: {
@@ -179,7 +182,7 @@ struct Renderer::Impl {
         cam.azimuth = 90.0;
         cam.elevation = -90.0;
         *znear_m = 0.25 * distance;
-        *zfar_m = distance + 50.0;
+        *zfar_m = kSkyboxClearance * distance;
         break;
       }
     }
