@@ -5,6 +5,7 @@
 #include "cli/bench_planners.h"
 #include "cli/command.h"
 #include "cli/dbw_commands.h"
+#include "cli/plot_plan.h"
 #include "common/input_error.h"
 
 int main(int argc, char** argv) {
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   autopath::cli::AddEmulateVehicleCommand(app, &run);
   autopath::cli::AddValidateCommand(app, &run);
   autopath::cli::AddBenchCommand(app, &run);
+  autopath::cli::AddPlotPlanCommand(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -8,3 +8,6 @@ autopath_test(hybrid_planner_test SOURCES hybrid_planner_test.cc DEPS autopath::
 autopath_test(bench_planners_test SOURCES bench_planners_test.cc DEPS nlohmann_json::nlohmann_json)
 target_compile_definitions(bench_planners_test PRIVATE AUTOPATH_BINARY="$<TARGET_FILE:autopath>")
 add_dependencies(bench_planners_test autopath)
+autopath_test(plot_plan_test SOURCES plot_plan_test.cc DEPS PkgConfig::CAIRO)
+target_compile_definitions(plot_plan_test PRIVATE AUTOPATH_BINARY="$<TARGET_FILE:autopath>")
+add_dependencies(plot_plan_test autopath)

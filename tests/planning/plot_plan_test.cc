@@ -1,0 +1,75 @@
+// `autopath plot-plan` as a user runs it (issue 5, item 4): the PNG is written at the requested size
+// and shows something; bad input exits 2.
+#include <cairo.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+#include <string>
+
+namespace {
+
+using ::testing::HasSubstr;
+
+struct Outcome {
+  int code = -1;
+  std::string output;
+};
+
+Outcome RunAutopath(const std::string& args) {
+  const std::string cmd = std::string("cd ") + AUTOPATH_SOURCE_DIR + " && " + AUTOPATH_BINARY + " " + args + " 2>&1";
+  Outcome o;
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  if (pipe == nullptr) return o;
+  std::array<char, 4096> buf{};
+  while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) o.output += buf.data();
+  const int status = ::pclose(pipe);
+  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return o;
+}
+
+TEST(PlotPlan, ScenarioBPictureHasTheSizeAndTheColoursOfTheSearch) {
+  const std::filesystem::path png = std::filesystem::temp_directory_path() / "autopath_plot_plan_test.png";
+  std::filesystem::remove(png);
+  const Outcome o = RunAutopath("plot-plan paper_b --out " + png.string() + " --width 800 --height 300 --budget-s 0.5");
+  ASSERT_EQ(o.code, 0) << o.output;
+  EXPECT_THAT(o.output, HasSubstr("paper_b: hybrid found"));
+  cairo_surface_t* s = cairo_image_surface_create_from_png(png.c_str());
+  ASSERT_EQ(cairo_surface_status(s), CAIRO_STATUS_SUCCESS);
+  EXPECT_EQ(cairo_image_surface_get_width(s), 800);
+  EXPECT_EQ(cairo_image_surface_get_height(s), 300);
+  // Not blank: the background, lines, obstacles, samples, invalid nodes and path give many colours,
+  // among them the obstacles' orange and the path's green.
+  cairo_surface_flush(s);
+  const unsigned char* data = cairo_image_surface_get_data(s);
+  const int stride = cairo_image_surface_get_stride(s);
+  std::set<std::uint32_t> colours;
+  for (int y = 0; y < 300; ++y) {
+    for (int x = 0; x < 800; ++x) colours.insert(*reinterpret_cast<const std::uint32_t*>(data + y * stride + 4 * x) & 0xffffff);
+  }
+  cairo_surface_destroy(s);
+  EXPECT_GT(colours.size(), 20u);
+  EXPECT_TRUE(colours.count(0xf08c00));
+  EXPECT_TRUE(colours.count(0x0b6e2e));
+}
+
+TEST(PlotPlan, BadInputExitsTwo) {
+  const std::string png = (std::filesystem::temp_directory_path() / "autopath_plot_plan_bad.png").string();
+  Outcome o = RunAutopath("plot-plan no_such_scenario --out " + png);
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_THAT(o.output, HasSubstr("no_such_scenario"));
+  o = RunAutopath("plot-plan paper_b --out " + png + " --width 10");
+  EXPECT_EQ(o.code, 2) << o.output;
+  o = RunAutopath("plot-plan paper_b --out /no/such/folder/x.png --budget-s 0.2");
+  EXPECT_EQ(o.code, 2) << o.output;
+  EXPECT_THAT(o.output, HasSubstr("cannot write the PNG file"));
+  o = RunAutopath("plot-plan paper_b");
+  EXPECT_EQ(o.code, 2) << o.output;
+}
+
+}  // namespace
