@@ -11,3 +11,5 @@ add_dependencies(bench_planners_test autopath)
 autopath_test(plot_plan_test SOURCES plot_plan_test.cc DEPS PkgConfig::CAIRO)
 target_compile_definitions(plot_plan_test PRIVATE AUTOPATH_BINARY="$<TARGET_FILE:autopath>")
 add_dependencies(plot_plan_test autopath)
+
+autopath_test(ompl_baseline_test SOURCES ompl_baseline_test.cc DEPS autopath::planning_ompl autopath::config)
