@@ -43,7 +43,8 @@ struct HybridPlanner::PlanState {
   Pose2 start;
   double t0 = 0.0;
   std::vector<LatticeEdge> connections;   // from the start (-1) to a node
-  std::vector<char> connection_blocked;
+  std::vector<char> connection_state;     // 0 not yet taken, 1 legal and free, 2 illegal or blocked
+  std::vector<int> disabled;               // edges found blocked by the current search, to repair
   std::vector<char> edge_free;             // graph edges found free in this plan
   double best_cost = kInf;
   double last_improvement_s = 0.0;
@@ -141,7 +142,6 @@ std::optional<LatticeEdge> HybridPlanner::StartEdge(const Pose2& start, int node
     if (d.dot(start.heading()) <= 0.0) return std::nullopt;   // behind the vehicle
     DrivableCurve curve = HermiteCurve(start, n.pose, lattice_.curve_step_m);
     if (!(curve.max_abs_curvature_1pm <= max_curvature_1pm_)) return std::nullopt;
-    if (!rules_.IsPathLegal(curve.poses, /*skip_first=*/true)) return std::nullopt;
     e.length_m = curve.length_m;
     e.poses = std::move(curve.poses);
     e.curvature_1pm = std::move(curve.curvature_1pm);
@@ -173,9 +173,9 @@ void HybridPlanner::BlockEdge(int ref, const LatticeEdge& edge, PlanState& st) {
   if (ref >= 0) {
     AddInvalid(edge.from, st);
     graph_.DisableEdge(ref);
-    tree_.OnEdgeDisabled(ref);
+    st.disabled.push_back(ref);
   } else {
-    st.connection_blocked[static_cast<std::size_t>(-1 - ref)] = 1;
+    st.connection_state[static_cast<std::size_t>(-1 - ref)] = 2;
   }
 }
 
@@ -194,7 +194,7 @@ int HybridPlanner::FirstBlockedPrefix(const std::vector<int>& refs, const std::f
     for (std::size_t i = 0; i < ends[k]; ++i) poses.push_back(path->path[i].pose);
     return checker_->IsPathFree(poses);
   };
-  if (prefix_free(ends.size() - 1)) return -1;
+  if (NearObstaclesFree(path->path) || prefix_free(ends.size() - 1)) return -1;
   std::size_t lo = 0, hi = ends.size() - 1;   // the first failing prefix is in [lo, hi]
   while (lo < hi) {
     const std::size_t mid = (lo + hi) / 2;
@@ -202,6 +202,53 @@ int HybridPlanner::FirstBlockedPrefix(const std::vector<int>& refs, const std::f
     else hi = mid;
   }
   return static_cast<int>(lo);
+}
+
+// The collision model's check of the whole path (IsPathFree from its start) restricted to the stretches
+// where the car's bounding circle can reach an obstacle's, which is where it can fail: each stretch is
+// checked from the pose the whole-path check would check at the multiple of edge_resolution_m just
+// before it (position interpolated linearly, yaw the shorter way, as the model does), so the poses
+// checked are the whole-path check's. Far from every obstacle nothing can collide.
+bool HybridPlanner::NearObstaclesFree(const std::vector<PathPoint>& path) const {
+  const VehicleParams& car = checker_->vehicle();
+  const double step = checker_->config().edge_resolution_m;
+  const double car_radius = 0.5 * std::hypot(car.length_m, car.width_m) + checker_->config().safety_margin_m;
+  const double reach = car_radius + 1.6;   // plus the longest path segment (ExpectPathValid's bound)
+  auto near = [&](const Pose2& p) {
+    const Vec2 c = p.Transform(car.rear_axle_to_centre_m(), 0.0);
+    for (const Obstacle& o : checker_->obstacles()) {
+      const double r = ShapeOf(o.kind) == ObstacleShape::kCylinder ? o.radius_m : 0.5 * std::hypot(o.length_m, o.width_m);
+      if ((c - o.pose.position()).norm() <= r + reach) return true;
+    }
+    return false;
+  };
+  const std::size_t n = path.size();
+  for (std::size_t i = 0; i < n;) {
+    if (!near(path[i].pose)) {
+      ++i;
+      continue;
+    }
+    std::size_t end = i;
+    while (end + 1 < n && near(path[end + 1].pose)) ++end;
+    const std::size_t first = i > 0 ? i - 1 : 0, last = std::min(n - 1, end + 1);
+    // The model's check pose at or before path[first]: k * step, interpolated on the segment before.
+    const double s0 = step * std::floor(path[first].s_m / step + 1e-12);
+    std::size_t j = first;
+    while (j > 0 && path[j].s_m > s0) --j;
+    std::vector<Pose2> poses;
+    const Pose2& a = path[j].pose;
+    if (j + 1 < n && path[j + 1].s_m > path[j].s_m && s0 > path[j].s_m) {
+      const Pose2& b = path[j + 1].pose;
+      const double t = (s0 - path[j].s_m) / (path[j + 1].s_m - path[j].s_m);
+      poses.push_back({a.x_m + t * (b.x_m - a.x_m), a.y_m + t * (b.y_m - a.y_m), WrapAngle(a.yaw_rad + t * WrapAngle(b.yaw_rad - a.yaw_rad))});
+    } else {
+      poses.push_back(a);
+    }
+    for (std::size_t k = j + 1; k <= last; ++k) poses.push_back(path[k].pose);
+    if (!checker_->IsPathFree(poses)) return false;
+    i = last + 1;
+  }
+  return true;
 }
 
 // One forward search over the current graph (Algorithm 2, FindPath's inner loop). False when the
@@ -219,7 +266,7 @@ bool HybridPlanner::Search(PlanState& st) {
   };
   for (int k = 0; k < static_cast<int>(st.connections.size()); ++k) {
     const double h = tree_.cost_to_go(st.connections[k].to);
-    if (!st.connection_blocked[k] && h < kInf) queue.push({st.connections[k].cost + h, -st.connections[k].cost, -1 - k});
+    if (st.connection_state[k] != 2 && h < kInf) queue.push({st.connections[k].cost + h, -st.connections[k].cost, -1 - k});
   }
   HybridPlanResult& r = st.result;
   while (!queue.empty()) {
@@ -230,13 +277,13 @@ bool HybridPlanner::Search(PlanState& st) {
     const LatticeEdge& edge = edge_of(ref);
     const int v = edge.to;
     if (reached[v] || (ref >= 0 && !edge.enabled)) continue;
-    const double gv = -neg_g, h = tree_.cost_to_go(v);
-    if (!(h < kInf)) continue;
-    if (gv + h > f + 1e-9) {   // the cost-to-go rose in a repair since this entry was queued
-      queue.push({gv + h, neg_g, ref});
+    const double gv = -neg_g;
+    if (ref < 0 && st.connection_state[static_cast<std::size_t>(-1 - ref)] == 0 &&
+        !rules_.IsPathLegal(edge.poses, /*skip_first=*/true)) {
+      st.connection_state[static_cast<std::size_t>(-1 - ref)] = 2;   // legality too is checked lazily
       continue;
     }
-    bool free = ref >= 0 && st.edge_free[ref];
+    bool free = ref >= 0 ? st.edge_free[ref] != 0 : st.connection_state[static_cast<std::size_t>(-1 - ref)] == 1;
     if (!free) {
       free = EdgeFree(edge);
       if (r.trace.has_value()) {
@@ -249,6 +296,7 @@ bool HybridPlanner::Search(PlanState& st) {
       continue;
     }
     if (ref >= 0) st.edge_free[ref] = 1;
+    else st.connection_state[static_cast<std::size_t>(-1 - ref)] = 1;
     reached[v] = 1;
     g[v] = gv;
     parent[v] = ref;
@@ -327,7 +375,7 @@ void HybridPlanner::AddSample(PlanState& st, const Sample& s) {
   if ((p - st.start.position()).norm() <= config_.connect_radius_m) {
     if (std::optional<LatticeEdge> e = StartEdge(st.start, id)) {
       st.connections.push_back(std::move(*e));
-      st.connection_blocked.push_back(0);
+      st.connection_state.push_back(0);
     }
   }
   ++st.result.samples_added;
@@ -389,7 +437,7 @@ HybridPlanResult HybridPlanner::Plan(const Pose2& start) {
   for (int node : NodesNear(start.position(), config_.connect_radius_m)) {
     if (std::optional<LatticeEdge> e = StartEdge(start, node)) st.connections.push_back(std::move(*e));
   }
-  st.connection_blocked.assign(st.connections.size(), 0);
+  st.connection_state.assign(st.connections.size(), 0);
   if (st.connections.empty()) {
     // Nothing reachable from here yet: sample around the nearest map point (the start may then be
     // joined through samples).
@@ -402,6 +450,10 @@ HybridPlanResult HybridPlanner::Plan(const Pose2& start) {
     st.search_again = false;
     const bool in_time = Search(st);
     ++st.result.iterations;
+    if (!st.disabled.empty()) {   // one repair for the edges this search found blocked
+      tree_.OnEdgesDisabled(st.disabled);
+      st.disabled.clear();
+    }
     if (in_time && st.search_again) continue;
     const bool found = st.best_cost < kInf;
     if (!in_time || st.out_of_time) {

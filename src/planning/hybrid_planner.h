@@ -5,12 +5,14 @@
 // Plan(start) runs, until the time budget or the stop rule:
 // 1. A forward A* from the start over the graph (lattice plus the samples so far) in order of cost plus
 //    the reverse tree's cost-to-go, checking an edge for collision only when it is taken (lazy). An
-//    edge found in collision is disabled in the graph and the tree is repaired incrementally
-//    (ReverseTree::OnEdgeDisabled); both its nodes are recorded as invalid. Queue entries whose
-//    cost-to-go has risen since they were pushed are re-queued with the new value, so edges still come
-//    out in order of optimality. The search ends when the queue's best entry cannot improve the
-//    solution (Algorithm 1, "if the edge may improve the solution"). The first iteration therefore
-//    searches the lattice alone and exhaustively.
+//    edge found in collision is disabled in the graph at once and both its nodes are recorded as
+//    invalid; the tree is repaired incrementally (LPA*-style, ReverseTree::OnEdgesDisabled) for all
+//    the edges one search disabled, in one settle when that search ends. Within the search the
+//    unrepaired cost-to-go is the exact cost-to-go of a supergraph, so it stays consistent and edges
+//    still come out in order of optimality; the repair then serves the next searches and replans. The
+//    search ends when the queue's best entry cannot improve the solution (Algorithm 1, "if the edge
+//    may improve the solution"). The first iteration therefore searches the lattice alone and
+//    exhaustively.
 // 2. Sampling (Algorithm 3): `samples_per_batch` draws, each uniform over the drivable area with
 //    probability `uniform_share` (always when nothing is invalid), else Gaussian around a random invalid
 //    node (focused_sampler.h); once a solution exists a uniform draw that cannot lie on a shorter path
@@ -24,7 +26,8 @@
 //    starts with a fresh queue.
 // Start connection (fixes the lattice planner's limit): curves to every map point and sample within
 // `connect_radius_m` ahead of the start, on any lane, heading within `connect_max_heading_rad`,
-// radius at or above MinTurnRadius, legal by the map; a car mid lane change so reaches both lanes.
+// radius at or above MinTurnRadius, legal by the map (checked lazily, when the search takes the
+// connection, like its collisions); a car mid lane change so reaches both lanes.
 // Samples added later within that radius get a start connection too; if nothing connects at first,
 // the nearest map point becomes a sampling centre, so the start can be joined through samples.
 //
@@ -129,6 +132,7 @@ class HybridPlanner {
   std::vector<int> NodesNear(const Vec2& p, double radius_m) const;   // samples first, then map points
   bool Search(PlanState& st);
   bool EdgeFree(const LatticeEdge& edge) const;
+  bool NearObstaclesFree(const std::vector<PathPoint>& path) const;
   void BlockEdge(int ref, const LatticeEdge& edge, PlanState& st);
   int FirstBlockedPrefix(const std::vector<int>& refs, const std::function<const LatticeEdge&(int)>& edge_of,
                          PlanResult* path) const;

@@ -32,6 +32,11 @@ void ReverseTree::OnEdgeDisabled(int edge) {
   Settle();
 }
 
+void ReverseTree::OnEdgesDisabled(const std::vector<int>& edges) {
+  for (int e : edges) UpdateNode(graph_->edge(e).from);
+  Settle();
+}
+
 void ReverseTree::OnEdgeAdded(int edge) {
   UpdateNode(graph_->edge(edge).from);
   Settle();

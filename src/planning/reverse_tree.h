@@ -35,6 +35,8 @@ class ReverseTree {
 
   // Repairs after `graph.DisableEdge(edge)` / `graph.AddEdge(...)` / `graph.AddNode(...)`.
   void OnEdgeDisabled(int edge);
+  // As OnEdgeDisabled for each, with one settle for them all (the hybrid planner's batch per search).
+  void OnEdgesDisabled(const std::vector<int>& edges);
   void OnEdgeAdded(int edge);
   void OnNodeAdded(int node);
 

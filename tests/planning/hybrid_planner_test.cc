@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <memory>
+#include <random>
 
 #include "config/scenario_loader.h"
 #include "map/map_index.h"
@@ -220,6 +221,51 @@ TEST(HybridPlanner, InvalidStartGoalAndConfig) {
   bad = Config();
   bad.sampler.sigma_lat_m = 0.0;
   EXPECT_THROW(HybridPlanner(w.graph, w.index, w.checker, w.vehicle, w.lattice, bad), std::invalid_argument);
+}
+
+// The repair the hybrid planner uses (a batch of disabled edges, one settle; then sample nodes and
+// edges one by one) gives the costs-to-go of a fresh Dijkstra on the edited graph, over random edits.
+TEST(HybridPlanner, BatchRepairEqualsAFreshDijkstra) {
+  const map::RoadMap map = map::BuildProceduralMap(testing::Road(3, 60.0, {map::LineType::kRoadEdge, map::LineType::kDashed,
+                                                                           map::LineType::kDashed, map::LineType::kRoadEdge}));
+  LatticeGraph g = BuildLattice(map, VehicleParams{}, LatticeConfig{});
+  const std::vector<std::pair<int, double>> dest{{map.lanes[0].last_point(), 0.0}, {map.lanes[1].last_point(), 0.5}};
+  ReverseTree tree(g);
+  tree.SetDestination(dest);
+  std::mt19937_64 rng(3);
+  auto expect_fresh = [&] {
+    ReverseTree fresh(g);
+    fresh.SetDestination(dest);
+    for (int v = 0; v < g.num_nodes(); ++v) ASSERT_EQ(tree.cost_to_go(v), fresh.cost_to_go(v)) << "node " << v;
+  };
+  for (int round = 0; round < 15; ++round) {
+    std::vector<int> batch;
+    std::uniform_int_distribution<int> pick_edge(0, g.num_edges() - 1), batch_size(1, 8);
+    for (int k = batch_size(rng); k > 0; --k) {
+      const int e = pick_edge(rng);
+      if (!g.edge(e).enabled) continue;
+      g.DisableEdge(e);
+      batch.push_back(e);
+    }
+    tree.OnEdgesDisabled(batch);
+    expect_fresh();
+    std::uniform_int_distribution<int> pick_node(0, g.num_nodes() - 1);
+    const int a = pick_node(rng), b = pick_node(rng);
+    LatticeNode s = g.node(a);
+    s.pose.y_m += 0.5;
+    s.map_point = -1;
+    const int sn = g.AddNode(s);
+    tree.OnNodeAdded(sn);
+    for (const auto& [from, to] : {std::pair{a, sn}, std::pair{sn, b}}) {
+      LatticeEdge edge;
+      edge.from = from;
+      edge.to = to;
+      edge.kind = EdgeKind::kSample;
+      edge.cost = edge.length_m = (g.node(to).pose.position() - g.node(from).pose.position()).norm();
+      tree.OnEdgeAdded(g.AddEdge(edge));
+    }
+    expect_fresh();
+  }
 }
 
 struct PaperWorld : World {
