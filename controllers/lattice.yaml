@@ -4,12 +4,13 @@
 type: corridor_mpc
 rate_hz: 20
 corridor_mpc:
+  planner: lattice
   lattice:
     lane_change_lengths_m: [12.0, 20.0, 30.0]
     lane_change_penalty_m: 2.0
     turn_radius_margin: 1.5
     curve_step_m: 1.0
-  planner:
+  lattice_planner:
     time_budget_s: 0.5
     connect_radius_m: 12.0
     connect_max_heading_rad: 0.6

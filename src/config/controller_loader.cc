@@ -74,6 +74,46 @@ control::PathSupervisorConfig ReadSupervisor(YamlMap m) {
   return c;
 }
 
+planning::FocusedSamplerConfig ReadSampler(YamlMap m) {
+  planning::FocusedSamplerConfig c;
+  c.sigma_long_m = m.GetDouble("sigma_long_m", Range{0.0, 50.0, true, false});
+  c.sigma_lat_m = m.GetDouble("sigma_lat_m", Range{0.0, 20.0, true, false});
+  c.sigma_yaw_rad = m.GetDouble("sigma_yaw_rad", Range{0.0, M_PI, true, false});
+  c.uniform_max_heading_rad = m.GetDouble("uniform_max_heading_rad", Range::Closed(0.0, M_PI));
+  c.retract = m.GetBool("retract");
+  c.probe_m = m.GetDouble("probe_m", Range{0.0, 20.0, true, false});
+  c.retract_max_shift_m = m.GetDouble("retract_max_shift_m", Range::Closed(0.0, 10.0));
+  c.retract_clearance_m = m.GetDouble("retract_clearance_m", Range{0.0, 5.0, true, false});
+  c.retract_min_step_m = m.GetDouble("retract_min_step_m", Range{0.0, 1.0, true, false});
+  m.Finish();
+  CheckValid(c, m);
+  return c;
+}
+
+// The planner's seed is not read: the stack seeds it with the scenario's seed.
+planning::HybridPlannerConfig ReadHybridPlanner(YamlMap m) {
+  planning::HybridPlannerConfig c;
+  c.time_budget_s = m.GetDouble("time_budget_s", Range{0.0, 60.0, true, false});
+  c.stop_rule = m.GetEnum("stop_rule", std::map<std::string, planning::HybridPlannerConfig::StopRule>{
+                                           {"budget", planning::HybridPlannerConfig::StopRule::kBudget},
+                                           {"first_solution", planning::HybridPlannerConfig::StopRule::kFirstSolution},
+                                           {"no_improvement", planning::HybridPlannerConfig::StopRule::kNoImprovement}});
+  c.no_improvement_s = m.GetDouble("no_improvement_s", Range{0.0, 60.0, true, false});
+  c.connect_radius_m = m.GetDouble("connect_radius_m", Range{0.0, 100.0, true, false});
+  c.connect_max_heading_rad = m.GetDouble("connect_max_heading_rad", Range{0.0, M_PI, true, false});
+  c.sample_radius_m = m.GetDouble("sample_radius_m", Range{0.0, 100.0, true, false});
+  c.sample_max_heading_rad = m.GetDouble("sample_max_heading_rad", Range{0.0, M_PI, true, false});
+  c.max_connections = m.GetInt("max_connections", Range::Closed(1, 1000));
+  c.samples_per_batch = m.GetInt("samples_per_batch", Range::Closed(1, 100000));
+  c.uniform_share = m.GetDouble("uniform_share", Range::Closed(0.0, 1.0));
+  c.max_batches = m.GetInt("max_batches", Range::Closed(0, 100000));
+  c.max_samples = m.GetInt("max_samples", Range::Closed(1, 10000000));
+  c.sampler = ReadSampler(m.Child("sampler"));
+  m.Finish();
+  CheckValid(c, m);
+  return c;
+}
+
 mpc::SpeedProfile ReadSpeedProfile(YamlMap m) {
   mpc::SpeedProfile c;
   c.cruise_mps = m.GetDouble("cruise_mps", Range{0.0, 40.0, true, false});
@@ -116,8 +156,15 @@ control::ControllerConfig LoadControllerConfigFromString(const std::string& text
     case control::ControllerConfig::Type::kCorridorMpc: {
       YamlMap cm = root.Child("corridor_mpc");
       control::MpcStackConfig& t = c.corridor_mpc;
+      t.planner = cm.GetEnum("planner", std::map<std::string, control::MpcStackConfig::Planner>{
+                                            {"lattice", control::MpcStackConfig::Planner::kLattice},
+                                            {"hybrid", control::MpcStackConfig::Planner::kHybrid}});
       t.lattice = ReadLattice(cm.Child("lattice"));
-      t.planner = ReadPlanner(cm.Child("planner"));
+      if (t.planner == control::MpcStackConfig::Planner::kLattice) {
+        t.lattice_planner = ReadPlanner(cm.Child("lattice_planner"));
+      } else {
+        t.hybrid_planner = ReadHybridPlanner(cm.Child("hybrid_planner"));
+      }
       t.collision = ReadCollision(cm.Child("collision"));
       t.supervisor = ReadSupervisor(cm.Child("supervisor"));
       t.corridor = ReadCorridorConfig(cm.Child("corridor"));

@@ -20,7 +20,9 @@ void CopyVisuals(const mpc::TrackerOutput& t, Visuals* v) {
 MpcStack::MpcStack(std::string name, const MpcStackConfig& config, double period_s)
     : name_(std::move(name)), config_(config), period_s_(period_s) {
   std::string error;
-  if (!config.lattice.IsValid(&error) || !config.planner.IsValid(&error) || !config.collision.IsValid(&error) ||
+  const bool planner_valid = config.planner == MpcStackConfig::Planner::kLattice ? config.lattice_planner.IsValid(&error)
+                                                                                : config.hybrid_planner.IsValid(&error);
+  if (!config.lattice.IsValid(&error) || !planner_valid || !config.collision.IsValid(&error) ||
       !config.mpc.IsValid(&error) || !config.corridor.IsValid(&error)) {
     throw std::invalid_argument("MpcStack: " + error);
   }
@@ -32,16 +34,29 @@ void MpcStack::DoReset(const ControllerContext& context) {
   vehicle_ = context.vehicle;
   mpc_.reset();
   supervisor_.reset();
-  planner_.reset();
+  lattice_planner_.reset();
+  hybrid_planner_.reset();
   checker_.reset();
   index_.reset();
   graph_.emplace(planning::BuildLattice(*context.map, context.vehicle, config_.lattice));
   index_.emplace(*context.map);
   checker_.emplace(context.vehicle, config_.collision);
-  planner_.emplace(*graph_, *index_, *checker_, context.vehicle, config_.lattice, config_.planner);
   const scenario::Goal& goal = context.scenario->goal;
-  planner_->SetDestination({goal.pose, goal.tolerance_m, goal.yaw_tolerance_rad});
-  supervisor_.emplace(config_.supervisor, &*checker_, [this](const Pose2& start) { return planner_->Plan(start); });
+  const planning::Destination destination{goal.pose, goal.tolerance_m, goal.yaw_tolerance_rad};
+  PathSupervisor::PlanFn plan;
+  if (config_.planner == MpcStackConfig::Planner::kLattice) {
+    lattice_planner_.emplace(*graph_, *index_, *checker_, context.vehicle, config_.lattice, config_.lattice_planner);
+    lattice_planner_->SetDestination(destination);
+    plan = [this](const Pose2& start) { return lattice_planner_->Plan(start); };
+  } else {
+    planning::HybridPlannerConfig hybrid = config_.hybrid_planner;
+    hybrid.seed = context.scenario->seed;
+    hybrid_planner_ = std::make_unique<planning::HybridPlanner>(*graph_, *index_, *checker_, context.vehicle,
+                                                                config_.lattice, hybrid);
+    hybrid_planner_->SetDestination(destination);
+    plan = [this](const Pose2& start) -> planning::PlanResult { return hybrid_planner_->Plan(start); };
+  }
+  supervisor_.emplace(config_.supervisor, &*checker_, std::move(plan));
   mpc_ = std::make_unique<mpc::CorridorMpcTracker>(*context.map, config_.mpc, config_.corridor, config_.speed);
   fallback_.emplace(config_.fallback_tracker, context.vehicle, period_s_);
   last_command_ = {};
@@ -65,7 +80,6 @@ TickOutput MpcStack::Fallback(const TickInput& input, const std::string& why) {
     fallback_active_ = true;
   }
   out.command = fallback_->Track(input.measurement);
-  last_command_ = out.command;
   if (fallback_->remaining_m() <= 0.0) {
     out.status = {ControllerStatus::Code::kFailed, why + "; the last good MPC plan is used up"};
     return out;
@@ -76,6 +90,17 @@ TickOutput MpcStack::Fallback(const TickInput& input, const std::string& why) {
 }
 
 TickOutput MpcStack::DoTick(const TickInput& input) {
+  TickOutput out = Step(input);
+  if (out.status.ok()) {
+    // Whichever produced it (the MPC or the fallback), the command sent holds the limits in time.
+    out.command = LimitCommand(out.command, last_command_, input.measurement.speed_mps, vehicle_, period_s_,
+                               {-config_.mpc.max_accel_mps2, config_.mpc.max_accel_mps2});
+    last_command_ = out.command;
+  }
+  return out;
+}
+
+TickOutput MpcStack::Step(const TickInput& input) {
   const plant::Measurement& m = input.measurement;
   const PathSupervisor::Update u = supervisor_->Step(input.t_s, m, input.perceived);
   if (!u.has_path) {
@@ -91,9 +116,7 @@ TickOutput MpcStack::DoTick(const TickInput& input) {
   if (!t.ok()) return Fallback(input, t.message);
 
   TickOutput out;
-  out.command = LimitCommand({m.stamp_s, t.accel_mps2, t.steer_rad}, last_command_, m.speed_mps, vehicle_, period_s_,
-                             {-config_.mpc.max_accel_mps2, config_.mpc.max_accel_mps2});
-  last_command_ = out.command;
+  out.command = {m.stamp_s, t.accel_mps2, t.steer_rad};
   out.status.message = u.replanned ? u.message : t.message;
   CopyVisuals(t, &out.visuals);
   if (t.code == mpc::TrackerOutput::Code::kDriving) {

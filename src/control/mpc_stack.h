@@ -1,7 +1,9 @@
-// The aUToPath stack in closed loop (issue 6, item 3): a planner (the lattice planner now; the hybrid
-// planner as it lands) against the obstacles perception has reported, a PathSupervisor keeping the path
-// valid (replanning when an obstacle appears or the car strays, reusing the planner's reverse tree), and
-// the corridor MPC (sections III-B and III-C) turning the path into a trajectory and its commands.
+// The aUToPath stack in closed loop (issue 6, item 3): a planner (the hybrid planner of section III-A,
+// or the lattice planner alone for the paper's baseline) against the obstacles perception has
+// reported, a PathSupervisor keeping the path valid (replanning when an obstacle appears or the car
+// strays, reusing the planner's reverse tree, built once per destination), and the corridor MPC
+// (sections III-B and III-C) turning the path into a trajectory and its commands. The hybrid planner
+// is seeded with the scenario's seed, so a run is reproducible for a seed.
 //
 // Fallbacks, as the brief asks: when the MPC fails on a tick, the car follows the last good MPC
 // trajectory with the path tracker while that trajectory lasts and at most `mpc_failure_grace_s`; when
@@ -22,14 +24,18 @@
 #include "mpc/corridor_mpc_tracker.h"
 #include "mpc/mpc_config.h"
 #include "mpc/reference.h"
+#include "planning/hybrid_planner.h"
 #include "planning/lattice_builder.h"
 #include "planning/lattice_planner.h"
 
 namespace autopath::control {
 
 struct MpcStackConfig {
+  enum class Planner { kLattice, kHybrid };
+  Planner planner = Planner::kHybrid;
   planning::LatticeConfig lattice;
-  planning::LatticePlannerConfig planner;
+  planning::LatticePlannerConfig lattice_planner;   // when planner == kLattice
+  planning::HybridPlannerConfig hybrid_planner;     // when planner == kHybrid
   collision::CollisionConfig collision;
   PathSupervisorConfig supervisor;
   mpc::MpcConfig mpc;
@@ -50,6 +56,8 @@ class MpcStack final : public Controller {
   TickOutput DoTick(const TickInput& input) override;
   std::string DoName() const override { return name_; }
 
+  // The tick before the time-domain command limits: plan, corridor, MPC or fallback.
+  TickOutput Step(const TickInput& input);
   // Follows the last good MPC trajectory; kFailed once it is used up or the grace has passed.
   TickOutput Fallback(const TickInput& input, const std::string& why);
 
@@ -61,7 +69,8 @@ class MpcStack final : public Controller {
   std::optional<planning::LatticeGraph> graph_;
   std::optional<map::MapIndex> index_;
   std::optional<collision::CollisionChecker> checker_;
-  std::optional<planning::LatticePlanner> planner_;
+  std::optional<planning::LatticePlanner> lattice_planner_;
+  std::unique_ptr<planning::HybridPlanner> hybrid_planner_;
   std::optional<PathSupervisor> supervisor_;
   std::unique_ptr<mpc::CorridorMpcTracker> mpc_;
   std::optional<PathTracker> fallback_;

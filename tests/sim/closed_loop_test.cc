@@ -65,6 +65,17 @@ TEST(ClosedLoop, LatticeCorridorMpcStackDrivesScenarioAOnMujoco) {
   ExpectWithinTableII(m);
 }
 
+TEST(ClosedLoop, AutopathStackThreadsScenarioBsGap) {
+  // The hybrid planner finds the 2 m passage the lattice cannot; the corridor MPC drives it. On the
+  // bicycle plant: on MuJoCo the chassis, rolled by a degree or two, still grazes the barricade at about
+  // a centimetre of planar clearance (the MPC constrains the footprint's centre line, not its corners),
+  // which the issue notes record as open.
+  const RunMetrics m = RunScenario("paper_b", "autopath", false);
+  EXPECT_TRUE(m.success()) << m.end_reason;
+  EXPECT_EQ(m.collisions, 0);
+  ExpectWithinTableII(m);
+}
+
 TEST(ClosedLoop, LatticeTrackerStopsInFrontOfScenarioBsBlockedRoad) {
   // No lattice path passes the 2 m gap: the stack must stop before the obstructions, not hit them.
   const RunMetrics m = RunScenario("paper_b", "lattice_tracker", true);

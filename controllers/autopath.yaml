@@ -1,0 +1,86 @@
+# The aUToPath stack (the paper's sections III-A to III-C): the hybrid planner (the lattice first, then
+# focused free-space samples near the obstacles it met), replanning through the path supervisor, the
+# corridor and the SCP corridor MPC. Schema: controllers/README.md.
+type: corridor_mpc
+rate_hz: 20
+corridor_mpc:
+  planner: hybrid
+  lattice:
+    lane_change_lengths_m: [12.0, 20.0, 30.0]
+    lane_change_penalty_m: 2.0
+    turn_radius_margin: 1.5
+    curve_step_m: 1.0
+  hybrid_planner:
+    time_budget_s: 2.0
+    stop_rule: budget
+    no_improvement_s: 0.2
+    connect_radius_m: 12.0
+    connect_max_heading_rad: 0.6
+    sample_radius_m: 15.0
+    sample_max_heading_rad: 0.5
+    max_connections: 24
+    samples_per_batch: 40
+    uniform_share: 0.1
+    max_batches: 4                  # a fixed amount of sampling: the same seed gives the same path
+    max_samples: 20000
+    sampler:
+      sigma_long_m: 4.0
+      sigma_lat_m: 1.2
+      sigma_yaw_rad: 0.1
+      uniform_max_heading_rad: 0.3
+      retract: true
+      probe_m: 4.5
+      retract_max_shift_m: 2.5
+      retract_clearance_m: 0.5
+      retract_min_step_m: 0.002
+  collision:
+    safety_margin_m: 0.1            # scenario B's gap is 2.0 m for a 1.77 m car
+    edge_resolution_m: 0.25
+  supervisor:
+    stray_threshold_m: 1.5
+    moved_threshold_m: 0.2
+    min_replan_interval_s: 1.0
+    check_horizon_m: 80.0
+    improvement_threshold_m: 1.0
+  corridor:
+    search_radius_m: 12.0
+    lane_window_m: 10.0
+    off_centre_m: 0.3
+    crossed_line_distance_m: 0.5
+    boundary_spacing_m: 0.5
+    circle_points: 16
+    box_edge_spacing_m: 0.5
+  mpc:
+    horizon: 40
+    step_m: 1.0
+    scp_iterations: 4               # the paper's k
+    stop_when_converged: false
+    converged_tol_m: 0.001
+    buffer_m: 0.3
+    inset_m: 0.985                  # half the Bolt's width + 0.1 m
+    min_speed_mps: 0.1
+    max_speed_mps: 15.0
+    max_steer_rad: 0.52
+    max_accel_mps2: 2.0             # comfort; Table II allows 3.0
+    max_steer_step_rad: 0.1
+    max_steer_rate_radps: 0.6
+    max_jerk_mps3: 0.9
+    max_lat_accel_mps2: 3.0
+    max_solver_iterations: 100
+    max_solver_time_s: 0.5
+    weights: {speed: 1.0, steer: 1.0, accel: 1.0, steer_step: 200.0, tracking: 0.5, slack_left: 50.0, slack_right: 50.0}
+  speed:
+    cruise_mps: 10.0
+    lat_accel_fraction: 0.7
+    stop_decel_mps2: 1.0
+  fallback_tracker:
+    lookahead_min_m: 4.0
+    lookahead_time_s: 0.5
+    cruise_speed_mps: 10.0
+    speed_gain_1ps: 0.8
+    max_accel_mps2: 1.5
+    stop_decel_mps2: 1.2
+    max_decel_mps2: 2.5
+    max_lat_accel_mps2: 2.5
+    stop_offset_m: 0.3
+  mpc_failure_grace_s: 1.0
