@@ -160,9 +160,10 @@ void HybridPlanner::AddInvalid(int node, PlanState& st) {
 
 bool HybridPlanner::EdgeFree(const LatticeEdge& edge) const {
   if (!checker_->IsPathFree(edge.poses)) return false;
-  // The model samples an edge every edge_resolution_m; its own poses are points of the path too.
+  // The model samples an edge every edge_resolution_m; its own poses are points of the path too
+  // (checked where an obstacle is within reach).
   for (std::size_t i = 1; i + 1 < edge.poses.size(); ++i) {
-    if (!checker_->IsPoseFree(edge.poses[i])) return false;
+    if (NearObstacle(edge.poses[i]) && !checker_->IsPoseFree(edge.poses[i])) return false;
   }
   return true;
 }
@@ -209,19 +210,21 @@ int HybridPlanner::FirstBlockedPrefix(const std::vector<int>& refs, const std::f
 // checked from the pose the whole-path check would check at the multiple of edge_resolution_m just
 // before it (position interpolated linearly, yaw the shorter way, as the model does), so the poses
 // checked are the whole-path check's. Far from every obstacle nothing can collide.
-bool HybridPlanner::NearObstaclesFree(const std::vector<PathPoint>& path) const {
+bool HybridPlanner::NearObstacle(const Pose2& p) const {
   const VehicleParams& car = checker_->vehicle();
-  const double step = checker_->config().edge_resolution_m;
   const double car_radius = 0.5 * std::hypot(car.length_m, car.width_m) + checker_->config().safety_margin_m;
-  const double reach = car_radius + 1.6;   // plus the longest path segment (ExpectPathValid's bound)
-  auto near = [&](const Pose2& p) {
-    const Vec2 c = p.Transform(car.rear_axle_to_centre_m(), 0.0);
-    for (const Obstacle& o : checker_->obstacles()) {
-      const double r = ShapeOf(o.kind) == ObstacleShape::kCylinder ? o.radius_m : 0.5 * std::hypot(o.length_m, o.width_m);
-      if ((c - o.pose.position()).norm() <= r + reach) return true;
-    }
-    return false;
-  };
+  const double reach = car_radius + 1.6;   // plus the longest path segment (a lane's point spacing)
+  const Vec2 c = p.Transform(car.rear_axle_to_centre_m(), 0.0);
+  for (const Obstacle& o : checker_->obstacles()) {
+    const double r = ShapeOf(o.kind) == ObstacleShape::kCylinder ? o.radius_m : 0.5 * std::hypot(o.length_m, o.width_m);
+    if ((c - o.pose.position()).norm() <= r + reach) return true;
+  }
+  return false;
+}
+
+bool HybridPlanner::NearObstaclesFree(const std::vector<PathPoint>& path) const {
+  const double step = checker_->config().edge_resolution_m;
+  auto near = [&](const Pose2& p) { return NearObstacle(p); };
   const std::size_t n = path.size();
   for (std::size_t i = 0; i < n;) {
     if (!near(path[i].pose)) {

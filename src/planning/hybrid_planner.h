@@ -133,6 +133,8 @@ class HybridPlanner {
   bool Search(PlanState& st);
   bool EdgeFree(const LatticeEdge& edge) const;
   bool NearObstaclesFree(const std::vector<PathPoint>& path) const;
+  // Whether the car's bounding circle at `p` can reach an obstacle's (with a path segment's slack).
+  bool NearObstacle(const Pose2& p) const;
   void BlockEdge(int ref, const LatticeEdge& edge, PlanState& st);
   int FirstBlockedPrefix(const std::vector<int>& refs, const std::function<const LatticeEdge&(int)>& edge_of,
                          PlanResult* path) const;
