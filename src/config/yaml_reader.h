@@ -91,7 +91,7 @@ class YamlMap {
     for (std::size_t i = 0; i < names.size(); ++i) {
       const auto it = choices.find(names[i]);
       if (it == choices.end()) {
-        FailAt(ItemLine(key, i), key + "[" + std::to_string(i) + "]",
+        FailAt(ItemLine(key, i), KeyPath(key) + "[" + std::to_string(i) + "]",
                "must be one of " + ListKeys(choices) + ", got '" + names[i] + "'");
       }
       out.push_back(it->second);

@@ -69,10 +69,11 @@ TEST(YamlMap, MalformedAndMissingFiles) {
   EXPECT_EQ(ErrorOf([] { YamlMap::LoadFile("/nonexistent/x.yaml"); }), "/nonexistent/x.yaml: cannot open file");
 }
 
-TEST(YamlMap, EnumListsNameTheBadItem) {
-  YamlMap m = YamlMap::LoadString("l: [a, c]\n", "t.yaml");
-  EXPECT_EQ(ErrorOf([&] { m.GetEnumList("l", std::map<std::string, int>{{"a", 1}, {"b", 2}}); }),
-            "t.yaml:1: l[1]: must be one of {a, b}, got 'c'");
+TEST(YamlMap, EnumListsNameTheBadItemWithItsPath) {
+  YamlMap m = YamlMap::LoadString("sub:\n  l: [a, c]\n", "t.yaml");
+  YamlMap sub = m.Child("sub");
+  EXPECT_EQ(ErrorOf([&] { sub.GetEnumList("l", std::map<std::string, int>{{"a", 1}, {"b", 2}}); }),
+            "t.yaml:2: sub.l[1]: must be one of {a, b}, got 'c'");
 }
 
 }  // namespace
