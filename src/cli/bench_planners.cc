@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -23,6 +24,7 @@
 #include "planning/lattice_builder.h"
 #include "planning/hybrid_planner.h"
 #include "planning/lattice_planner.h"
+#include "planning/ompl_baseline.h"
 #include "sim/world.h"
 
 namespace autopath::cli {
@@ -169,9 +171,90 @@ std::vector<RunRecord> BenchHybrid(const BenchWorld& w, int runs, double budget_
   return out;
 }
 
+// The free-space baselines (OMPL's AIT* and BIT*, stock): one baseline for all runs, each run seeded
+// scenario seed + run, stopped at the budget; first and final solutions as the planner reported them.
+std::vector<RunRecord> BenchOmpl(planning::OmplPlanner which, const BenchWorld& w, int runs, double budget_s) {
+  planning::OmplBaselineConfig config;
+  config.planner = which;
+  config.time_budget_s = budget_s;
+  const planning::OmplBaseline baseline(*w.index, *w.checker, w.vehicle, w.lattice_config, config);
+  const scenario::Goal& goal = w.scenario.goal;
+  const char* name = planning::ToString(which);
+  std::vector<RunRecord> out;
+  planning::OmplBaselineResult last;
+  double overrun_ms = 0.0;
+  int clear = 0, found = 0;
+  for (int i = 0; i < runs; ++i) {
+    const std::uint64_t seed = w.scenario.seed + static_cast<std::uint64_t>(i);
+    last = baseline.Plan(w.scenario.start, {goal.pose, goal.tolerance_m, goal.yaw_tolerance_rad}, seed);
+    RunRecord r;
+    r.time_ms = 1e3 * last.plan.time_s;
+    r.scenario = w.scenario.name;
+    r.planner = name;
+    r.seed = seed;
+    r.status = last.plan.status;
+    if (last.has_first()) {
+      r.first_solution_ms = 1e3 * last.first().time_s;
+      r.first_length_m = last.first().length_m;
+      r.final_ms = 1e3 * last.final().time_s;
+      r.final_length_m = last.final().length_m;
+      std::vector<Pose2> poses;
+      for (const planning::PathPoint& p : last.plan.path) poses.push_back(p.pose);
+      clear += w.checker->IsPathFree(poses);
+      ++found;   // the returned path, re-checked with the collision model
+    }
+    overrun_ms = std::max(overrun_ms, r.time_ms - 1e3 * budget_s);
+    out.push_back(r);
+  }
+  std::printf("  %s: Reeds-Shepp, turning radius %.2f m, stock OMPL settings; runs end at the budget (largest "
+              "overrun %.1f ms); paths re-checked with the collision model: %d of %d clear; last run: %s\n",
+              name, baseline.turning_radius_m(), overrun_ms, clear, found, last.plan.message.c_str());
+  return out;
+}
+
 const std::map<std::string, PlannerBench>& Planners() {
-  static const std::map<std::string, PlannerBench> kPlanners{{"lattice", BenchLattice}, {"hybrid", BenchHybrid}};
+  static const std::map<std::string, PlannerBench> kPlanners{{"lattice", BenchLattice},
+      {"aitstar", [](const BenchWorld& w, int runs, double budget_s) { return BenchOmpl(planning::OmplPlanner::kAitStar, w, runs, budget_s); }},
+      {"bitstar", [](const BenchWorld& w, int runs, double budget_s) { return BenchOmpl(planning::OmplPlanner::kBitStar, w, runs, budget_s); }}, {"hybrid", BenchHybrid}};
   return kPlanners;
+}
+
+// One cell pair of Table I: a planner on a scenario.
+struct TableCell {
+  int runs = 0, found = 0;
+  double median_first_ms = 0.0;   // over every run, a run without a solution counting as endless
+  double first_length_m = 0.0, final_length_m = 0.0;   // medians over the runs with a solution
+};
+
+// The paper's Table I: per planner, per scenario, success, time to first solution and length.
+void PrintTableOne(const std::vector<std::string>& scenarios, const std::vector<std::string>& planners,
+                   const std::map<std::pair<std::string, std::string>, TableCell>& cells, double budget_s) {
+  std::printf("\nTABLE I (time: median over all runs of the time to the first solution, a run without one counting "
+              "as > budget %g s; length: median first -> final solution over the successful runs)\n", budget_s);
+  std::printf("| %-8s |", "Method");
+  for (const std::string& s : scenarios) std::printf(" %-50s |", s.c_str());
+  std::printf("\n| %-8s |", "");
+  for (std::size_t i = 0; i < scenarios.size(); ++i) std::printf(" %-7s %-14s %-27s |", "success", "time [ms]", "length [m]");
+  std::printf("\n");
+  for (const std::string& p : planners) {
+    std::printf("| %-8s |", p.c_str());
+    for (const std::string& s : scenarios) {
+      const TableCell& c = cells.at({s, p});
+      char time[32], length[40];
+      if (std::isinf(c.median_first_ms)) {
+        std::snprintf(time, sizeof(time), ">%.0f", 1e3 * budget_s);
+      } else {
+        std::snprintf(time, sizeof(time), "%.1f", c.median_first_ms);
+      }
+      if (c.found == 0) {
+        std::snprintf(length, sizeof(length), "N/A");
+      } else {
+        std::snprintf(length, sizeof(length), "%.3f -> %.3f", c.first_length_m, c.final_length_m);
+      }
+      std::printf(" %2d/%-4d %-14s %-27s |", c.found, c.runs, time, length);
+    }
+    std::printf("\n");
+  }
 }
 
 nlohmann::json OrNull(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
@@ -195,21 +278,26 @@ int BenchPlanners(const PlannersArgs& args) {
     }
   }
   std::vector<RunRecord> all;
+  std::vector<std::string> scenario_names;
+  std::map<std::pair<std::string, std::string>, TableCell> table;
   for (const std::string& name : SplitList(args.scenarios)) {
     const std::unique_ptr<BenchWorld> world = MakeWorld(ResolveScenario(name, "--scenarios"));
     std::printf("%s: %zu lanes, %zu map points, %zu obstacles, start to goal %.1f m straight\n",
                 world->scenario.name.c_str(), world->map.lanes.size(), world->map.points.size(),
                 world->scenario.obstacles.size(),
                 (world->scenario.goal.pose.position() - world->scenario.start.position()).norm());
+    scenario_names.push_back(world->scenario.name);
     for (const std::string& planner : planners) {
       std::vector<RunRecord> runs = Planners().at(planner)(*world, args.runs, args.budget_s);
-      std::vector<double> times, lengths, run_times;
+      std::vector<double> times, lengths, run_times, first_lengths, all_first;
       std::map<std::string, int> statuses;
       for (const RunRecord& r : runs) {
         ++statuses[planning::ToString(r.status)];
         run_times.push_back(r.time_ms);
         if (r.first_solution_ms) times.push_back(*r.first_solution_ms);
         if (r.final_length_m) lengths.push_back(*r.final_length_m);
+        if (r.first_length_m) first_lengths.push_back(*r.first_length_m);
+        all_first.push_back(r.first_solution_ms ? *r.first_solution_ms : HUGE_VAL);
       }
       std::string status;
       for (const auto& [s, n] : statuses) status += (status.empty() ? "" : ", ") + s + " " + std::to_string(n);
@@ -219,14 +307,19 @@ int BenchPlanners(const PlannersArgs& args) {
                     world->scenario.name.c_str(), planner.c_str(), static_cast<int>(runs.size()), status.c_str(),
                     t.median, t.min, t.max);
       } else {
-        const Stats t = StatsOf(times), l = StatsOf(lengths);
-        std::printf("  %-8s %-9s runs %d: %s; solution time median %.3f ms [min %.3f, max %.3f]; length %.2f m\n",
+        const Stats t = StatsOf(times), l = StatsOf(lengths), fl = StatsOf(first_lengths);
+        std::printf("  %-8s %-9s runs %d: %s; solution time median %.3f ms [min %.3f, max %.3f] (first solution); "
+                    "length first %.2f m [min %.2f, max %.2f], final %.2f m [min %.2f, max %.2f]\n",
                     world->scenario.name.c_str(), planner.c_str(), static_cast<int>(runs.size()), status.c_str(),
-                    t.median, t.min, t.max, l.median);
+                    t.median, t.min, t.max, fl.median, fl.min, fl.max, l.median, l.min, l.max);
       }
+      table[{world->scenario.name, planner}] = {static_cast<int>(runs.size()), static_cast<int>(times.size()),
+                                                StatsOf(all_first).median, StatsOf(first_lengths).median,
+                                                StatsOf(lengths).median};
       all.insert(all.end(), runs.begin(), runs.end());
     }
   }
+  PrintTableOne(scenario_names, planners, table, args.budget_s);
   if (!args.json.empty()) {
     nlohmann::json j;
     j["runs"] = nlohmann::json::array();
@@ -304,7 +397,7 @@ void AddBenchCommand(CLI::App& app, CommandFn* run) {
 
   auto pa = std::make_shared<PlannersArgs>();
   CLI::App* planners = bench->add_subcommand("planners", "the paper's Table I: planners on scenarios A and B");
-  planners->add_option("--planners", pa->planners, "comma-separated planners (available: lattice, hybrid)")->capture_default_str();
+  planners->add_option("--planners", pa->planners, "comma-separated planners (available: lattice, hybrid, aitstar, bitstar)")->capture_default_str();
   planners->add_option("--scenarios", pa->scenarios, "comma-separated scenario names or files")->capture_default_str();
   planners->add_option("--runs", pa->runs, "runs per scenario and planner")->check(CLI::Range(1, 10000))->capture_default_str();
   planners->add_option("--budget-s", pa->budget_s, "time budget of each plan")->check(CLI::PositiveNumber)->capture_default_str();

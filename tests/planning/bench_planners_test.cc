@@ -61,10 +61,48 @@ TEST(BenchPlanners, LatticeOnScenariosAAndBWritesEveryRun) {
   std::filesystem::remove(json);
 }
 
+// The free-space baselines on a budget that keeps CI cheap: one seeded run each on scenario A, every run
+// a JSON row in the lattice's form, and the Table I layout.
+TEST(BenchPlanners, BaselinesWriteTheirRunsAndTableOne) {
+  const std::filesystem::path json = std::filesystem::temp_directory_path() / "autopath_bench_baselines_test.json";
+  std::filesystem::remove(json);
+  const Outcome o = RunAutopath("bench planners --planners lattice,aitstar,bitstar --scenarios paper_a --runs 1 "
+                                "--budget-s 0.5 --json " + json.string());
+  ASSERT_EQ(o.code, 0) << o.output;
+  EXPECT_THAT(o.output, HasSubstr("aitstar: Reeds-Shepp, turning radius 7.01 m"));
+  EXPECT_THAT(o.output, HasSubstr("paper_a  bitstar   runs 1: "));
+  EXPECT_THAT(o.output, HasSubstr("TABLE I"));
+  EXPECT_THAT(o.output, HasSubstr("| aitstar  |"));
+  EXPECT_THAT(o.output, HasSubstr("| lattice  |  1/1 "));
+  std::ifstream in(json);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["runs"].size(), 3u);
+  EXPECT_EQ(j["runs"][1]["planner"], "aitstar");
+  EXPECT_EQ(j["runs"][2]["planner"], "bitstar");
+  for (int i : {1, 2}) {
+    const nlohmann::json& r = j["runs"][i];
+    EXPECT_EQ(r["scenario"], "paper_a");
+    EXPECT_EQ(r["seed"], 1u);
+    if (r["status"] == "found") {
+      // A solution counts only within the budget; Reeds-Shepp paths are no shorter than the straight line.
+      EXPECT_LE(r["first_solution_ms"].get<double>(), 500.0);
+      EXPECT_LE(r["first_solution_ms"].get<double>(), r["final_ms"].get<double>());
+      EXPECT_GE(r["first_length_m"].get<double>(), 188.0);
+      EXPECT_LE(r["final_length_m"].get<double>(), r["first_length_m"].get<double>());
+    } else {
+      EXPECT_EQ(r["status"], "timeout") << r;
+      for (const char* key : {"first_solution_ms", "first_length_m", "final_ms", "final_length_m"}) {
+        EXPECT_TRUE(r[key].is_null()) << key;
+      }
+    }
+  }
+  std::filesystem::remove(json);
+}
+
 TEST(BenchPlanners, UnknownPlannerIsBadInput) {
   const Outcome o = RunAutopath("bench planners --planners lattice,warp");
   EXPECT_EQ(o.code, 2);
-  EXPECT_THAT(o.output, HasSubstr("--planners: unknown planner 'warp' (available: lattice)"));
+  EXPECT_THAT(o.output, HasSubstr("--planners: unknown planner 'warp' (available: aitstar, bitstar, hybrid, lattice)"));
 }
 
 TEST(BenchMap, ReportsTheKarlsruheMapSize) {
