@@ -200,8 +200,8 @@ std::vector<RunRecord> BenchOmpl(planning::OmplPlanner which, const BenchWorld& 
       r.final_length_m = last.final().length_m;
       std::vector<Pose2> poses;
       for (const planning::PathPoint& p : last.plan.path) poses.push_back(p.pose);
-      clear += w.checker->IsPathFree(poses);
-      ++found;   // the returned path, re-checked with the collision model
+      clear += w.checker->IsPathFree(poses);   // the returned path, re-checked with the collision model
+      ++found;
     }
     overrun_ms = std::max(overrun_ms, r.time_ms - 1e3 * budget_s);
     out.push_back(r);
