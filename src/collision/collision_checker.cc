@@ -48,7 +48,25 @@ bool DistanceCallback(Object* o1, Object* o2, void* data, double& dist) {
   request.enable_signed_distance = true;
   request.enable_nearest_points = true;   // needed by libccd's signed distance
   fcl::DistanceResult<double> result;
-  const double r = fcl::distance(o1, o2, request, result);
+  double r = 0.0;
+  try {
+    r = fcl::distance(o1, o2, request, result);
+  } catch (const std::exception&) {
+    // libccd's signed distance can throw on shapes that touch ("Cannot compute face normal for a
+    // degenerate (zero-area) triangle"). Then they touch or nearly so: 0 if FCL's collision test says
+    // they meet, else the unsigned distance (0 if that fails too).
+    fcl::CollisionRequest<double> collide_request;
+    fcl::CollisionResult<double> collide_result;
+    if (fcl::collide(o1, o2, collide_request, collide_result) == 0) {
+      try {
+        fcl::DistanceRequest<double> unsigned_request;
+        fcl::DistanceResult<double> unsigned_result;
+        r = std::max(0.0, fcl::distance(o1, o2, unsigned_request, unsigned_result));
+      } catch (const std::exception&) {
+        r = 0.0;
+      }
+    }
+  }
   if (r < d->best.distance_m) {
     const Object* obstacle = o1 == d->query ? o2 : o1;
     d->best.distance_m = r;

@@ -68,6 +68,7 @@ class CollisionChecker {
   bool IsPathFree(const std::vector<Pose2>& poses) const;
 
   // Signed distance of the real footprint at `pose` to the nearest obstacle (see ObstacleDistance).
+  // Never throws: where FCL's signed distance fails on touching shapes, a touching pair reads 0.
   ObstacleDistance Distance(const Pose2& pose) const;
 
   std::int64_t pose_checks() const { return pose_checks_; }

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <string_view>
 #include <regex>
 #include <sstream>
 
@@ -215,6 +216,8 @@ struct MujocoPlant::Impl {
   PlantStatus status;
   bool frozen = false;
   std::int64_t steps = 0;
+  std::vector<char> is_obstacle_body;      // per body: one of the scenario's obstacles
+  std::int64_t obstacle_contact_steps = 0;
   Vec2 prev_com_velocity = Vec2::Zero();
   double ax = 0.0, ay = 0.0;
 
@@ -230,6 +233,7 @@ struct MujocoPlant::Impl {
   }
 
   void Load(const std::vector<Obstacle>& obstacles);
+  void CountObstacleContacts();
   void Resolve();
   void CheckAgainstParams() const;
   void StepOnce();
@@ -314,6 +318,11 @@ void MujocoPlant::Impl::Resolve() {
     return i;
   };
   chassis_body = id(mjOBJ_BODY, "chassis");
+  is_obstacle_body.assign(m->nbody, 0);
+  for (int b = 0; b < m->nbody; ++b) {
+    const char* name = mj_id2name(m, mjOBJ_BODY, b);
+    is_obstacle_body[b] = name != nullptr && std::string_view(name).starts_with("obstacle/");
+  }
   const int free_joint = id(mjOBJ_JOINT, "chassis_free");
   if (m->jnt_type[free_joint] != mjJNT_FREE) throw InputError(car, 0, "chassis_free", "must be a free joint");
   free_qpos = m->jnt_qposadr[free_joint];
@@ -463,6 +472,17 @@ void MujocoPlant::Impl::ReadLoads() {
   }
 }
 
+void MujocoPlant::Impl::CountObstacleContacts() {
+  for (int i = 0; i < d->ncon; ++i) {
+    const int b1 = m->geom_bodyid[d->contact[i].geom1], b2 = m->geom_bodyid[d->contact[i].geom2];
+    if ((is_obstacle_body[b1] && m->body_rootid[b2] == chassis_body) ||
+        (is_obstacle_body[b2] && m->body_rootid[b1] == chassis_body)) {
+      ++obstacle_contact_steps;
+      return;
+    }
+  }
+}
+
 void MujocoPlant::Impl::UpdateAcceleration() {
   const Vec2 v = ComVelocity();
   const Vec2 a = (v - prev_com_velocity) / config.model.timestep_s;
@@ -494,6 +514,7 @@ void MujocoPlant::Impl::StepOnce() {
     ApplyTyreForces();
     mj_step2(m, d);
     ReadLoads();
+    CountObstacleContacts();
     UpdateAcceleration();
     CheckHealth();
   } catch (const MujocoError& e) {
@@ -517,6 +538,8 @@ const mjData* MujocoPlant::data() const { return impl_->d; }
 const MujocoPlantConfig& MujocoPlant::config() const { return impl_->config; }
 std::array<double, 4> MujocoPlant::wheel_loads_n() const { return impl_->load; }
 double MujocoPlant::chassis_up_z() const { return impl_->UpZ(); }
+std::int64_t MujocoPlant::obstacle_contact_steps() const { return impl_->obstacle_contact_steps; }
+
 double MujocoPlant::road_wheel_steer_rad() const {
   const Impl& s = *impl_;
   const VehicleParams& v = s.config.model.vehicle;
@@ -588,6 +611,7 @@ void MujocoPlant::DoReset(const VehicleState& state) {
   s.prev_com_velocity = s.ComVelocity();
   s.ax = s.ay = 0.0;
   s.steps = 0;
+  s.obstacle_contact_steps = 0;
 }
 
 void MujocoPlant::DoApply(const Command& command) {

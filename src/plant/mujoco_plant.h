@@ -79,6 +79,9 @@ class MujocoPlant final : public Plant {
   // The bicycle-equivalent angle of the two front wheels as they stand (servo angle plus the
   // compliance steer); Measurement::steer_rad is the servo's angle, as the car's sensor reads it.
   double road_wheel_steer_rad() const;
+  // Ground truth for evaluation, not a sensor: physics steps since Reset in which any part of the car
+  // touched an obstacle (a contact in MuJoCo's solution).
+  std::int64_t obstacle_contact_steps() const;
 
  private:
   struct Impl;

@@ -20,10 +20,11 @@ bool GoalReached(const scenario::Goal& goal, const plant::Measurement& m) {
 void Accumulate(RunMetrics& r, const TickRecord& now, const TickRecord* prev, const TickRecord* prev2, double dt) {
   const plant::Measurement& m = now.measurement;
   r.min_obstacle_distance_m = std::min(r.min_obstacle_distance_m, now.clearance_m);
+  if (prev == nullptr && now.touching) ++r.collisions;
   r.max_lat_accel_mps2 = std::max(r.max_lat_accel_mps2, std::abs(m.speed_mps * m.yaw_rate_radps));
   r.max_steering_angle_rad = std::max(r.max_steering_angle_rad, std::abs(m.steer_rad));
   if (prev == nullptr) return;
-  if (now.clearance_m <= 0.0 && prev->clearance_m > 0.0) ++r.collisions;
+  if (now.touching && !prev->touching) ++r.collisions;
   const plant::Measurement& p = prev->measurement;
   r.distance_travelled_m += (m.pose.position() - p.pose.position()).norm();
   const double accel = (m.speed_mps - p.speed_mps) / dt;
@@ -62,6 +63,7 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
   // The speed the stop is judged by: measured while measurements are fresh, else dead-reckoned from the
   // commands sent, so a stop with a silent sensor still ends.
   double speed_estimate = sc.start_speed_mps;
+  std::int64_t contact_steps = 0;
 
   for (long tick = 0;; ++tick) {
     const double t = static_cast<double>(tick) * dt;
@@ -75,6 +77,9 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
     rec.measurement = plant.Measure();
     const plant::Measurement& m = rec.measurement;
     rec.clearance_m = setup.clearance_m(m.pose);
+    const std::int64_t contacts = setup.plant_contact_steps ? setup.plant_contact_steps() : 0;
+    rec.touching = rec.clearance_m <= 0.0 || contacts > contact_steps;
+    contact_steps = contacts;
     rec.perceived = perception::Perceive(perception::SensorPose(m.pose, setup.sensor_mount), sc.sensor, sc.obstacles);
 
     const bool reached = GoalReached(sc.goal, m);

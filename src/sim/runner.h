@@ -6,9 +6,11 @@
 // fault ends the run at once (the plant has stopped commanding). The run also ends when the goal is
 // reached (position, heading and speed within the scenario's tolerances) or the time limit passes.
 // Obstacle clearance is measured every tick by the supplied function (a collision model); a tick with
-// clearance <= 0 is a collision, and a run with any collision fails even if it reaches the goal.
+// clearance <= 0, or with a contact the plant reports, is touching; each start of touching is a
+// collision, and a run with any collision fails even if it reaches the goal.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -29,6 +31,7 @@ struct TickRecord {
   plant::Command command;
   std::vector<Obstacle> perceived;
   double clearance_m = 0.0;            // footprint to the nearest obstacle; <= 0 in collision
+  bool touching = false;               // clearance <= 0, or the plant saw a contact since the last tick
   bool stopping = false;               // the controlled stop has the car
   std::string status;                  // the controller's message, or the stop's reason
 };
@@ -43,6 +46,10 @@ struct RunSetup {
   perception::SensorMount sensor_mount;
   // Footprint clearance at a rear-axle pose; required.
   std::function<double(const Pose2&)> clearance_m;
+  // Optional ground truth from a simulated plant: a counter of physics steps with the car touching an
+  // obstacle (MujocoPlant::obstacle_contact_steps). A tick in which it grew counts as touching too, so
+  // a graze the planar footprint misses (a rolled body, a mirror) is still a collision.
+  std::function<std::int64_t()> plant_contact_steps;
 };
 
 // Sees every tick as it happens (a video recorder, a live plot). Must not change the run.

@@ -3,6 +3,7 @@
 #include "config/yaml_reader.h"
 #include "map/lanelet2_loader.h"
 #include "map/procedural_map.h"
+#include "plant/mujoco_plant.h"
 
 namespace autopath::sim {
 
@@ -29,13 +30,17 @@ World::World(scenario::Scenario scenario, const VehicleParams& vehicle)
       map_(BuildMap(scenario_)),
       truth_(GroundTruthCollision(scenario_, vehicle)) {}
 
-RunSetup World::Setup(double control_period_s) const {
+RunSetup World::Setup(double control_period_s, const plant::Plant* plant) const {
   RunSetup setup;
   setup.scenario = &scenario_;
   setup.map = &map_;
   setup.vehicle = vehicle_;
   setup.control_period_s = control_period_s;
   setup.clearance_m = [this](const Pose2& pose) { return truth_.Distance(pose).distance_m; };
+  // Only the simulator knows what really touched: evaluation ground truth, not something a controller sees.
+  if (const auto* mujoco = dynamic_cast<const plant::MujocoPlant*>(plant)) {
+    setup.plant_contact_steps = [mujoco] { return mujoco->obstacle_contact_steps(); };
+  }
   return setup;
 }
 

@@ -31,7 +31,9 @@ class World {
   const collision::CollisionChecker& truth() const { return truth_; }
 
   // A run setup over this world at `control_period_s`; it refers to the world, which must outlive it.
-  RunSetup Setup(double control_period_s) const;
+  // With a MuJoCo plant, the plant's obstacle contacts count as touching too (RunSetup::plant_contact_steps);
+  // `plant` must then outlive the setup.
+  RunSetup Setup(double control_period_s, const plant::Plant* plant = nullptr) const;
 
  private:
   scenario::Scenario scenario_;

@@ -141,3 +141,32 @@ TEST(CollisionChecker, InvalidConfigIsRefused) {
 
 }  // namespace
 }  // namespace autopath::collision
+
+namespace autopath::collision {
+namespace {
+
+// FCL's signed distance (libccd) can throw on touching boxes; Distance must still answer.
+TEST(CollisionCheckerDistance, TouchingBoxesAnswerWithoutThrowing) {
+  const VehicleParams v;
+  CollisionChecker checker(v, CollisionConfig{});
+  Obstacle box;
+  box.id = "b";
+  box.kind = ObstacleKind::kBarricade;
+  box.length_m = 2.0;
+  box.width_m = 2.0;
+  box.height_m = 1.0;
+  // Footprint centre at x = rear_axle_to_centre; its front face at that + length / 2. Boxes face to face,
+  // edge to edge and corner to corner, exactly touching.
+  const double front = v.rear_axle_to_centre_m() + 0.5 * v.length_m;
+  for (const Pose2 at : {Pose2{front + 1.0, 0.0, 0.0}, Pose2{front + 1.0, 0.5 * v.width_m + 1.0, 0.0},
+                         Pose2{v.rear_axle_to_centre_m(), 0.5 * v.width_m + 1.0, 0.0}}) {
+    box.pose = at;
+    checker.SetObstacles({box});
+    double d = 1.0;
+    EXPECT_NO_THROW(d = checker.Distance({0.0, 0.0, 0.0}).distance_m);
+    EXPECT_NEAR(d, 0.0, 1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace autopath::collision

@@ -25,7 +25,7 @@ RunMetrics RunScenario(const std::string& scenario, const std::string& controlle
     plant = std::make_unique<plant::BicyclePlant>();
   }
   auto ctrl = control::MakeController(cc);
-  return RunClosedLoop(world.Setup(1.0 / cc.rate_hz), *plant, *ctrl).metrics;
+  return RunClosedLoop(world.Setup(1.0 / cc.rate_hz, plant.get()), *plant, *ctrl).metrics;
 }
 
 void ExpectWithinTableII(const RunMetrics& m) {
