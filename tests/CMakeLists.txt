@@ -1,10 +1,11 @@
 include(GoogleTest)
 
-# autopath_test(NAME SOURCES ... DEPS ... [LABELS unit|closed_loop|render|bench])
+# autopath_test(NAME SOURCES ... DEPS ... [LABELS unit|closed_loop|render|bench] [SERIAL])
+# SERIAL: the test paces itself on the wall clock and must have the CPU to itself (ctest RUN_SERIAL).
 # Tests find the project's files through AUTOPATH_SOURCE_DIR and shared/ through AUTOPATH_SHARED_DIR
 # (the read-only folder beside the clone).
 function(autopath_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "SERIAL" "" "SOURCES;DEPS;LABELS" ${ARGN})
   if(NOT ARG_LABELS)
     set(ARG_LABELS unit)
   endif()
@@ -13,7 +14,11 @@ function(autopath_test name)
   target_compile_definitions(${name} PRIVATE
     AUTOPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     AUTOPATH_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
-  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" DISCOVERY_TIMEOUT 60)
+  set(serial FALSE)
+  if(ARG_SERIAL)
+    set(serial TRUE)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" RUN_SERIAL ${serial} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(common)

@@ -16,4 +16,4 @@ target_link_libraries(dbw_udp_latency PRIVATE autopath::dbw autopath::warnings)
 autopath_test(dbw_swap_test
   SOURCES swap_test.cc
   DEPS autopath::dbw autopath::dbw_config autopath::controller_config autopath::sim autopath::control autopath::plant
-  LABELS closed_loop)
+  LABELS closed_loop SERIAL)
