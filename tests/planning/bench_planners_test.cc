@@ -11,26 +11,14 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "../support/run_autopath.h"
+
 namespace {
 
 using ::testing::HasSubstr;
 
-struct Outcome {
-  int code = -1;
-  std::string output;
-};
-
-Outcome RunAutopath(const std::string& args) {
-  const std::string cmd = std::string("cd ") + AUTOPATH_SOURCE_DIR + " && " + AUTOPATH_BINARY + " " + args + " 2>&1";
-  Outcome o;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  if (pipe == nullptr) return o;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), pipe) != nullptr) o.output += buf.data();
-  const int status = ::pclose(pipe);
-  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return o;
-}
+using autopath::testing::Outcome;
+using autopath::testing::RunAutopath;
 
 TEST(BenchPlanners, LatticeOnScenariosAAndBWritesEveryRun) {
   const std::filesystem::path json = std::filesystem::temp_directory_path() / "autopath_bench_planners_test.json";
