@@ -7,20 +7,13 @@
 #include "map/lanelet2_loader.h"
 #include "map/map_index.h"
 #include "planning/lattice_planner.h"
+#include "../support/obstacles.h"
 #include "test_maps.h"
 
 namespace autopath::planning {
 namespace {
 
-Obstacle Barrel(double x, double y) {
-  Obstacle o;
-  o.id = "barrel";
-  o.kind = ObstacleKind::kBarrel;
-  o.pose = {x, y, 0.0};
-  o.radius_m = 0.3;
-  o.height_m = 0.9;
-  return o;
-}
+Obstacle Barrel(double x, double y) { return autopath::testing::MakeBarrel(x, y); }
 
 // A map, its index, lattice and collision checker, and a planner on them.
 struct World {

@@ -6,20 +6,13 @@
 
 #include <cmath>
 
+#include "../support/obstacles.h"
 #include "test_maps.h"
 
 namespace autopath::planning {
 namespace {
 
-Obstacle Barrel(double x, double y) {
-  Obstacle o;
-  o.id = "barrel";
-  o.kind = ObstacleKind::kBarrel;
-  o.pose = {x, y, 0.0};
-  o.radius_m = 0.3;
-  o.height_m = 0.9;
-  return o;
-}
+Obstacle Barrel(double x, double y) { return autopath::testing::MakeBarrel(x, y); }
 
 Obstacle Barricade(double x, double y, double width_m) {
   Obstacle o;
