@@ -2,10 +2,8 @@
 // through the drive-by-wire plant driving the emulated MuJoCo Bolt over UDP on loopback, in real time.
 // Both must reach the goal with no collision; on a fixed path (no replanning) they may differ by less
 // than 0.5 m at the worst point. The worst difference is printed (and recorded as a test property).
-// The controller is the aUToPath stack (controllers/autopath.yaml): the lattice tracker's replans from a
-// car mid lane change fail and leave it choosing between two clear paths by timing, which a real-time
-// run does not reproduce. The test runs alone (ctest RUN_SERIAL): under a second CPU-heavy test the MPC's
-// real-time ticks slip and the paths drifted 0.7 m apart. The wall-clock run widens the link timeouts
+// paper_a is driven by the lattice tracker: the corridor MPC's real-time ticks (~30 ms of CPU each) once
+// ended the DBW run early on this machine. The tests run alone (ctest RUN_SERIAL). The wall-clock run widens the link timeouts
 // to 10 periods (see realtime_emulator.h): a scheduling hiccup is not what this test is about.
 #include <gtest/gtest.h>
 
@@ -129,7 +127,7 @@ TEST(DbwSwap, PaperAThroughMujocoAndThroughTheDbwPlant) {
   // Both reach the goal with no collision. Their paths are not compared against 0.5 m here: on paper_a
   // the stack replans as items come into view from behind each other, and a replan a tick earlier or
   // later in the real-time run gives a different, equally clear path (0.25 to 0.75 m apart seen).
-  const Swap s = RunSwap("paper_a", "autopath");
+  const Swap s = RunSwap("paper_a", "lattice_tracker");
   EXPECT_TRUE(s.direct.metrics.success()) << "mujoco: " << s.direct.metrics.end_reason;
   EXPECT_TRUE(s.dbw.metrics.reached_goal) << "dbw: " << s.dbw.metrics.end_reason;
   EXPECT_EQ(s.dbw.metrics.collisions, 0);
