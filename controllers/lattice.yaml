@@ -38,7 +38,7 @@ corridor_mpc:
     stop_when_converged: false
     converged_tol_m: 0.001
     buffer_m: 0.3
-    inset_m: 0.985                  # half the Bolt's width + 0.1 m
+    margin_m: 0.05                  # between the Bolt's rectangle and a boundary point
     min_speed_mps: 0.1
     max_speed_mps: 15.0
     max_steer_rad: 0.52

@@ -20,7 +20,7 @@ mpc::MpcConfig ReadMpcConfig(YamlMap m, const VehicleParams& vehicle) {
   c.stop_when_converged = m.GetBool("stop_when_converged");
   c.converged_tol_m = m.GetDouble("converged_tol_m", Range{0.0, 1.0, true, false});
   c.buffer_m = m.GetDouble("buffer_m", Range{0.0, 5.0, true, false});
-  c.inset_m = m.GetDouble("inset_m", Range::Closed(0.5 * vehicle.width_m, 5.0));
+  c.margin_m = m.GetDouble("margin_m", Range::Closed(0.0, 2.0));
   c.min_speed_mps = m.GetDouble("min_speed_mps", Range{0.0, 2.0, true, false});
   c.max_speed_mps = m.GetDouble("max_speed_mps", Range{0.0, 40.0, true, false});
   if (c.max_speed_mps <= c.min_speed_mps) m.Fail("max_speed_mps", "must be > min_speed_mps");
@@ -34,6 +34,8 @@ mpc::MpcConfig ReadMpcConfig(YamlMap m, const VehicleParams& vehicle) {
   c.max_solver_time_s = m.GetDouble("max_solver_time_s", Range{0.0, 10.0, true, false});
   c.wheelbase_m = vehicle.wheelbase_m;
   c.centre_offset_m = vehicle.rear_axle_to_centre_m();
+  c.half_length_m = 0.5 * vehicle.length_m;
+  c.half_width_m = 0.5 * vehicle.width_m;
   {
     YamlMap w = m.Child("weights");
     c.weights.speed = w.GetDouble("speed", Range::NonNegative());

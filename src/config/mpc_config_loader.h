@@ -3,7 +3,7 @@
 // vehicle's Table II limits. Throw autopath::InputError naming file, line and key path. The
 // wheelbase and the rear-axle-to-centre offset come from the vehicle, not from the file.
 //
-// mpc:       horizon, step_m, scp_iterations, stop_when_converged, converged_tol_m, buffer_m, inset_m,
+// mpc:       horizon, step_m, scp_iterations, stop_when_converged, converged_tol_m, buffer_m, margin_m,
 //            min_speed_mps, max_speed_mps, max_steer_rad, max_accel_mps2, max_steer_step_rad,
 //            max_steer_rate_radps, max_jerk_mps3, max_lat_accel_mps2, max_solver_iterations,
 //            max_solver_time_s, weights {speed, steer, accel, steer_step, tracking, slack_left,

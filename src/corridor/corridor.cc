@@ -250,14 +250,41 @@ void Corridor::AddObstaclePoints(const std::vector<Obstacle>& obstacles) {
   }
 }
 
-HalfPlane Corridor::Plane(const Vec2& q, double s_q, const Vec2& side_normal, Side side, int path_point,
-                          double inset_m) const {
+namespace {
+
+// The vector from the footprint's nearest point to `b`, and how deep `b` lies inside the footprint
+// (> 0 inside, 0 outside).
+Vec2 Separation(const Pose2& centre, const Footprint& fp, const Vec2& b, double* depth) {
+  const Vec2 h = centre.heading();
+  const Vec2 l(-h.y(), h.x());
+  const Vec2 r = b - centre.position();
+  const double u = r.dot(h), w = r.dot(l);
+  const double out_u = std::abs(u) - fp.half_length_m, out_w = std::abs(w) - fp.half_width_m;
+  *depth = std::max(0.0, std::min(-out_u, -out_w));
+  return std::copysign(std::max(out_u, 0.0), u) * h + std::copysign(std::max(out_w, 0.0), w) * l;
+}
+
+}  // namespace
+
+double FootprintExcess(const HalfPlane& h, const Pose2& centre, const Footprint& footprint) {
+  if (!h.active) return -std::numeric_limits<double>::infinity();
+  const Vec2 n(h.alpha, h.beta);
+  const Vec2 heading = centre.heading();
+  const Vec2 left(-heading.y(), heading.x());
+  return n.dot(centre.position()) + footprint.half_length_m * std::abs(n.dot(heading)) +
+         footprint.half_width_m * std::abs(n.dot(left)) - h.gamma;
+}
+
+HalfPlane Corridor::Plane(const Pose2& q, const Footprint& footprint, double s_q, const Vec2& side_normal, Side side,
+                          int path_point, double inset_m) const {
   const std::vector<int>& limits = limits_[path_point];
   const double r = config_.search_radius_m;
   const auto first = std::lower_bound(points_s_.begin(), points_s_.end(), s_q - r);
   const auto last = std::upper_bound(points_s_.begin(), points_s_.end(), s_q + r);
   int best = -1;
-  double best_d2 = r * r;
+  // Points inside the footprint rank first, deepest first (negative keys), then by distance squared.
+  double best_key = r * r;
+  Vec2 best_separation = Vec2::Zero();
   for (auto it = first; it != last; ++it) {
     const int i = static_cast<int>(it - points_s_.begin());
     const BoundaryPoint& bp = points_[i];
@@ -266,19 +293,21 @@ HalfPlane Corridor::Plane(const Vec2& q, double s_q, const Vec2& side_normal, Si
         !std::binary_search(limits.begin(), limits.end(), BoundaryId(bp.lane, bp.lane_side))) {
       continue;
     }
-    const double d2 = (bp.position - q).squaredNorm();
-    if (d2 < best_d2) {
-      best_d2 = d2;
+    double depth = 0.0;
+    const Vec2 separation = Separation(q, footprint, bp.position, &depth);
+    const double key = depth > 0.0 ? -depth : separation.squaredNorm();
+    if (key < best_key) {
+      best_key = key;
       best = i;
+      best_separation = separation;
     }
   }
   HalfPlane h;
   if (best < 0) return h;
   const Vec2 b = points_[best].position;
-  const Vec2 d = b - q;
   Vec2 n = side_normal;
-  if (d.dot(side_normal) > 1e-9) {
-    n = d.normalized();
+  if (best_separation.dot(side_normal) > 1e-9) {
+    n = best_separation.normalized();
   } else {
     h.fallback_normal = true;
   }
@@ -290,18 +319,19 @@ HalfPlane Corridor::Plane(const Vec2& q, double s_q, const Vec2& side_normal, Si
   return h;
 }
 
-std::vector<CorridorStep> Corridor::Linearize(const std::vector<Vec2>& query, double inset_m) const {
+std::vector<CorridorStep> Corridor::Linearize(const std::vector<Pose2>& query, const Footprint& footprint,
+                                              double inset_m) const {
   std::vector<CorridorStep> steps;
   if (!has_path()) return steps;
   steps.reserve(query.size());
-  for (const Vec2& q : query) {
-    const Projection pr = Project(q);
+  for (const Pose2& q : query) {
+    const Projection pr = Project(q.position());
     const double s = std::clamp(pr.s_m, 0.0, s_.back());
     const int i = pr.segment + (s - s_[pr.segment] > s_[pr.segment + 1] - s ? 1 : 0);
     const Vec2 left_normal(-pr.tangent.y(), pr.tangent.x());
     CorridorStep step;
-    step.left = Plane(q, s, left_normal, Side::kLeft, i, inset_m);
-    step.right = Plane(q, s, -left_normal, Side::kRight, i, inset_m);
+    step.left = Plane(q, footprint, s, left_normal, Side::kLeft, i, inset_m);
+    step.right = Plane(q, footprint, s, -left_normal, Side::kRight, i, inset_m);
     steps.push_back(step);
   }
   return steps;

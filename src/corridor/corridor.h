@@ -27,10 +27,13 @@
 //   have points tens of metres apart); barrels and cones give `circle_points` points on their circle;
 //   boxes give their corners and points every `box_edge_spacing_m` along their edges (corners alone
 //   would let a half-plane cut through the middle of a parked car's side).
-// - Normal: from the query point towards its nearest boundary point ("a line inflated outward from the
-//   vehicle's pose to the nearest boundary"). When that point does not lie on its own side of the
-//   query point (the query point is outside the corridor), the normal would flip; the half-plane then
-//   falls back to the path's side normal, i.e. the boundary's inward normal (shared/MPC-IPOPT.md).
+// - Nearest to what: to the footprint, a rectangle about each query pose (the car's corners reach
+//   boundary points its centre is far from when it is yawed against a lane or passes an item's
+//   corner). Normal: from the footprint's nearest point towards the boundary point ("a line inflated
+//   outward from the vehicle's pose to the nearest boundary"), i.e. the axis separating the rectangle
+//   from the point. When the point lies inside the rectangle, or not on its own side (the query pose is
+//   outside the corridor), that normal would flip; the half-plane then falls back to the path's side
+//   normal, i.e. the boundary's inward normal (shared/MPC-IPOPT.md). A zero footprint is a point.
 // - A side with no candidate within `search_radius_m` has no constraint (active = false).
 //
 // The map and index given to the constructor must outlive the Corridor. No file I/O; never throws
@@ -95,6 +98,16 @@ struct CorridorStep {
   HalfPlane right;
 };
 
+// A rectangle about a query pose (its centre and heading), the footprint Linearize measures from.
+struct Footprint {
+  double half_length_m = 0.0;
+  double half_width_m = 0.0;
+};
+
+// How far the footprint at `centre` reaches beyond the half-plane: max over the rectangle of
+// alpha x + beta y, minus gamma (> 0 outside); -inf when the half-plane is inactive.
+double FootprintExcess(const HalfPlane& h, const Pose2& centre, const Footprint& footprint);
+
 class Corridor {
  public:
   // Throws std::invalid_argument when `config` is not valid (the config layer validates it first).
@@ -107,10 +120,11 @@ class Corridor {
                std::string* message);
   bool has_path() const { return path_.size() >= 2; }
 
-  // One step per query point (e.g. the footprint centres of a trajectory): the half-planes through
-  // the nearest left and right candidates, each moved inward by `inset_m` (the vehicle's half width
-  // plus the safety buffer). Empty if there is no path.
-  std::vector<CorridorStep> Linearize(const std::vector<Vec2>& query, double inset_m) const;
+  // One step per query pose (the footprint centres of a trajectory): the half-planes through the left
+  // and right candidates nearest the footprint about that pose, each moved inward by `inset_m` (a
+  // margin plus the safety buffer). Empty if there is no path.
+  std::vector<CorridorStep> Linearize(const std::vector<Pose2>& query, const Footprint& footprint,
+                                      double inset_m) const;
 
   // Whether path point `i` lies on a lane centreline (within off_centre_m of the map point of its own
   // lane): where eq. (5) turns the tracking weight on.
@@ -136,8 +150,8 @@ class Corridor {
   void AddLanePoints(int lane, Side lane_side);
   void AddObstaclePoints(const std::vector<Obstacle>& obstacles);
   void AddPoint(BoundaryPoint point);
-  HalfPlane Plane(const Vec2& q, double s_q, const Vec2& side_normal, Side side, int path_point,
-                  double inset_m) const;
+  HalfPlane Plane(const Pose2& q, const Footprint& footprint, double s_q, const Vec2& side_normal, Side side,
+                  int path_point, double inset_m) const;
 
   const map::RoadMap* map_;
   const map::MapIndex* index_;

@@ -104,20 +104,25 @@ CorridorMpc& CorridorMpc::operator=(CorridorMpc&&) noexcept = default;
 
 void CorridorMpc::ResetWarmStart() { have_warm_ = false; }
 
-std::vector<Vec2> CorridorMpc::Centres(const std::vector<double>& z) const {
-  std::vector<Vec2> c(config_.horizon);
+std::vector<Pose2> CorridorMpc::Centres(const std::vector<double>& z) const {
+  std::vector<Pose2> c(config_.horizon);
   for (int k = 0; k < config_.horizon; ++k) {
     const double* s = z.data() + V::kStageVars * k;
-    c[k] = Vec2(s[V::kX], s[V::kY]) + config_.centre_offset_m * Vec2(std::cos(s[V::kTheta]), std::sin(s[V::kTheta]));
+    const Vec2 p = Vec2(s[V::kX], s[V::kY]) +
+                   config_.centre_offset_m * Vec2(std::cos(s[V::kTheta]), std::sin(s[V::kTheta]));
+    c[k] = {p.x(), p.y(), s[V::kTheta]};
   }
   return c;
 }
 
-double CorridorMpc::Violation(const std::vector<Vec2>& centres, const std::vector<corridor::CorridorStep>& steps) const {
+corridor::Footprint CorridorMpc::footprint() const { return {config_.half_length_m, config_.half_width_m}; }
+
+double CorridorMpc::Violation(const std::vector<Pose2>& centres, const std::vector<corridor::CorridorStep>& steps) const {
   double worst = 0.0;
+  const corridor::Footprint fp = footprint();
   for (std::size_t k = 0; k < steps.size(); ++k) {
-    worst = std::max({worst, steps[k].left.Excess(centres[k]) - config_.buffer_m,
-                      steps[k].right.Excess(centres[k]) - config_.buffer_m});
+    worst = std::max({worst, corridor::FootprintExcess(steps[k].left, centres[k], fp) - config_.buffer_m,
+                      corridor::FootprintExcess(steps[k].right, centres[k], fp) - config_.buffer_m});
   }
   return worst;
 }
@@ -293,10 +298,11 @@ MpcResult CorridorMpc::Solve(const MpcState& start_in, double previous_accel_mps
       s.track = reference[k].track;
     }
 
-    const double inset = config_.inset_m + config_.buffer_m;
+    const double inset = config_.margin_m + config_.buffer_m;
+    const corridor::Footprint fp = footprint();
     std::vector<double> accepted = nlp.x0;
-    std::vector<Vec2> centres = Centres(accepted);
-    std::vector<corridor::CorridorStep> steps = corridor.Linearize(centres, inset);
+    std::vector<Pose2> centres = Centres(accepted);
+    std::vector<corridor::CorridorStep> steps = corridor.Linearize(centres, fp, inset);
     result.initial_violation_m = Violation(centres, steps);
     bool solved_any = false;
     Ipopt::OptionsList& o = *solver_->app->Options();
@@ -308,8 +314,9 @@ MpcResult CorridorMpc::Solve(const MpcState& start_in, double previous_accel_mps
           *alpha = h.alpha;
           *beta = h.beta;
           *gamma = h.gamma;
-          if (h.active && h.Excess(centres[k]) > config_.buffer_m) {
-            *gamma = h.alpha * centres[k].x() + h.beta * centres[k].y() - config_.buffer_m;
+          if (h.active && corridor::FootprintExcess(h, centres[k], fp) > config_.buffer_m) {
+            const double* z = accepted.data() + V::kStageVars * k;
+            *gamma = CorridorNlp::Support(config_, h.alpha, h.beta, z[V::kX], z[V::kY], z[V::kTheta]) - config_.buffer_m;
             ++record.relaxed_sides;
           }
         };
@@ -347,8 +354,8 @@ MpcResult CorridorMpc::Solve(const MpcState& start_in, double previous_accel_mps
         break;
       }
       solved_any = true;
-      const std::vector<Vec2> new_centres = Centres(nlp.x);
-      steps = corridor.Linearize(new_centres, inset);
+      const std::vector<Pose2> new_centres = Centres(nlp.x);
+      steps = corridor.Linearize(new_centres, fp, inset);
       record.violation_m = Violation(new_centres, steps);
       record.moved_m = Moved(accepted, nlp.x);
       result.iterations.push_back(record);

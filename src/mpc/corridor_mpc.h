@@ -8,10 +8,11 @@
 // travelled, warm-starts the next Solve.
 //
 // Choices where the paper is silent:
-// - The corridor constrains the footprint's centre (rear axle + centre_offset_m along the heading),
-//   kept inset_m + buffer from the nearest boundary point, with the slack letting it into the buffer
-//   at a linear cost. A single point with the half width is an approximation of the rectangle: at the
-//   car's ends a corner can come closer to a point than the centre's distance suggests.
+// - The corridor constrains the whole footprint rectangle (centred rear axle + centre_offset_m along
+//   the heading): its support in each half-plane's normal direction (corridor_nlp.h) is kept
+//   margin_m + buffer inside the boundary point nearest the rectangle, with the slack letting it into
+//   the buffer at a linear cost. (A first version constrained the centre with the half width: on
+//   MuJoCo the yawed chassis then grazed scenario B's barricade at 1 cm clearance.)
 // - The corridor is first linearised about the warm start (the previous solution shifted), or, on a
 //   cold start, about the reference path (the planner's path, "the raw planner solution").
 // - Recovery from an infeasible start: where the linearisation point lies beyond a half-plane's hard
@@ -19,8 +20,9 @@
 //   (counted in MpcIteration::relaxed_sides), so the NLP stays feasible and the slack cost pulls the
 //   plan back in by up to the buffer per iteration. The reported violation is always measured against
 //   the unrelaxed corridor.
-// - Violation of an iteration: the largest distance by which a footprint centre of its solution lies
-//   beyond the hard edge (gamma + buffer) of the half-planes re-linearised about that solution.
+// - Violation of an iteration: the largest distance by which a footprint of its solution (the exact
+//   rectangle) reaches beyond the hard edge (gamma + buffer) of the half-planes re-linearised about
+//   that solution.
 // - The start state is a parameter; its speed is clamped into [0, max_speed_mps] and its steering
 //   angle into +-max_steer_rad so the bounds are satisfiable. Stopping (v -> 0) is the caller's job:
 //   the spatial model needs v >= min_speed_mps > 0.
@@ -91,7 +93,7 @@ struct MpcResult {
   std::vector<MpcState> trajectory;             // N + 1 states, [0] the start
   std::vector<MpcInput> inputs;                 // N inputs, [0] the one to apply
   std::vector<corridor::CorridorStep> corridor; // the half-planes of the last accepted solve, per state 1..N
-  std::vector<Vec2> centres;                    // footprint centres of states 1..N
+  std::vector<Pose2> centres;                   // footprint centre poses of states 1..N
   double initial_violation_m = 0.0;             // violation of the first linearisation point
   std::vector<MpcIteration> iterations;         // every SCP iteration run, the failed one included
   bool converged = false;                       // stopped because the plan moved < converged_tol_m
@@ -131,8 +133,9 @@ class CorridorMpc {
   struct Solver;
   void ColdGuess(const MpcState& start, const std::vector<ReferencePoint>& reference);
   bool ShiftWarmStart(const MpcState& start);
-  std::vector<Vec2> Centres(const std::vector<double>& z) const;
-  double Violation(const std::vector<Vec2>& centres, const std::vector<corridor::CorridorStep>& steps) const;
+  std::vector<Pose2> Centres(const std::vector<double>& z) const;
+  corridor::Footprint footprint() const;
+  double Violation(const std::vector<Pose2>& centres, const std::vector<corridor::CorridorStep>& steps) const;
   double Moved(const std::vector<double>& a, const std::vector<double>& b) const;
   void Fill(const std::vector<double>& z, const MpcState& start, MpcResult* result) const;
 

@@ -88,7 +88,7 @@ TrackerOutput CorridorMpcTracker::Tick(const MpcState& measured, double previous
   };
   for (std::size_t k = 0; k < out.mpc.corridor.size(); ++k) {
     const corridor::CorridorStep& step = out.mpc.corridor[k];
-    const Vec2& c = out.mpc.centres[k];
+    const Vec2 c = out.mpc.centres[k].position();
     if (step.left.active) out.corridor_left.push_back(Foot(step.left, c));
     if (step.right.active) out.corridor_right.push_back(Foot(step.right, c));
     add_point(&out.boundary_points_left, step.left.point);

@@ -15,6 +15,28 @@ double Sec2(double a) {
   return 1.0 / (c * c);
 }
 
+// The footprint's support in direction (alpha, beta) at (x, y, theta) and its first and second
+// derivatives in theta (it is linear in x and y).
+struct SupportTerm {
+  double value = 0.0;
+  double d_theta = 0.0;
+  double dd_theta = 0.0;
+};
+
+SupportTerm FootprintSupport(const MpcConfig& config, double alpha, double beta, double x, double y, double th) {
+  const double e2 = CorridorNlp::kCornerSmoothing * CorridorNlp::kCornerSmoothing;
+  const double c = config.centre_offset_m, l = config.half_length_m, w = config.half_width_m;
+  const double u1 = alpha * std::cos(th) + beta * std::sin(th);   // normal . heading; d/dtheta = u2
+  const double u2 = -alpha * std::sin(th) + beta * std::cos(th);  // normal . left;    d/dtheta = -u1
+  const double s1 = std::sqrt(u1 * u1 + e2), s2 = std::sqrt(u2 * u2 + e2);
+  SupportTerm t;
+  t.value = alpha * x + beta * y + c * u1 + l * s1 + w * s2;
+  t.d_theta = c * u2 + l * (u1 / s1) * u2 - w * (u2 / s2) * u1;
+  t.dd_theta = -c * u1 + l * (e2 / (s1 * s1 * s1) * u2 * u2 - (u1 / s1) * u1) +
+               w * (e2 / (s2 * s2 * s2) * u1 * u1 - (u2 / s2) * u2);
+  return t;
+}
+
 }  // namespace
 
 CorridorNlp::CorridorNlp(const MpcConfig& config) : config_(config) {
@@ -60,7 +82,7 @@ CorridorNlp::Pattern CorridorNlp::MakePattern(const std::vector<std::pair<int, i
 template <typename Emit>
 void CorridorNlp::EmitJacobian(const double* z, Emit&& emit) const {
   const int N = config_.horizon;
-  const double d = config_.step_m, L = config_.wheelbase_m, c = config_.centre_offset_m;
+  const double d = config_.step_m, L = config_.wheelbase_m;
   for (int k = 0; k < N; ++k) {
     const int b = kStageVars * k, p = b - kStageVars, r = kStageCons * k;
     const double th_prev = k > 0 ? z[p + kTheta] : start[2];
@@ -87,13 +109,14 @@ void CorridorNlp::EmitJacobian(const double* z, Emit&& emit) const {
     emit(r + 4, b + kDpsi, -1.0);
     if (k > 0) emit(r + 4, p + kPsi, -1.0);
     const Stage& s = stages[k];
+    const double xk = z[b + kX], yk = z[b + kY];
     emit(r + 5, b + kX, s.alpha_l);
     emit(r + 5, b + kY, s.beta_l);
-    emit(r + 5, b + kTheta, c * (-s.alpha_l * std::sin(th) + s.beta_l * std::cos(th)));
+    emit(r + 5, b + kTheta, FootprintSupport(config_, s.alpha_l, s.beta_l, xk, yk, th).d_theta);
     emit(r + 5, b + kSigmaL, -1.0);
     emit(r + 6, b + kX, s.alpha_r);
     emit(r + 6, b + kY, s.beta_r);
-    emit(r + 6, b + kTheta, c * (-s.alpha_r * std::sin(th) + s.beta_r * std::cos(th)));
+    emit(r + 6, b + kTheta, FootprintSupport(config_, s.alpha_r, s.beta_r, xk, yk, th).d_theta);
     emit(r + 6, b + kSigmaR, -1.0);
     emit(r + 7, b + kV, 2.0 * v * std::tan(psi) / L);
     emit(r + 7, b + kPsi, v * v * Sec2(psi) / L);
@@ -109,7 +132,7 @@ void CorridorNlp::EmitJacobian(const double* z, Emit&& emit) const {
 template <typename Emit>
 void CorridorNlp::EmitHessian(const double* z, double obj_factor, const double* lambda_in, Emit&& emit) const {
   const int N = config_.horizon;
-  const double d = config_.step_m, L = config_.wheelbase_m, c = config_.centre_offset_m;
+  const double d = config_.step_m, L = config_.wheelbase_m;
   const MpcWeights& w = config_.weights;
   for (int k = 0; k < N; ++k) {
     const int b = kStageVars * k, p = b - kStageVars, r = kStageCons * k;
@@ -133,9 +156,10 @@ void CorridorNlp::EmitHessian(const double* z, double obj_factor, const double* 
     emit(b + kPsi, b + kPsi, -l[2] * d * 2.0 * s2 * t / L);
     emit(b + kV, b + kV, 2.0 * l[3]);
     // Corridor.
+    const double xk = z[b + kX], yk = z[b + kY];
     emit(b + kTheta, b + kTheta,
-         -c * (l[5] * (s.alpha_l * std::cos(th) + s.beta_l * std::sin(th)) +
-               l[6] * (s.alpha_r * std::cos(th) + s.beta_r * std::sin(th))));
+         l[5] * FootprintSupport(config_, s.alpha_l, s.beta_l, xk, yk, th).dd_theta +
+             l[6] * FootprintSupport(config_, s.alpha_r, s.beta_r, xk, yk, th).dd_theta);
     // Lateral acceleration v^2 tan(psi) / L.
     emit(b + kV, b + kV, l[7] * 2.0 * t / L);
     emit(b + kV, b + kPsi, l[7] * 2.0 * v * s2 / L);
@@ -147,9 +171,13 @@ void CorridorNlp::EmitHessian(const double* z, double obj_factor, const double* 
   }
 }
 
+double CorridorNlp::Support(const MpcConfig& config, double alpha, double beta, double x, double y, double theta) {
+  return FootprintSupport(config, alpha, beta, x, y, theta).value;
+}
+
 void CorridorNlp::Constraints(const double* z, double* g) const {
   const int N = config_.horizon;
-  const double d = config_.step_m, L = config_.wheelbase_m, c = config_.centre_offset_m;
+  const double d = config_.step_m, L = config_.wheelbase_m;
   for (int k = 0; k < N; ++k) {
     const int b = kStageVars * k, p = b - kStageVars, r = kStageCons * k;
     const double x_prev = k > 0 ? z[p + kX] : start[0];
@@ -165,9 +193,8 @@ void CorridorNlp::Constraints(const double* z, double* g) const {
     g[r + 3] = v * v - v_prev * v_prev - 2.0 * z[b + kA] * d;
     g[r + 4] = psi - psi_prev - z[b + kDpsi];
     const Stage& s = stages[k];
-    const double cx = xk + c * std::cos(th), cy = yk + c * std::sin(th);
-    g[r + 5] = s.alpha_l * cx + s.beta_l * cy - z[b + kSigmaL];
-    g[r + 6] = s.alpha_r * cx + s.beta_r * cy - z[b + kSigmaR];
+    g[r + 5] = FootprintSupport(config_, s.alpha_l, s.beta_l, xk, yk, th).value - z[b + kSigmaL];
+    g[r + 6] = FootprintSupport(config_, s.alpha_r, s.beta_r, xk, yk, th).value - z[b + kSigmaR];
     g[r + 7] = v * v * std::tan(psi) / L;
     g[r + 8] = z[b + kDpsi] * v;
     g[r + 9] = (z[b + kA] - a_prev) * v;

@@ -15,8 +15,15 @@
 // L is the wheelbase: x, y is the rear axle (the planner's and the plant's reference point), about
 // which the kinematic bicycle turns with curvature tan(psi) / L; the paper's l (rear axle to centre of
 // mass) belongs to a centre-of-mass model and would over-steer this one by L / l.
-// Corridor: the footprint centre c_k = (x, y) + c (cos theta, sin theta), c = centre_offset_m, must
-// satisfy alpha c_k,x + beta c_k,y - sigma <= gamma, 0 <= sigma <= buffer.
+// Corridor: the whole footprint, a rectangle of half length l and half width w about the centre
+// c_k = (x, y) + c (cos theta, sin theta), c = centre_offset_m, heading h = (cos theta, sin theta) and
+// left normal n = (-sin theta, cos theta), must satisfy, for each half-plane,
+//   alpha c_k,x + beta c_k,y + l |(alpha, beta) . h| + w |(alpha, beta) . n| - sigma <= gamma,
+// 0 <= sigma <= buffer: the left side of eq. (6)-(7) is the rectangle's support in the direction of the
+// half-plane's normal, so its corners, not only its centre line, stay inside (a 4.3 m car yawed 5 deg
+// against a line reaches 0.19 m further than its half width). |u| is smoothed as sqrt(u^2 + e^2),
+// e = kCornerSmoothing, which is >= |u|, so the NLP's constraint is never looser than the rectangle's;
+// it costs at most e l = 0.04 m when the car is parallel to the line.
 // Limits the paper's bounds stand for, with the time of a step taken as d / v_(k+1):
 //   |v^2 tan(psi) / L| <= a_lat,max     |dpsi_k| v_(k+1) <= rate_max d     |a_k - a_(k-1)| v_(k+1) <= jerk_max d
 #pragma once
@@ -32,6 +39,7 @@ namespace autopath::mpc {
 class CorridorNlp : public Ipopt::TNLP {
  public:
   static constexpr int kStageVars = 9;
+  static constexpr double kCornerSmoothing = 0.02;
   static constexpr int kStageCons = 10;
   enum Var { kA = 0, kDpsi, kX, kY, kTheta, kV, kPsi, kSigmaL, kSigmaR };
 
@@ -77,6 +85,10 @@ class CorridorNlp : public Ipopt::TNLP {
                          const Ipopt::Number* z_U, Ipopt::Index m, const Ipopt::Number* g,
                          const Ipopt::Number* lambda_in, Ipopt::Number obj_value, const Ipopt::IpoptData* ip_data,
                          Ipopt::IpoptCalculatedQuantities* ip_cq) override;
+
+  // The smoothed support of the footprint at a stage pose in the direction (alpha, beta) (the left
+  // side of a corridor constraint without its slack), as the NLP sees it.
+  static double Support(const MpcConfig& config, double alpha, double beta, double x, double y, double theta);
 
   // Constraint values g(z) (for the tests' derivative checks and the residual of a solution).
   void Constraints(const double* z, double* g) const;

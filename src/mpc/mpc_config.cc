@@ -26,7 +26,7 @@ bool MpcConfig::IsValid(std::string* error) const {
   if (scp_iterations < 1 || scp_iterations > 20) return Fail(error, "scp_iterations", scp_iterations, "in [1, 20]");
   if (!Positive(converged_tol_m)) return Fail(error, "converged_tol_m", converged_tol_m, "> 0");
   if (!Positive(buffer_m)) return Fail(error, "buffer_m", buffer_m, "> 0");
-  if (!NonNegative(inset_m)) return Fail(error, "inset_m", inset_m, ">= 0");
+  if (!NonNegative(margin_m)) return Fail(error, "margin_m", margin_m, ">= 0");
   if (!Positive(min_speed_mps)) return Fail(error, "min_speed_mps", min_speed_mps, "> 0");
   if (!Positive(max_speed_mps) || max_speed_mps <= min_speed_mps) {
     return Fail(error, "max_speed_mps", max_speed_mps, "> min_speed_mps");
@@ -39,6 +39,8 @@ bool MpcConfig::IsValid(std::string* error) const {
   if (!Positive(max_lat_accel_mps2)) return Fail(error, "max_lat_accel_mps2", max_lat_accel_mps2, "> 0");
   if (!Positive(wheelbase_m)) return Fail(error, "wheelbase_m", wheelbase_m, "> 0");
   if (!NonNegative(centre_offset_m)) return Fail(error, "centre_offset_m", centre_offset_m, ">= 0");
+  if (!NonNegative(half_length_m)) return Fail(error, "half_length_m", half_length_m, ">= 0");
+  if (!NonNegative(half_width_m)) return Fail(error, "half_width_m", half_width_m, ">= 0");
   if (max_solver_iterations < 1) return Fail(error, "max_solver_iterations", max_solver_iterations, ">= 1");
   if (!Positive(max_solver_time_s)) return Fail(error, "max_solver_time_s", max_solver_time_s, "> 0");
   const std::pair<const char*, double> weights_list[] = {

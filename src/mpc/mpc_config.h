@@ -29,9 +29,8 @@ struct MpcConfig {
   bool stop_when_converged = false;         // stop the SCP loop once the plan moves < converged_tol_m
   double converged_tol_m = 1e-3;
   double buffer_m = 0.3;                    // sigma_buffer: slack bound and the buffer of the corridor
-  // Kept between the footprint's centre line and a boundary point besides the buffer: the car's half
-  // width plus a margin (the corridor constrains the footprint centre, see corridor_mpc.h).
-  double inset_m = 0.5 * VehicleParams{}.width_m + 0.1;
+  // Kept between the footprint (the car's rectangle) and a boundary point besides the buffer.
+  double margin_m = 0.05;
   double min_speed_mps = 0.1;               // keeps d(v^2)/dv = 2v away from 0 (shared/MPC-IPOPT.md)
   double max_speed_mps = 15.0;              // v_max of eq. (8)
   double max_steer_rad = VehicleParams{}.max_steer_rad;                 // eq. (9)
@@ -42,6 +41,8 @@ struct MpcConfig {
   double max_lat_accel_mps2 = VehicleParams{}.max_lat_accel_mps2;       // v^2 tan(psi) / L
   double wheelbase_m = VehicleParams{}.wheelbase_m;
   double centre_offset_m = VehicleParams{}.rear_axle_to_centre_m();     // rear axle to footprint centre
+  double half_length_m = 0.5 * VehicleParams{}.length_m;                // the footprint rectangle
+  double half_width_m = 0.5 * VehicleParams{}.width_m;
   int max_solver_iterations = 100;          // Ipopt max_iter per SCP iteration
   double max_solver_time_s = 0.5;           // Ipopt max_cpu_time per SCP iteration
   MpcWeights weights;

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
+
 #include "tests/corridor/test_road.h"
 
 namespace autopath::corridor {
@@ -18,7 +21,8 @@ class CorridorTest : public ::testing::Test {
  protected:
   CorridorTest() : map_(TwoLaneRoad()), index_(map_), corridor_(map_, index_, CorridorConfig{}) {}
 
-  CorridorStep At(double x, double y) const { return corridor_.Linearize({Vec2(x, y)}, kInset).front(); }
+  // A point query (a zero footprint).
+  CorridorStep At(double x, double y) const { return corridor_.Linearize({Pose2{x, y, 0.0}}, {}, kInset).front(); }
   const BoundaryPoint& Point(const HalfPlane& h) const { return corridor_.points()[h.point]; }
 
   map::RoadMap map_;
@@ -122,11 +126,55 @@ TEST_F(CorridorTest, OutsideTheCorridorFallsBackToTheSideNormal) {
   EXPECT_LE(step.right.Excess(Vec2(30.0, 3.8)), 0.0);
 }
 
+TEST_F(CorridorTest, FootprintPicksThePointNearestItsCorner) {
+  // A barrel ahead-left of the car: 3.0 m ahead of the centre, 1.45 m left of the centreline. From
+  // the centre the left lane line (1.75 m away) is nearer than the barrel's circle (~3.0 m), but from
+  // a 4.3 m x 1.8 m rectangle the barrel's circle points are ~0.72 m from the front-left corner while
+  // the line is 0.85 m from the left side.
+  Obstacle barrel;
+  barrel.kind = ObstacleKind::kBarrel;
+  barrel.pose = {33.0, 1.75 + 1.45, 0.0};
+  barrel.radius_m = 0.3;
+  std::string message;
+  ASSERT_TRUE(corridor_.SetPath(CentrelinePath(0, 80), {barrel}, &message)) << message;
+  const Pose2 centre{30.0, 1.75, 0.0};
+  const Footprint car{2.15, 0.9};
+  const CorridorStep point = corridor_.Linearize({centre}, {}, kInset).front();
+  EXPECT_EQ(Point(point.left).source, BoundaryPoint::Source::kLaneBoundary);
+  const CorridorStep rect = corridor_.Linearize({centre}, car, kInset).front();
+  ASSERT_EQ(Point(rect.left).source, BoundaryPoint::Source::kObstacle);
+  // The normal separates the corner from that point: it points ahead and to the left.
+  EXPECT_GT(rect.left.alpha, 0.1);
+  EXPECT_GT(rect.left.beta, 0.1);
+  EXPECT_NEAR(std::hypot(rect.left.alpha, rect.left.beta), 1.0, 1e-12);
+  EXPECT_FALSE(rect.left.fallback_normal);
+  // The corner is inside the plane by the separation minus the inset.
+  const Vec2 corner = centre.Transform(car.half_length_m, car.half_width_m);
+  const double separation = (Point(rect.left).position - corner).norm();
+  EXPECT_NEAR(FootprintExcess(rect.left, centre, car), kInset - separation, 1e-9);
+}
+
+TEST(FootprintExcessTest, IsTheRectanglesSupport) {
+  // The line y <= 3 against a 4.3 m x 1.8 m car yawed 5 deg: the front-left corner reaches
+  // 0.9 cos(5 deg) + 2.15 sin(5 deg) above the centre.
+  HalfPlane line;
+  line.active = true;
+  line.alpha = 0.0;
+  line.beta = 1.0;
+  line.gamma = 3.0;
+  const double yaw = 5.0 * M_PI / 180.0;
+  const Pose2 centre{10.0, 1.75, yaw};
+  const Footprint car{2.15, 0.9};
+  EXPECT_NEAR(FootprintExcess(line, centre, car), 1.75 + 0.9 * std::cos(yaw) + 2.15 * std::sin(yaw) - 3.0, 1e-12);
+  EXPECT_NEAR(FootprintExcess(line, centre, {}), line.Excess(centre.position()), 1e-12);
+  EXPECT_EQ(FootprintExcess(HalfPlane{}, centre, car), -std::numeric_limits<double>::infinity());
+}
+
 TEST_F(CorridorTest, RejectsShortPathsAndBadConfig) {
   std::string message;
   EXPECT_FALSE(corridor_.SetPath({}, {}, &message));
   EXPECT_EQ(message, "the path has fewer than two points");
-  EXPECT_TRUE(corridor_.Linearize({Vec2(0, 0)}, 1.0).empty());
+  EXPECT_TRUE(corridor_.Linearize({Pose2{}}, {}, 1.0).empty());
   CorridorConfig bad;
   bad.circle_points = 2;
   std::string error;

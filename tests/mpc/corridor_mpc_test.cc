@@ -6,6 +6,7 @@
 
 #include "mpc/reference.h"
 #include "tests/corridor/test_road.h"
+#include "tests/support/obstacles.h"
 
 namespace autopath::mpc {
 namespace {
@@ -24,13 +25,6 @@ class CorridorMpcTest : public ::testing::Test {
   }
   std::vector<ReferencePoint> Reference(const MpcState& start, const MpcConfig& config, double cruise = 8.0) const {
     return BuildReference(corridor_, start.pose.position(), SpeedProfile{cruise, 0.7, 1.0}, config);
-  }
-  static Obstacle Barrel(double x, double y) {
-    Obstacle b;
-    b.kind = ObstacleKind::kBarrel;
-    b.pose = {x, y, 0.0};
-    b.radius_m = 0.3;
-    return b;
   }
 
   map::RoadMap map_;
@@ -58,7 +52,7 @@ TEST_F(CorridorMpcTest, TracksTheCentrelineOfAStraightLane) {
 }
 
 TEST_F(CorridorMpcTest, BarrelInTheLaneStaysOutsideTheBuffer) {
-  const Obstacle barrel = Barrel(30.0, 2.2);
+  const Obstacle barrel = testing::MakeBarrel(30.0, 2.2);
   SetPath(DetourPath(0, 120), {barrel});
   MpcConfig config;
   CorridorMpc mpc(config);
@@ -66,26 +60,27 @@ TEST_F(CorridorMpcTest, BarrelInTheLaneStaysOutsideTheBuffer) {
   const MpcState start{{6.0, 1.75, 0.0}, 6.0, 0.0};
   const MpcResult r = mpc.Solve(start, 0.0, Reference(start, config, 6.0), corridor_);
   ASSERT_TRUE(r.IsSolutionUsable()) << r.message;
+  const corridor::Footprint car{config.half_length_m, config.half_width_m};
   double closest = 1e9;
   for (std::size_t k = 0; k < r.centres.size(); ++k) {
-    // The half-planes about the solution hold within the buffer...
-    EXPECT_LE(r.corridor[k].left.Excess(r.centres[k]), config.buffer_m + 1e-6) << k;
-    EXPECT_LE(r.corridor[k].right.Excess(r.centres[k]), config.buffer_m + 1e-6) << k;
-    closest = std::min(closest, (r.centres[k] - barrel.pose.position()).norm() - barrel.radius_m);
+    // The half-planes about the solution hold within the buffer for the whole rectangle...
+    EXPECT_LE(corridor::FootprintExcess(r.corridor[k].left, r.centres[k], car), config.buffer_m + 1e-6) << k;
+    EXPECT_LE(corridor::FootprintExcess(r.corridor[k].right, r.centres[k], car), config.buffer_m + 1e-6) << k;
+    closest = std::min(closest, testing::RectangleToBarrel(r.centres[k], car.half_length_m, car.half_width_m, barrel));
   }
-  // ...so the footprint centre keeps at least the inset (half width + margin) from the barrel, and
-  // actually passes it on the left.
-  EXPECT_GE(closest, config.inset_m - 1e-3);
+  // ...so the car's rectangle keeps at least the margin from the barrel (less the 6 mm by which its
+  // circle bulges between the corridor's 16 points on it), and actually passes it on the left.
+  EXPECT_GE(closest, config.margin_m - 0.01);
   EXPECT_EQ(r.iterations.back().violation_m, 0.0);
   bool passed_left = false;
-  for (const Vec2& c : r.centres) passed_left |= std::abs(c.x() - 30.0) < 0.6 && c.y() > barrel.pose.y_m + 1.0;
+  for (const Pose2& c : r.centres) passed_left |= std::abs(c.x_m - 30.0) < 0.6 && c.y_m > barrel.pose.y_m + 1.0;
   EXPECT_TRUE(passed_left);
 }
 
 TEST_F(CorridorMpcTest, ScpIterationsNeverIncreaseTheViolation) {
   // A cold start whose first linearisation point (the rollout towards the path) cuts too close past
   // the barrel.
-  const Obstacle barrel = Barrel(20.0, 2.3);
+  const Obstacle barrel = testing::MakeBarrel(20.0, 2.3);
   SetPath(DetourPath(0, 120), {barrel});
   MpcConfig config;
   config.scp_iterations = 6;
@@ -124,7 +119,7 @@ TEST_F(CorridorMpcTest, StartOutsideTheCorridorIsRecoveredThroughTheSlacks) {
 }
 
 TEST_F(CorridorMpcTest, RecedingHorizonWarmStartsAndIsDeterministic) {
-  SetPath(DetourPath(0, 150), {Barrel(30.0, 2.2)});
+  SetPath(DetourPath(0, 150), {testing::MakeBarrel(30.0, 2.2)});
   MpcConfig config;
   config.stop_when_converged = true;
   const auto run = [&]() {
@@ -160,7 +155,7 @@ TEST_F(CorridorMpcTest, RecedingHorizonWarmStartsAndIsDeterministic) {
 }
 
 TEST_F(CorridorMpcTest, HoldsTheLimits) {
-  SetPath(DetourPath(0, 120), {Barrel(30.0, 2.2)});
+  SetPath(DetourPath(0, 120), {testing::MakeBarrel(30.0, 2.2)});
   MpcConfig config;
   CorridorMpc mpc(config);
   const MpcState start{{4.0, 1.75, 0.0}, 10.0, 0.0};

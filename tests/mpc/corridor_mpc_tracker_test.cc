@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "tests/corridor/test_road.h"
+#include "tests/support/obstacles.h"
 
 namespace autopath::mpc {
 namespace {
@@ -16,11 +17,7 @@ TEST(CorridorMpcTracker, DrivesPastABarrelAndStopsAtThePathEnd) {
   MpcConfig config;
   config.stop_when_converged = true;
   CorridorMpcTracker tracker(road, config, corridor::CorridorConfig{}, SpeedProfile{8.0, 0.7, 1.5});
-  Obstacle barrel;
-  barrel.id = "b";
-  barrel.kind = ObstacleKind::kBarrel;
-  barrel.pose = {30.0, 2.2, 0.0};
-  barrel.radius_m = 0.3;
+  const Obstacle barrel = testing::MakeBarrel(30.0, 2.2);
   std::string message;
   const std::vector<planning::PathPoint> path = testing_road::DetourPath(0.0, 50.0);
   ASSERT_TRUE(tracker.SetPlan(path, {barrel}, &message)) << message;
@@ -45,14 +42,15 @@ TEST(CorridorMpcTracker, DrivesPastABarrelAndStopsAtThePathEnd) {
     car.pose.y_m += ds * std::sin(car.pose.yaw_rad);
     car.pose.yaw_rad += ds * std::tan(car.steer_rad) / L;
     car.speed_mps = std::max(0.0, car.speed_mps + accel * dt);
-    const Vec2 centre = car.pose.position() + config.centre_offset_m * car.pose.heading();
-    closest = std::min(closest, (centre - barrel.pose.position()).norm() - barrel.radius_m);
+    const Vec2 c = car.pose.Transform(config.centre_offset_m, 0.0);
+    closest = std::min(closest, testing::RectangleToBarrel({c.x(), c.y(), car.pose.yaw_rad}, config.half_length_m,
+                                                           config.half_width_m, barrel));
     stopped = car.speed_mps < 0.05 && out.code == TrackerOutput::Code::kStopping;
   }
   EXPECT_TRUE(stopped);
   EXPECT_NEAR(car.pose.x_m, 50.0, 1.5);
   EXPECT_NEAR(car.pose.y_m, 1.75, 0.3);
-  EXPECT_GE(closest, config.inset_m - 0.05);
+  EXPECT_GE(closest, config.margin_m - 0.05);
 }
 
 TEST(CorridorMpcTracker, WithoutAPlanItBrakes) {

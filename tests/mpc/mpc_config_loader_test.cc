@@ -14,7 +14,7 @@ const char* kMpc = R"(mpc:
   stop_when_converged: true
   converged_tol_m: 0.002
   buffer_m: 0.25
-  inset_m: 1.0
+  margin_m: 0.05
   min_speed_mps: 0.2
   max_speed_mps: 12.0
   max_steer_rad: 0.5
