@@ -49,6 +49,7 @@ corridor_mpc:
     max_lat_accel_mps2: 3.0
     max_solver_iterations: 100
     max_solver_time_s: 0.5
+    linear_solver: eigen_ldlt       # Eigen's LDL^T under Ipopt; mumps: Ipopt's MUMPS
     weights: {speed: 1.0, steer: 1.0, accel: 1.0, steer_step: 200.0, tracking: 0.5, slack_left: 50.0, slack_right: 50.0}
   speed:
     cruise_mps: 10.0

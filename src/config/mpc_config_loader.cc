@@ -32,6 +32,8 @@ mpc::MpcConfig ReadMpcConfig(YamlMap m, const VehicleParams& vehicle) {
   c.max_lat_accel_mps2 = Limit(m, "max_lat_accel_mps2", vehicle.max_lat_accel_mps2);
   c.max_solver_iterations = m.GetInt("max_solver_iterations", Range::Closed(1, 10000));
   c.max_solver_time_s = m.GetDouble("max_solver_time_s", Range{0.0, 10.0, true, false});
+  c.linear_solver = m.GetEnum<mpc::LinearSolver>(
+      "linear_solver", {{"eigen_ldlt", mpc::LinearSolver::kEigenLdlt}, {"mumps", mpc::LinearSolver::kMumps}});
   c.wheelbase_m = vehicle.wheelbase_m;
   c.centre_offset_m = vehicle.rear_axle_to_centre_m();
   c.half_length_m = 0.5 * vehicle.length_m;

@@ -1,7 +1,11 @@
 #include "mpc/corridor_mpc.h"
 
+#include <IpAlgBuilder.hpp>
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
+#include <IpStdAugSystemSolver.hpp>
+#include <IpTNLPAdapter.hpp>
+#include <IpTSymLinearSolver.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -10,6 +14,7 @@
 #include <stdexcept>
 
 #include "mpc/corridor_nlp.h"
+#include "mpc/eigen_ldlt_solver.h"
 
 namespace autopath::mpc {
 namespace {
@@ -77,6 +82,15 @@ const char* ToString(MpcStatus status) {
 struct CorridorMpc::Solver {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app;
   Ipopt::SmartPtr<CorridorNlp> nlp;
+  // With the Eigen LDL^T solver: the builder that hands it to every solve's algorithm (one solver
+  // object for the MPC's lifetime, so its symbolic analysis carries over between solves). With MUMPS:
+  // null until the first solve makes Ipopt's default builder.
+  Ipopt::SmartPtr<Ipopt::AlgorithmBuilder> builder;
+
+  Ipopt::ApplicationReturnStatus Optimize() {
+    const Ipopt::SmartPtr<Ipopt::NLP> adapter = new Ipopt::TNLPAdapter(Ipopt::GetRawPtr(nlp), Ipopt::ConstPtr(app->Jnlst()));
+    return app->OptimizeNLP(adapter, builder);
+  }
 };
 
 CorridorMpc::CorridorMpc(const MpcConfig& config) : config_(config) {
@@ -86,9 +100,18 @@ CorridorMpc::CorridorMpc(const MpcConfig& config) : config_(config) {
   solver_->nlp = new CorridorNlp(config_);
   solver_->app = IpoptApplicationFactory();
   Ipopt::OptionsList& o = *solver_->app->Options();
+  const bool eigen = config_.linear_solver == LinearSolver::kEigenLdlt;
+  if (eigen) {
+    Ipopt::SmartPtr<Ipopt::SymLinearSolver> linear = new Ipopt::TSymLinearSolver(new EigenLdltSolver(), nullptr);
+    solver_->builder = new Ipopt::AlgorithmBuilder(new Ipopt::StdAugSystemSolver(*linear));
+  }
   const bool options_ok = o.SetStringValue("sb", "yes") && o.SetIntegerValue("print_level", 0) &&
                           o.SetStringValue("hessian_approximation", "exact") &&
-                          o.SetStringValue("linear_solver", "mumps") && o.SetIntegerValue("mumps_mem_percent", 5) &&
+                          o.SetStringValue("linear_solver", eigen ? "custom" : "mumps") &&
+                          o.SetIntegerValue("mumps_mem_percent", 5) &&
+                          // LDL^T without pivoting needs the quasi-definite (regularised) KKT matrix:
+                          // regularise the constraint block from the first factorisation on.
+                          o.SetStringValue("perturb_always_cd", eigen ? "yes" : "no") &&
                           o.SetStringValue("resto.mehrotra_algorithm", "no") &&
                           o.SetIntegerValue("max_iter", config_.max_solver_iterations) &&
                           o.SetNumericValue("max_cpu_time", config_.max_solver_time_s);
@@ -336,7 +359,7 @@ MpcResult CorridorMpc::Solve(const MpcState& start_in, double previous_accel_mps
         o.SetNumericValue("mu_init", 0.1);
       }
       const auto ts = Clock::now();
-      const Ipopt::ApplicationReturnStatus status = solver_->app->OptimizeTNLP(solver_->nlp);
+      const Ipopt::ApplicationReturnStatus status = solver_->Optimize();
       record.solve_time_s = Seconds(ts);
       record.solver_status = IpoptStatusName(status);
       const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = solver_->app->Statistics();

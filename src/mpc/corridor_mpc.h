@@ -34,8 +34,11 @@
 // - The Ipopt wall-time limit (max_solver_time_s) is the one decision that depends on time; it is set
 //   well above a normal solve so results are reproducible.
 //
-// Ipopt is created and initialised once per CorridorMpc (Initialize(""), so no ipopt.opt is read);
-// the options are those of shared/MPC-IPOPT.md (sb yes, exact Hessian, mumps_mem_percent 5, and on
+// Ipopt is created and initialised once per CorridorMpc (Initialize(""), so no ipopt.opt is read).
+// Linear solver (config linear_solver): Eigen's simplicial LDL^T through Ipopt's custom-solver hook
+// (eigen_ldlt_solver.h; with perturb_always_cd, as LDL^T without pivoting needs the regularised,
+// quasi-definite KKT matrix), or MUMPS; autopath_bench_mpc times both side by side. The other
+// options are those of shared/MPC-IPOPT.md (sb yes, exact Hessian, mumps_mem_percent 5, and on
 // warm solves warm_start_init_point with every push/frac 1e-6 and mu_init 1e-6), with two findings:
 // mehrotra_algorithm is on for warm solves only (cold solves with it ran out of iterations on the
 // infeasible-start and cut-corner cases), and never in the restoration phase

@@ -22,6 +22,10 @@ struct MpcWeights {
   double slack_right = 50.0;   // w7 sigma_r
 };
 
+// The sparse symmetric-indefinite solver under Ipopt: Eigen's simplicial LDL^T through Ipopt's
+// custom-solver hook (eigen_ldlt_solver.h), or Ipopt's MUMPS.
+enum class LinearSolver { kEigenLdlt, kMumps };
+
 struct MpcConfig {
   int horizon = 40;                         // N, steps
   double step_m = 1.0;                      // d, distance between consecutive points of the solution
@@ -45,6 +49,7 @@ struct MpcConfig {
   double half_width_m = 0.5 * VehicleParams{}.width_m;
   int max_solver_iterations = 100;          // Ipopt max_iter per SCP iteration
   double max_solver_time_s = 0.5;           // Ipopt max_cpu_time per SCP iteration
+  LinearSolver linear_solver = LinearSolver::kEigenLdlt;
   MpcWeights weights;
 
   // Ceres style: false and "Invalid configuration. MpcConfig::x = v. Violated constraint: ...".

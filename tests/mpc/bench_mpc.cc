@@ -1,8 +1,8 @@
 // MPC solve time per tick over a receding-horizon run (issue 6, item 4): the two-lane road with a
 // path that detours into the other lane around two barrels, 200 ticks at 20 Hz, the car moved along
-// each tick's plan by speed x 0.05 s. k = 4 fixed and the converged stop (k <= 4, plan moved < 1 mm)
-// run interleaved tick by tick in one process, each with its own MPC and warm starts, so both see the
-// same machine load. Reported as counters: median and 95th percentile of the wall time and of the
+// each tick's plan by speed x 0.05 s. k = 4 fixed and the converged stop (k <= 4, plan moved < 1 mm),
+// each with Eigen's LDL^T (k4, conv) and with MUMPS (mumps_k4, mumps_conv) under Ipopt, run interleaved
+// tick by tick in one process, each with its own MPC and warm starts, so all see the same machine load. Reported as counters: median and 95th percentile of the wall time and of the
 // thread's CPU time per tick (ms), mean SCP and Ipopt iterations per tick, ticks that were not
 // solved, and SCP iterations whose corridor violation exceeded the previous iterate's.
 //
@@ -13,6 +13,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "mpc/corridor_mpc.h"
@@ -104,33 +106,40 @@ void BM_MpcTick(benchmark::State& st) {
     return;
   }
   const SpeedProfile speed{8.0, 0.7, 1.0};
-  MpcConfig fixed;
-  fixed.horizon = 40;
-  MpcConfig converged = fixed;
-  converged.stop_when_converged = true;
+  MpcConfig eigen_k4;
+  eigen_k4.horizon = 40;
+  eigen_k4.linear_solver = LinearSolver::kEigenLdlt;
+  MpcConfig eigen_conv = eigen_k4;
+  eigen_conv.stop_when_converged = true;
+  MpcConfig mumps_k4 = eigen_k4;
+  mumps_k4.linear_solver = LinearSolver::kMumps;
+  MpcConfig mumps_conv = mumps_k4;
+  mumps_conv.stop_when_converged = true;
   constexpr int kTicks = 200;
   for (auto _ : st) {
-    Run a(fixed), b(converged);
+    std::vector<std::pair<std::string, Run>> runs;
+    runs.emplace_back("k4", Run(eigen_k4));
+    runs.emplace_back("conv", Run(eigen_conv));
+    runs.emplace_back("mumps_k4", Run(mumps_k4));
+    runs.emplace_back("mumps_conv", Run(mumps_conv));
     for (int t = 0; t < kTicks; ++t) {
-      a.Tick(corridor, speed);
-      b.Tick(corridor, speed);
+      for (auto& [name, run] : runs) run.Tick(corridor, speed);
     }
-    st.counters["k4_wall_median_ms"] = Percentile(a.wall_ms, 0.5);
-    st.counters["k4_wall_p95_ms"] = Percentile(a.wall_ms, 0.95);
-    st.counters["k4_cpu_median_ms"] = Percentile(a.cpu_ms, 0.5);
-    st.counters["k4_cpu_p95_ms"] = Percentile(a.cpu_ms, 0.95);
-    st.counters["k4_failed"] = a.failed;
-    st.counters["conv_wall_median_ms"] = Percentile(b.wall_ms, 0.5);
-    st.counters["conv_wall_p95_ms"] = Percentile(b.wall_ms, 0.95);
-    st.counters["conv_cpu_median_ms"] = Percentile(b.cpu_ms, 0.5);
-    st.counters["conv_cpu_p95_ms"] = Percentile(b.cpu_ms, 0.95);
-    st.counters["conv_scp_per_tick"] = static_cast<double>(b.iterations) / kTicks;
-    st.counters["conv_failed"] = b.failed;
-    st.counters["k4_ipopt_iters_per_tick"] = static_cast<double>(a.solver_iterations) / kTicks;
-    st.counters["conv_ipopt_iters_per_tick"] = static_cast<double>(b.solver_iterations) / kTicks;
-    st.counters["k4_violation_increases"] = a.violation_increases;
-    st.counters["conv_violation_increases"] = b.violation_increases;
-    st.counters["end_x_m"] = a.state.pose.x_m;
+    for (const auto& [name, run] : runs) {
+      st.counters[name + "_wall_median_ms"] = Percentile(run.wall_ms, 0.5);
+      st.counters[name + "_wall_p95_ms"] = Percentile(run.wall_ms, 0.95);
+      st.counters[name + "_cpu_median_ms"] = Percentile(run.cpu_ms, 0.5);
+      st.counters[name + "_cpu_p95_ms"] = Percentile(run.cpu_ms, 0.95);
+      st.counters[name + "_failed"] = run.failed;
+      st.counters[name + "_scp_per_tick"] = static_cast<double>(run.iterations) / kTicks;
+      st.counters[name + "_ipopt_iters_per_tick"] = static_cast<double>(run.solver_iterations) / kTicks;
+      st.counters[name + "_violation_increases"] = run.violation_increases;
+      st.counters[name + "_end_x_m"] = run.state.pose.x_m;
+    }
+    // MUMPS over Eigen's LDL^T, median CPU time per tick, same ticks, same load.
+    st.counters["mumps_over_eigen_k4"] = Percentile(runs[2].second.cpu_ms, 0.5) / Percentile(runs[0].second.cpu_ms, 0.5);
+    st.counters["mumps_over_eigen_conv"] =
+        Percentile(runs[3].second.cpu_ms, 0.5) / Percentile(runs[1].second.cpu_ms, 0.5);
   }
 }
 BENCHMARK(BM_MpcTick)->Iterations(1)->Unit(benchmark::kMillisecond);

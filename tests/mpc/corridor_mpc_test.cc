@@ -77,6 +77,27 @@ TEST_F(CorridorMpcTest, BarrelInTheLaneStaysOutsideTheBuffer) {
   EXPECT_TRUE(passed_left);
 }
 
+TEST_F(CorridorMpcTest, EigenLdltAndMumpsGiveTheSamePlan) {
+  const Obstacle barrel = testing::MakeBarrel(30.0, 2.2);
+  SetPath(DetourPath(0, 120), {barrel});
+  MpcConfig eigen;
+  eigen.linear_solver = LinearSolver::kEigenLdlt;
+  MpcConfig mumps = eigen;
+  mumps.linear_solver = LinearSolver::kMumps;
+  CorridorMpc a(eigen), b(mumps);
+  const MpcState start{{6.0, 1.75, 0.0}, 6.0, 0.0};
+  const MpcResult ra = a.Solve(start, 0.0, Reference(start, eigen, 6.0), corridor_);
+  const MpcResult rb = b.Solve(start, 0.0, Reference(start, mumps, 6.0), corridor_);
+  ASSERT_TRUE(ra.IsSolutionUsable()) << ra.message;
+  ASSERT_TRUE(rb.IsSolutionUsable()) << rb.message;
+  ASSERT_EQ(ra.trajectory.size(), rb.trajectory.size());
+  for (std::size_t k = 0; k < ra.trajectory.size(); ++k) {
+    EXPECT_NEAR(ra.trajectory[k].pose.x_m, rb.trajectory[k].pose.x_m, 1e-4) << k;
+    EXPECT_NEAR(ra.trajectory[k].pose.y_m, rb.trajectory[k].pose.y_m, 1e-4) << k;
+    EXPECT_NEAR(ra.trajectory[k].speed_mps, rb.trajectory[k].speed_mps, 1e-4) << k;
+  }
+}
+
 TEST_F(CorridorMpcTest, ScpIterationsNeverIncreaseTheViolation) {
   // A cold start whose first linearisation point (the rollout towards the path) cuts too close past
   // the barrel.

@@ -25,6 +25,7 @@ const char* kMpc = R"(mpc:
   max_lat_accel_mps2: 2.5
   max_solver_iterations: 80
   max_solver_time_s: 0.3
+  linear_solver: mumps
   weights: {speed: 1, steer: 2, accel: 3, steer_step: 400, tracking: 0.5, slack_left: 60, slack_right: 70}
 corridor:
   search_radius_m: 10
@@ -53,6 +54,9 @@ TEST(MpcConfigLoader, ReadsEveryField) {
   EXPECT_EQ(c.max_jerk_mps3, 0.8);
   EXPECT_EQ(c.weights.slack_right, 70.0);
   EXPECT_EQ(c.wheelbase_m, VehicleParams{}.wheelbase_m);
+  EXPECT_EQ(c.margin_m, 0.05);
+  EXPECT_EQ(c.half_width_m, 0.5 * VehicleParams{}.width_m);
+  EXPECT_EQ(c.linear_solver, mpc::LinearSolver::kMumps);
   EXPECT_EQ(k.circle_points, 12);
   EXPECT_EQ(k.box_edge_spacing_m, 0.4);
   EXPECT_TRUE(c.IsValid(nullptr));
@@ -76,6 +80,7 @@ TEST(MpcConfigLoader, RefusesLimitsLooserThanTableII) {
 
 TEST(MpcConfigLoader, RefusesMissingUnknownAndOutOfRangeKeys) {
   ExpectError(Replace(kMpc, "  horizon: 30\n", ""), "mpc.horizon");
+  ExpectError(Replace(kMpc, "linear_solver: mumps", "linear_solver: ma27"), "mpc.linear_solver");
   ExpectError(Replace(kMpc, "  buffer_m: 0.25\n", "  buffer_m: 0.25\n  bufer_m: 1\n"), "mpc.bufer_m");
   ExpectError(Replace(kMpc, "steer_step: 400", "steer_step: 0"), "mpc.weights.steer_step");
   ExpectError(Replace(kMpc, "max_speed_mps: 12.0", "max_speed_mps: 0.1"), "mpc.max_speed_mps: must be > min_speed_mps");
