@@ -1,7 +1,6 @@
 autopath_module(render
   SOURCES
     frame_clock.cc
-    output_file.cc
     overlay.cc
     png_writer.cc
     render_options.cc

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "render/output_file.h"
+#include "common/output_file.h"
 
 namespace autopath::render {
 

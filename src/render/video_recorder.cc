@@ -11,7 +11,7 @@
 #include "common/input_error.h"
 #include "plant/mujoco_plant.h"
 #include "render/frame_clock.h"
-#include "render/output_file.h"
+#include "common/output_file.h"
 #include "render/png_writer.h"
 #include "render/renderer.h"
 #include "render/road_overlay.h"

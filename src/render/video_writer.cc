@@ -19,7 +19,7 @@ extern "C" {
 #include <stdexcept>
 
 #include "common/input_error.h"
-#include "render/output_file.h"
+#include "common/output_file.h"
 
 namespace autopath::render {
 namespace {

@@ -1,4 +1,4 @@
-#include "render/output_file.h"
+#include "common/output_file.h"
 
 #include <unistd.h>
 
@@ -11,7 +11,7 @@
 
 #include "common/input_error.h"
 
-namespace autopath::render {
+namespace autopath {
 
 OutputFile::OutputFile(std::filesystem::path target, const char* key) : target_(std::move(target)) {
   if (target_.filename().empty()) {
@@ -47,4 +47,4 @@ void OutputFile::Commit() {
   committed_ = true;
 }
 
-}  // namespace autopath::render
+}  // namespace autopath

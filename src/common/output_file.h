@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-namespace autopath::render {
+namespace autopath {
 
 class OutputFile {
  public:
@@ -26,4 +26,4 @@ class OutputFile {
   bool committed_ = false;
 };
 
-}  // namespace autopath::render
+}  // namespace autopath
