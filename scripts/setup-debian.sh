@@ -14,6 +14,7 @@ packages=(
   ffmpeg libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libpugixml-dev libgeographiclib-dev
   libcairo2-dev libpng-dev libnanoflann-dev
+  libplplot-dev plplot-driver-cairo     # the bench charts; the driver gives PLplot its pngcairo device
   libgtest-dev libgmock-dev libbenchmark-dev
   iproute2
 )

@@ -1,0 +1,3 @@
+autopath_module(plot
+  SOURCES chart.cc
+  PRIVATE_DEPS autopath::common PkgConfig::PLPLOT)
