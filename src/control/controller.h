@@ -8,6 +8,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,9 @@ struct TickOutput {
   plant::Command command;
   ControllerStatus status;
   Visuals visuals;
+  // Wall time of the optimiser's solve this tick (the corridor MPC's, all SCP iterations), when the
+  // stack ran one; the paper's Fig. 7 measures it.
+  std::optional<double> solve_time_s;
 };
 
 class Controller {

@@ -113,9 +113,16 @@ TickOutput MpcStack::Step(const TickInput& input) {
     return Fallback(input, "the corridor refused the path: " + message);
   }
   const mpc::TrackerOutput t = mpc_->Tick({m.pose, m.speed_mps, m.steer_rad}, last_command_.accel_mps2);
-  if (!t.ok()) return Fallback(input, t.message);
+  // A failed solve took its time too; a tick that stops outside the MPC ran none.
+  const std::optional<double> solve_time_s = t.mpc.iterations.empty() ? std::nullopt : std::optional(t.mpc.solve_time_s);
+  if (!t.ok()) {
+    TickOutput out = Fallback(input, t.message);
+    out.solve_time_s = solve_time_s;
+    return out;
+  }
 
   TickOutput out;
+  out.solve_time_s = solve_time_s;
   out.command = {m.stamp_s, t.accel_mps2, t.steer_rad};
   out.status.message = u.replanned ? u.message : t.message;
   CopyVisuals(t, &out.visuals);

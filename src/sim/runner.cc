@@ -18,26 +18,38 @@ bool GoalReached(const scenario::Goal& goal, const plant::Measurement& m) {
 
 // Folds one tick into the metrics; `prev` is the tick before (none on the first).
 void Accumulate(RunMetrics& r, const TickRecord& now, const TickRecord* prev, const TickRecord* prev2, double dt) {
-  const plant::Measurement& m = now.measurement;
+  const TickDynamics d = DynamicsAt(now, prev, prev2, dt);
   r.min_obstacle_distance_m = std::min(r.min_obstacle_distance_m, now.clearance_m);
   if (prev == nullptr && now.touching) ++r.collisions;
-  r.max_lat_accel_mps2 = std::max(r.max_lat_accel_mps2, std::abs(m.speed_mps * m.yaw_rate_radps));
-  r.max_steering_angle_rad = std::max(r.max_steering_angle_rad, std::abs(m.steer_rad));
+  r.max_lat_accel_mps2 = std::max(r.max_lat_accel_mps2, std::abs(d.lat_accel_mps2));
+  r.max_steering_angle_rad = std::max(r.max_steering_angle_rad, std::abs(d.steering_angle_rad));
   if (prev == nullptr) return;
   if (now.touching && !prev->touching) ++r.collisions;
-  const plant::Measurement& p = prev->measurement;
-  r.distance_travelled_m += (m.pose.position() - p.pose.position()).norm();
-  const double accel = (m.speed_mps - p.speed_mps) / dt;
-  r.max_long_accel_mps2 = std::max(r.max_long_accel_mps2, std::abs(accel));
-  r.max_long_jerk_mps3 = std::max(r.max_long_jerk_mps3, std::abs(now.command.accel_mps2 - prev->command.accel_mps2) / dt);
-  r.max_steering_rate_radps = std::max(r.max_steering_rate_radps, std::abs(m.steer_rad - p.steer_rad) / dt);
-  if (prev2 != nullptr) {
-    const double prev_accel = (p.speed_mps - prev2->measurement.speed_mps) / dt;
-    r.max_measured_long_jerk_mps3 = std::max(r.max_measured_long_jerk_mps3, std::abs(accel - prev_accel) / dt);
-  }
+  r.distance_travelled_m += (now.measurement.pose.position() - prev->measurement.pose.position()).norm();
+  r.max_long_accel_mps2 = std::max(r.max_long_accel_mps2, std::abs(d.long_accel_mps2));
+  r.max_long_jerk_mps3 = std::max(r.max_long_jerk_mps3, std::abs(d.long_jerk_mps3));
+  r.max_steering_rate_radps = std::max(r.max_steering_rate_radps, std::abs(d.steering_rate_radps));
+  r.max_measured_long_jerk_mps3 = std::max(r.max_measured_long_jerk_mps3, std::abs(d.measured_long_jerk_mps3));
 }
 
 }  // namespace
+
+TickDynamics DynamicsAt(const TickRecord& now, const TickRecord* prev, const TickRecord* prev2, double dt) {
+  const plant::Measurement& m = now.measurement;
+  TickDynamics d;
+  d.lat_accel_mps2 = m.speed_mps * m.yaw_rate_radps;
+  d.steering_angle_rad = m.steer_rad;
+  if (prev == nullptr) return d;
+  const plant::Measurement& p = prev->measurement;
+  d.long_accel_mps2 = (m.speed_mps - p.speed_mps) / dt;
+  d.long_jerk_mps3 = (now.command.accel_mps2 - prev->command.accel_mps2) / dt;
+  d.steering_rate_radps = (m.steer_rad - p.steer_rad) / dt;
+  if (prev2 != nullptr) {
+    const double prev_accel = (p.speed_mps - prev2->measurement.speed_mps) / dt;
+    d.measured_long_jerk_mps3 = (d.long_accel_mps2 - prev_accel) / dt;
+  }
+  return d;
+}
 
 RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Controller& controller,
                         const std::vector<TickObserver*>& observers) {
@@ -107,6 +119,7 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
     out.command.stamp_s = t;
     rec.command = out.command;
     rec.status = out.status.message;
+    rec.solve_time_s = out.solve_time_s;
 
     result.log.push_back(rec);
     const std::size_t n = result.log.size();

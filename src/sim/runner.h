@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,7 +35,21 @@ struct TickRecord {
   bool touching = false;               // clearance <= 0, or the plant saw a contact since the last tick
   bool stopping = false;               // the controlled stop has the car
   std::string status;                  // the controller's message, or the stop's reason
+  std::optional<double> solve_time_s;  // the controller's optimiser this tick (control::TickOutput::solve_time_s)
 };
+
+// The Table III quantities at one tick, signed, as RunMetrics defines them (metrics.h), which keeps
+// their largest magnitudes over the run. `prev` and `prev2` are the ticks before (nullptr where there
+// is none); a quantity that needs a tick that is not there is 0.
+struct TickDynamics {
+  double long_accel_mps2 = 0.0;
+  double long_jerk_mps3 = 0.0;           // of the commanded acceleration
+  double measured_long_jerk_mps3 = 0.0;
+  double lat_accel_mps2 = 0.0;
+  double steering_angle_rad = 0.0;
+  double steering_rate_radps = 0.0;
+};
+TickDynamics DynamicsAt(const TickRecord& now, const TickRecord* prev, const TickRecord* prev2, double dt);
 
 struct RunSetup {
   const scenario::Scenario* scenario = nullptr;

@@ -59,6 +59,57 @@ TEST(RunClosedLoop, ReachesTheGoalOnAClearRoadWithinTheLimits) {
   EXPECT_NEAR(m.sim_time_s, r.log.back().t_s, 1e-12);
 }
 
+// The Table III maxima are the largest magnitudes of the per-tick dynamics (what the course bench
+// plots as Fig. 10); a stack without an optimiser records no solve time.
+TEST(RunClosedLoop, MetricsMaximaAreTheLargestTickDynamics) {
+  Fixture f(StraightRoad(120.0));
+  testing::KinematicPlant plant;
+  control::LaneFollower follower({}, 0.05);
+  const RunResult r = f.Run(plant, follower);
+  TickDynamics largest;
+  for (std::size_t i = 0; i < r.log.size(); ++i) {
+    EXPECT_FALSE(r.log[i].solve_time_s.has_value());
+    const TickDynamics d = DynamicsAt(r.log[i], i >= 1 ? &r.log[i - 1] : nullptr, i >= 2 ? &r.log[i - 2] : nullptr, 0.05);
+    largest.long_accel_mps2 = std::max(largest.long_accel_mps2, std::abs(d.long_accel_mps2));
+    largest.long_jerk_mps3 = std::max(largest.long_jerk_mps3, std::abs(d.long_jerk_mps3));
+    largest.measured_long_jerk_mps3 = std::max(largest.measured_long_jerk_mps3, std::abs(d.measured_long_jerk_mps3));
+    largest.lat_accel_mps2 = std::max(largest.lat_accel_mps2, std::abs(d.lat_accel_mps2));
+    largest.steering_angle_rad = std::max(largest.steering_angle_rad, std::abs(d.steering_angle_rad));
+    largest.steering_rate_radps = std::max(largest.steering_rate_radps, std::abs(d.steering_rate_radps));
+  }
+  const RunMetrics& m = r.metrics;
+  EXPECT_GT(m.max_long_accel_mps2, 0.0);
+  EXPECT_EQ(largest.long_accel_mps2, m.max_long_accel_mps2);
+  EXPECT_EQ(largest.long_jerk_mps3, m.max_long_jerk_mps3);
+  EXPECT_EQ(largest.measured_long_jerk_mps3, m.max_measured_long_jerk_mps3);
+  EXPECT_EQ(largest.lat_accel_mps2, m.max_lat_accel_mps2);
+  EXPECT_EQ(largest.steering_angle_rad, m.max_steering_angle_rad);
+  EXPECT_EQ(largest.steering_rate_radps, m.max_steering_rate_radps);
+}
+
+TEST(DynamicsAt, SignedQuantitiesOfAHandMadeTick) {
+  TickRecord a, b, c;
+  a.measurement.speed_mps = 2.0;
+  b.measurement.speed_mps = 2.1;
+  c.measurement.speed_mps = 2.3;
+  c.measurement.yaw_rate_radps = -0.5;
+  b.measurement.steer_rad = 0.10;
+  c.measurement.steer_rad = 0.08;
+  b.command.accel_mps2 = 1.0;
+  c.command.accel_mps2 = 0.9;
+  const TickDynamics d = DynamicsAt(c, &b, &a, 0.1);
+  EXPECT_NEAR(d.long_accel_mps2, 2.0, 1e-12);
+  EXPECT_NEAR(d.measured_long_jerk_mps3, (2.0 - 1.0) / 0.1, 1e-9);
+  EXPECT_NEAR(d.long_jerk_mps3, -1.0, 1e-12);
+  EXPECT_NEAR(d.lat_accel_mps2, -1.15, 1e-12);
+  EXPECT_EQ(d.steering_angle_rad, 0.08);
+  EXPECT_NEAR(d.steering_rate_radps, -0.2, 1e-12);
+  const TickDynamics first = DynamicsAt(c, nullptr, nullptr, 0.1);
+  EXPECT_EQ(first.long_accel_mps2, 0.0);
+  EXPECT_EQ(first.steering_rate_radps, 0.0);
+  EXPECT_NEAR(first.lat_accel_mps2, -1.15, 1e-12);
+}
+
 TEST(RunClosedLoop, AControllerFailureEndsInAControlledStopWithTheReason) {
   scenario::Scenario sc = StraightRoad(200.0);
   sc.start = {5.0, 30.0, 0.0};  // off the road: the lane follower finds no route
