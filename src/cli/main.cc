@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "cli/bench_planners.h"
+#include "cli/bench_studies.h"
 #include "cli/command.h"
 #include "cli/dbw_commands.h"
 #include "cli/plot_plan.h"
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   autopath::cli::AddEmulateVehicleCommand(app, &run);
   autopath::cli::AddValidateCommand(app, &run);
   autopath::cli::AddBenchCommand(app, &run);
+  autopath::cli::AddStudyCommands(*app.get_subcommand("bench"), &run);
   autopath::cli::AddPlotPlanCommand(app, &run);
   try {
     app.parse(argc, argv);
