@@ -109,9 +109,6 @@ CorridorMpc::CorridorMpc(const MpcConfig& config) : config_(config) {
                           o.SetStringValue("hessian_approximation", "exact") &&
                           o.SetStringValue("linear_solver", eigen ? "custom" : "mumps") &&
                           o.SetIntegerValue("mumps_mem_percent", 5) &&
-                          // LDL^T without pivoting needs the quasi-definite (regularised) KKT matrix:
-                          // regularise the constraint block from the first factorisation on.
-                          o.SetStringValue("perturb_always_cd", eigen ? "yes" : "no") &&
                           o.SetStringValue("resto.mehrotra_algorithm", "no") &&
                           o.SetIntegerValue("max_iter", config_.max_solver_iterations) &&
                           o.SetNumericValue("max_cpu_time", config_.max_solver_time_s);

@@ -36,8 +36,10 @@
 //
 // Ipopt is created and initialised once per CorridorMpc (Initialize(""), so no ipopt.opt is read).
 // Linear solver (config linear_solver): Eigen's simplicial LDL^T through Ipopt's custom-solver hook
-// (eigen_ldlt_solver.h; with perturb_always_cd, as LDL^T without pivoting needs the regularised,
-// quasi-definite KKT matrix), or MUMPS; autopath_bench_mpc times both side by side. The other
+// (eigen_ldlt_solver.h), or MUMPS; autopath_bench_mpc times both side by side. Not perturb_always_cd:
+// regularising the constraint block in every iteration (which would spare LDL^T its failed first
+// factorisation when it meets a zero pivot) made scenario B's first SCP iterations run out of
+// iterations 36 times instead of 8 and the car graze the barricade. The other
 // options are those of shared/MPC-IPOPT.md (sb yes, exact Hessian, mumps_mem_percent 5, and on
 // warm solves warm_start_init_point with every push/frac 1e-6 and mu_init 1e-6), with two findings:
 // mehrotra_algorithm is on for warm solves only (cold solves with it ran out of iterations on the
