@@ -102,7 +102,7 @@ std::vector<RunRecord> BenchLattice(const BenchWorld& w, int runs, double budget
   const scenario::Goal& goal = w.scenario.goal;
   const Clock::time_point t0 = Clock::now();
   std::string message;
-  const bool goal_ok = planner.SetDestination({goal.pose, goal.tolerance_m, goal.yaw_tolerance_rad}, &message);
+  const bool goal_ok = planner.SetDestination(planning::DestinationOf(goal), &message);
   const double tree_ms = MsSince(t0);
   std::printf("  lattice: %d nodes, %d edges built in %.2f ms; reverse tree in %.2f ms%s%s\n", w.graph.num_nodes(),
               w.graph.num_edges(), w.lattice_build_ms, tree_ms, goal_ok ? "" : "; goal: ", message.c_str());
@@ -144,7 +144,7 @@ std::vector<RunRecord> BenchHybrid(const BenchWorld& w, int runs, double budget_
     config.seed = w.scenario.seed + static_cast<std::uint64_t>(i);
     planning::HybridPlanner planner(w.graph, *w.index, *w.checker, w.vehicle, w.lattice_config, config);
     const Clock::time_point t0 = Clock::now();
-    planner.SetDestination({goal.pose, goal.tolerance_m, goal.yaw_tolerance_rad});
+    planner.SetDestination(planning::DestinationOf(goal));
     tree_ms += MsSince(t0);
     last = planner.Plan(w.scenario.start);
     RunRecord r;
@@ -186,7 +186,7 @@ std::vector<RunRecord> BenchOmpl(planning::OmplPlanner which, const BenchWorld& 
   int clear = 0, found = 0;
   for (int i = 0; i < runs; ++i) {
     const std::uint64_t seed = w.scenario.seed + static_cast<std::uint64_t>(i);
-    last = baseline.Plan(w.scenario.start, {goal.pose, goal.tolerance_m, goal.yaw_tolerance_rad}, seed);
+    last = baseline.Plan(w.scenario.start, planning::DestinationOf(goal), seed);
     RunRecord r;
     r.time_ms = 1e3 * last.plan.time_s;
     r.scenario = w.scenario.name;

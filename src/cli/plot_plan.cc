@@ -92,7 +92,7 @@ int PlotPlan(const PlotArgs& args) {
   config.record_trace = true;
   planning::HybridPlanner planner(graph, index, checker, vehicle, lattice_config, config);
   std::string message;
-  planner.SetDestination({sc.goal.pose, sc.goal.tolerance_m, sc.goal.yaw_tolerance_rad}, &message);
+  planner.SetDestination(planning::DestinationOf(sc.goal), &message);
   const planning::HybridPlanResult r = planner.Plan(sc.start);
   const planning::PlanTrace& trace = *r.trace;
   std::printf("%s: hybrid %s: %s; length %.2f m, %zu solutions, first after %.1f ms; %d searches, %zu samples, "

@@ -26,7 +26,7 @@ void LatticeTracker::DoReset(const ControllerContext& context) {
   planner_.emplace(*graph_, *index_, *checker_, context.vehicle, config_.lattice, config_.planner);
   const scenario::Goal& goal = context.scenario->goal;
   destination_error_.clear();
-  planner_->SetDestination({goal.pose, goal.tolerance_m, goal.yaw_tolerance_rad}, &destination_error_);
+  planner_->SetDestination(planning::DestinationOf(goal), &destination_error_);
   supervisor_.emplace(config_.supervisor, &*checker_,
                       [this](const Pose2& start) { return planner_->Plan(start); });
   tracker_.emplace(config_.tracker, context.vehicle, period_s_);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/geometry.h"
+#include "common/vehicle_params.h"
 #include "scenario/scenario.h"
 
 namespace autopath::map {
@@ -68,6 +69,12 @@ struct ParkingSlot {
   double width_m = 2.7;
   bool occupied = false;
 };
+
+// The rear-axle pose of `vehicle` parked nose in, its footprint centred in `slot`.
+inline Pose2 ParkedPose(const ParkingSlot& slot, const VehicleParams& vehicle) {
+  const Vec2 p = slot.pose.Transform(-vehicle.rear_axle_to_centre_m(), 0.0);
+  return {p.x(), p.y(), slot.pose.yaw_rad};
+}
 
 struct ParkingLot {
   std::string source_id;

@@ -87,7 +87,7 @@ bool HybridPlannerConfig::IsValid(std::string* error) const {
 HybridPlanner::HybridPlanner(const LatticeGraph& lattice, const map::MapIndex& index,
                              const collision::CollisionChecker& checker, const VehicleParams& vehicle,
                              const LatticeConfig& lattice_config, const HybridPlannerConfig& config, TimeSource clock)
-    : graph_(lattice), tree_(graph_), index_(&index), checker_(&checker), lattice_(lattice_config), config_(config),
+    : graph_(lattice), lattice_nodes_(lattice.num_nodes()), tree_(graph_), index_(&index), checker_(&checker), lattice_(lattice_config), config_(config),
       max_curvature_1pm_(1.0 / MinTurnRadius(vehicle, lattice_config)), rules_(index, vehicle),
       sampler_(rules_, checker, config.sampler), clock_(std::move(clock)), rng_(config.seed),
       samples_(std::make_unique<SampleIndex>()), is_invalid_(static_cast<std::size_t>(graph_.num_nodes()), 0) {
@@ -152,7 +152,8 @@ std::optional<LatticeEdge> HybridPlanner::StartEdge(const Pose2& start, int node
 }
 
 void HybridPlanner::AddInvalid(int node, PlanState& st) {
-  if (is_invalid_[node]) return;
+  // Samples are drawn in a lane's frame: a park node (in a slot, off every lane) is no sampling centre.
+  if (is_invalid_[node] || FramePoint(graph_.node(node)) < 0) return;
   is_invalid_[node] = 1;
   invalid_.push_back(node);
   if (st.result.trace) st.result.trace->invalid_nodes.push_back(graph_.node(node).pose);
@@ -290,7 +291,7 @@ bool HybridPlanner::Search(PlanState& st) {
     if (!free) {
       free = EdgeFree(edge);
       if (r.trace.has_value()) {
-        const bool to_sample = graph_.node(v).map_point < 0 || (edge.from >= 0 && graph_.node(edge.from).map_point < 0);
+        const bool to_sample = graph_.node(v).source_map_point >= 0 || (edge.from >= 0 && graph_.node(edge.from).source_map_point >= 0);
         r.trace->edges_checked.push_back({edge.poses, !free, to_sample});
       }
     }
@@ -394,7 +395,7 @@ void HybridPlanner::SampleBatch(PlanState& st) {
       st.out_of_time = true;
       return;
     }
-    if (graph_.num_nodes() - static_cast<int>(index_->map().points.size()) >= config_.max_samples) return;
+    if (graph_.num_nodes() - lattice_nodes_ >= config_.max_samples) return;
     std::optional<Sample> s;
     if (invalid_.empty() || u(rng_) < config_.uniform_share) {
       s = sampler_.DrawUniform(rng_);
@@ -476,7 +477,7 @@ HybridPlanResult HybridPlanner::Plan(const Pose2& start) {
       why = "the limit of " + std::to_string(config_.max_batches) + " sample batches";
       break;
     }
-    if (graph_.num_nodes() - static_cast<int>(index_->map().points.size()) >= config_.max_samples) {
+    if (graph_.num_nodes() - lattice_nodes_ >= config_.max_samples) {
       why = "the limit of " + std::to_string(config_.max_samples) + " samples";
       break;
     }

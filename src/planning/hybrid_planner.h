@@ -143,6 +143,7 @@ class HybridPlanner {
   void AddInvalid(int node, PlanState& st);
 
   LatticeGraph graph_;
+  int lattice_nodes_;                 // the lattice's nodes (map points, park nodes); samples follow
   ReverseTree tree_;
   const map::MapIndex* index_;
   const collision::CollisionChecker* checker_;

@@ -1,6 +1,7 @@
 #include "planning/lattice_builder.h"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -52,6 +53,69 @@ LatticeEdge StraightEdge(const LatticeGraph& g, int from, int to, EdgeKind kind)
   return e;
 }
 
+// Whether a car on `lane` may cross every line towards its `left` (else right) side up to the road
+// edge: each line between it and the outermost lane that way allows a lane change.
+bool CanCrossTowards(const RoadMap& map, int lane, bool left) {
+  for (int hops = 0; hops < static_cast<int>(map.lanes.size()); ++hops) {
+    const Lane& l = map.lanes[lane];
+    const map::Neighbour& nb = left ? l.left_neighbour : l.right_neighbour;
+    if (nb.lane < 0) return true;
+    if (!(left ? l.left : l.right).lane_change_allowed || !nb.same_direction || !map.lanes[nb.lane].car_allowed) return false;
+    lane = nb.lane;
+  }
+  return false;
+}
+
+bool InSlot(const map::ParkingSlot& slot, const Vec2& p) {
+  const Vec2 d = p - slot.pose.position();
+  const Vec2 h = slot.pose.heading();
+  return std::abs(d.dot(h)) <= 0.5 * slot.length_m && std::abs(h.x() * d.y() - h.y() * d.x()) <= 0.5 * slot.width_m;
+}
+
+// The park node of every free slot and the park edges into it (see the header).
+void AddParkEdges(const RoadMap& map, const VehicleParams& vehicle, const LatticeConfig& config, LatticeGraph& g) {
+  for (int lot = 0; lot < static_cast<int>(map.parking_lots.size()); ++lot) {
+    const map::ParkingLot& parking = map.parking_lots[lot];
+    for (int si = 0; si < static_cast<int>(parking.slots.size()); ++si) {
+      const map::ParkingSlot& slot = parking.slots[si];
+      if (slot.occupied) continue;
+      LatticeNode node;
+      node.pose = map::ParkedPose(slot, vehicle);
+      node.parking_lot = lot;
+      node.parking_slot = si;
+      const int target = g.AddNode(node);
+      for (int li = 0; li < static_cast<int>(map.lanes.size()); ++li) {
+        const Lane& lane = map.lanes[li];
+        if (!lane.car_allowed || lane.num_points < 2) continue;
+        const double step = lane.length_m / (lane.num_points - 1);
+        for (double margin : config.park_radius_margins) {
+          const double radius = margin * FullLockRadius(vehicle);
+          for (int k = 0; k < lane.num_points; ++k) {
+            const int from = lane.first_point + k;
+            const Pose2& start = map.points[from].pose;
+            // The quarter turn spans about 2 radii; farther points cannot lead into this slot.
+            if ((node.pose.position() - start.position()).norm() > 4.0 * radius + slot.length_m) continue;
+            std::optional<TurnIn> turn = TurnInCurve(start, node.pose, radius, config.park_transition_share, step,
+                                                     config.park_min_straight_m, config.curve_step_m);
+            if (!turn) continue;
+            if (!CanCrossTowards(map, li, WrapAngle(node.pose.yaw_rad - start.yaw_rad) > 0.0)) break;
+            LatticeEdge e;
+            e.from = from;
+            e.to = target;
+            e.kind = EdgeKind::kPark;
+            e.length_m = e.cost = turn->curve.length_m;
+            e.poses = std::move(turn->curve.poses);
+            e.curvature_1pm = std::move(turn->curve.curvature_1pm);
+            for (const Pose2& p : e.poses) e.lanes.push_back(InSlot(slot, p.position()) ? -1 : li);
+            g.AddEdge(std::move(e));
+            break;   // the lead is shorter than a step: no later point of this lane fits this radius
+          }
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 bool LatticeConfig::IsValid(std::string* error) const {
@@ -65,11 +129,22 @@ bool LatticeConfig::IsValid(std::string* error) const {
   if (!(lane_change_penalty_m >= 0.0)) return fail("lane_change_penalty_m = " + std::to_string(lane_change_penalty_m) + ". Violated constraint: x >= 0");
   if (!(turn_radius_margin >= 1.0)) return fail("turn_radius_margin = " + std::to_string(turn_radius_margin) + ". Violated constraint: x >= 1");
   if (!(curve_step_m > 0.0 && curve_step_m <= 5.0)) return fail("curve_step_m = " + std::to_string(curve_step_m) + ". Violated constraint: 0 < x <= 5");
+  for (double m : park_radius_margins) {
+    if (!(m >= 1.0 && m <= 10.0)) return fail("park_radius_margins has " + std::to_string(m) + ". Violated constraint: 1 <= x <= 10");
+  }
+  if (!(park_transition_share >= 0.0 && park_transition_share <= 0.5)) {
+    return fail("park_transition_share = " + std::to_string(park_transition_share) + ". Violated constraint: 0 <= x <= 0.5");
+  }
+  if (!(park_min_straight_m > 0.0 && park_min_straight_m <= 20.0)) {
+    return fail("park_min_straight_m = " + std::to_string(park_min_straight_m) + ". Violated constraint: 0 < x <= 20");
+  }
   return true;
 }
 
+double FullLockRadius(const VehicleParams& vehicle) { return vehicle.wheelbase_m / std::tan(vehicle.max_steer_rad); }
+
 double MinTurnRadius(const VehicleParams& vehicle, const LatticeConfig& config) {
-  return config.turn_radius_margin * vehicle.wheelbase_m / std::tan(vehicle.max_steer_rad);
+  return config.turn_radius_margin * FullLockRadius(vehicle);
 }
 
 LatticeGraph BuildLattice(const RoadMap& map, const VehicleParams& vehicle, const LatticeConfig& config) {
@@ -121,6 +196,7 @@ LatticeGraph BuildLattice(const RoadMap& map, const VehicleParams& vehicle, cons
       }
     }
   }
+  AddParkEdges(map, vehicle, config, g);
   return g;
 }
 

@@ -16,6 +16,7 @@ enum class EdgeKind {
   kJunction,     // from a lane's last point to a successor lane's first point
   kLaneChange,   // a drivable curve into the neighbour lane, across a line that allows it
   kSample,       // to or from a free-space sample (hybrid planner)
+  kPark,         // from a lane point into a free parking slot's parked pose
 };
 
 struct LatticeNode {
@@ -24,6 +25,8 @@ struct LatticeNode {
   int map_point = -1;       // -1 for a free-space sample
   double curvature_1pm = 0.0;
   int source_map_point = -1;  // a sample: the map point it was drawn around (its lane's frame)
+  int parking_lot = -1;       // a slot's parked pose: indices into RoadMap::parking_lots and its slots
+  int parking_slot = -1;
 };
 
 struct LatticeEdge {

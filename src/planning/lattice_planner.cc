@@ -50,6 +50,43 @@ std::vector<std::pair<int, double>> DestinationNodes(const LatticeGraph& graph, 
     *error = "the goal pose is in collision";
     return out;
   }
+  if (destination.parking_slot) {
+    const int slot = *destination.parking_slot;
+    const std::string name = "parking slot " + std::to_string(slot);
+    const map::RoadMap& map = index.map();
+    if (map.parking_lots.empty()) {
+      *error = name + ": the map has no parking lot";
+      return out;
+    }
+    const std::vector<map::ParkingSlot>& slots = map.parking_lots.front().slots;
+    if (slot < 0 || slot >= static_cast<int>(slots.size())) {
+      *error = name + " is out of range: the parking lot has " + std::to_string(slots.size()) + " slots";
+      return out;
+    }
+    if (slots[static_cast<std::size_t>(slot)].occupied) {
+      *error = name + " is occupied";
+      return out;
+    }
+    for (int node = static_cast<int>(map.points.size()); node < graph.num_nodes(); ++node) {
+      const LatticeNode& n = graph.node(node);
+      if (n.parking_lot != 0 || n.parking_slot != slot) continue;
+      const double d = (n.pose.position() - destination.pose.position()).norm();
+      const double dyaw = std::abs(WrapAngle(n.pose.yaw_rad - destination.pose.yaw_rad));
+      if (d > destination.tolerance_m || dyaw > destination.yaw_tolerance_rad) {
+        *error = name + "'s parked pose (" + Fmt(n.pose.x_m) + ", " + Fmt(n.pose.y_m) + ", " + Fmt(n.pose.yaw_rad) +
+                 ") is " + Fmt(d) + " m and " + Fmt(dyaw) + " rad from the goal, beyond its tolerances";
+        return out;
+      }
+      if (graph.in_edges(node).empty()) {
+        *error = name + ": no park edge reaches it (no lane point where a turn of the park radii fits)";
+        return out;
+      }
+      out.emplace_back(node, d);
+      return out;
+    }
+    *error = name + ": the lattice has no node for it";
+    return out;
+  }
   std::map<int, std::pair<double, int>> nearest_per_lane;   // lane -> (distance, node)
   for (int node : index.InRadius(destination.pose.position(), destination.tolerance_m)) {
     const LatticeNode& n = graph.node(node);

@@ -13,6 +13,8 @@
 //   same for every plan and plans are independent and deterministic.
 // - Destination: on each car lane with map points within the goal tolerance, the point nearest the
 //   goal whose heading is within the yaw tolerance; its terminal cost is its distance to the goal.
+//   A parking goal (Destination::parking_slot) is that slot's park node alone (lattice_builder.h),
+//   which must lie within the tolerances of the goal pose.
 // - Start: the vehicle pose connects by a HermiteCurve (radius at or above MinTurnRadius) to the map
 //   points within `connect_radius_m` on the lane of the nearest heading-compatible map point and its
 //   successors, ahead of the vehicle, with heading within `connect_max_heading_rad`; a point at the
@@ -21,6 +23,7 @@
 //   returned.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -32,6 +35,7 @@
 #include "planning/lattice_graph.h"
 #include "planning/plan_result.h"
 #include "planning/reverse_tree.h"
+#include "scenario/scenario.h"
 
 namespace autopath::planning {
 
@@ -39,7 +43,13 @@ struct Destination {
   Pose2 pose;                     // goal rear-axle pose
   double tolerance_m = 2.0;
   double yaw_tolerance_rad = 0.5;
+  std::optional<int> parking_slot = std::nullopt;   // a slot of the map's first parking lot (a scenario's parking area)
 };
+
+// The destination of a scenario's goal.
+inline Destination DestinationOf(const scenario::Goal& goal) {
+  return {goal.pose, goal.tolerance_m, goal.yaw_tolerance_rad, goal.parking_slot};
+}
 
 struct LatticePlannerConfig {
   double time_budget_s = 1.0;

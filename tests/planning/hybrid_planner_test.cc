@@ -270,7 +270,7 @@ TEST(HybridPlanner, BatchRepairEqualsAFreshDijkstra) {
 
 struct PaperWorld : World {
   explicit PaperWorld(const scenario::Scenario& s) : World(map::BuildProceduralMap(*s.road), s.obstacles), scenario(s) {}
-  Destination goal() const { return {scenario.goal.pose, scenario.goal.tolerance_m, scenario.goal.yaw_tolerance_rad}; }
+  Destination goal() const { return DestinationOf(scenario.goal); }
   scenario::Scenario scenario;
 };
 

@@ -141,6 +141,9 @@ TEST(LatticeBuilder, KarlsruheLatticeIsLegal) {
       }
       case EdgeKind::kSample:
         ADD_FAILURE() << "no sample edges in a lattice";
+        break;
+      case EdgeKind::kPark:
+        ADD_FAILURE() << "no park edges: the Lanelet2 map's parking lots have no slots";
     }
   }
 }

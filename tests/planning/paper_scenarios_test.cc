@@ -21,7 +21,7 @@ PlanResult PlanScenario(const std::string& name) {
   checker.SetObstacles(s.obstacles);
   LatticePlanner planner(graph, index, checker, vehicle, lattice, {});
   std::string message;
-  EXPECT_TRUE(planner.SetDestination({s.goal.pose, s.goal.tolerance_m, s.goal.yaw_tolerance_rad}, &message)) << message;
+  EXPECT_TRUE(planner.SetDestination(DestinationOf(s.goal), &message)) << message;
   PlanResult r = planner.Plan(s.start);
   for (const PathPoint& p : r.path) EXPECT_TRUE(checker.IsPoseFree(p.pose));
   return r;
