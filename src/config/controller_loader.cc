@@ -119,6 +119,9 @@ mpc::SpeedProfile ReadSpeedProfile(YamlMap m) {
   c.cruise_mps = m.GetDouble("cruise_mps", Range{0.0, 40.0, true, false});
   c.lat_accel_fraction = m.GetDouble("lat_accel_fraction", Range{0.0, 1.0, true, false});
   c.stop_decel_mps2 = m.GetDouble("stop_decel_mps2", Range{0.0, 3.0, true, false});
+  c.steer_rate_fraction = m.GetDoubleOr("steer_rate_fraction", c.steer_rate_fraction, Range{0.0, 1.0, true, false});
+  c.steer_window_m = m.GetDoubleOr("steer_window_m", c.steer_window_m, Range{0.0, 20.0, true, false});
+  c.arrival_distance_m = m.GetDoubleOr("arrival_distance_m", c.arrival_distance_m, Range::Closed(0.0, 50.0));
   m.Finish();
   return c;
 }

@@ -42,7 +42,7 @@ void MpcStack::DoReset(const ControllerContext& context) {
   index_.emplace(*context.map);
   checker_.emplace(context.vehicle, config_.collision);
   const scenario::Goal& goal = context.scenario->goal;
-  const planning::Destination destination{goal.pose, goal.tolerance_m, goal.yaw_tolerance_rad};
+  const planning::Destination destination = planning::DestinationOf(goal);
   PathSupervisor::PlanFn plan;
   if (config_.planner == MpcStackConfig::Planner::kLattice) {
     lattice_planner_.emplace(*graph_, *index_, *checker_, context.vehicle, config_.lattice, config_.lattice_planner);
@@ -57,7 +57,9 @@ void MpcStack::DoReset(const ControllerContext& context) {
     plan = [this](const Pose2& start) -> planning::PlanResult { return hybrid_planner_->Plan(start); };
   }
   supervisor_.emplace(config_.supervisor, &*checker_, std::move(plan));
-  mpc_ = std::make_unique<mpc::CorridorMpcTracker>(*context.map, config_.mpc, config_.corridor, config_.speed);
+  mpc::SpeedProfile speed = config_.speed;
+  speed.arrival_mps = goal.max_speed_mps;
+  mpc_ = std::make_unique<mpc::CorridorMpcTracker>(*context.map, config_.mpc, config_.corridor, speed);
   fallback_.emplace(config_.fallback_tracker, context.vehicle, period_s_);
   last_command_ = {};
   last_good_mpc_t_s_ = -1.0;

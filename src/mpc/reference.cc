@@ -14,6 +14,17 @@ std::vector<ReferencePoint> BuildReference(const corridor::Corridor& corridor, c
   }
   const double length = s.back();
   const double s0 = corridor.ProjectS(position);
+  // The road-wheel angle the path needs at arc length `at` (its end's beyond it).
+  const auto steer_at = [&](double at) {
+    const auto it = std::upper_bound(s.begin(), s.end(), at);
+    const std::size_t i = it == s.begin() ? 0 : std::min<std::size_t>(static_cast<std::size_t>(it - s.begin()) - 1, path.size() - 1);
+    double k = path[i].curvature_1pm;
+    if (i + 1 < path.size() && s[i + 1] > s[i]) {
+      const double t = std::clamp((at - s[i]) / (s[i + 1] - s[i]), 0.0, 1.0);
+      k += t * (path[i + 1].curvature_1pm - k);
+    }
+    return std::atan(config.wheelbase_m * k);
+  };
   std::vector<ReferencePoint> ref(config.horizon);
   std::size_t seg = 0;
   for (int k = 0; k < config.horizon; ++k) {
@@ -39,7 +50,12 @@ std::vector<ReferencePoint> BuildReference(const corridor::Corridor& corridor, c
     }
     double v = speed.cruise_mps;
     if (curvature > 1e-6) v = std::min(v, std::sqrt(speed.lat_accel_fraction * config.max_lat_accel_mps2 / curvature));
-    v = std::min(v, std::sqrt(2.0 * speed.stop_decel_mps2 * std::max(0.0, length - sk)));
+    const double steer_change = std::abs(steer_at(sk + speed.steer_window_m) - steer_at(sk));
+    if (steer_change > 1e-9) {
+      v = std::min(v, speed.steer_rate_fraction * config.max_steer_rate_radps * speed.steer_window_m / steer_change);
+    }
+    const double to_arrival = std::max(0.0, length - speed.arrival_distance_m - sk);
+    v = std::min(v, std::sqrt(speed.arrival_mps * speed.arrival_mps + 2.0 * speed.stop_decel_mps2 * to_arrival));
     r.speed_mps = std::max(v, config.min_speed_mps);
   }
   return ref;

@@ -3,9 +3,18 @@
 // where the path point is on a lane centreline, as the corridor reports).
 //
 // Choices: the speed reference is the smallest of the cruise speed, the lane's curvature limit
-// sqrt(lat_accel_fraction * a_lat,max / |kappa|) and a stop profile sqrt(2 b (s_end - s)) towards the
-// path's end with b = stop_decel_mps2; poses past the path's end continue straight along its last
-// heading (never tracked).
+// sqrt(lat_accel_fraction * a_lat,max / |kappa|), a steering-rate limit and a stop profile
+// sqrt(2 b (s_end - s)) towards the path's end with b = stop_decel_mps2; poses past the path's end
+// continue straight along its last heading (never tracked).
+// Arrival: within `arrival_distance_m` of the path's end the speed is at most `arrival_mps` (the stack
+// sets it to the goal's max_speed_mps), and the stop profile before brakes towards that speed there
+// (sqrt(v_a^2 + 2 b (s_end - arrival_distance - s))): a park manoeuvre's turn into the slot is driven
+// at the speed the goal is judged at, and the tracker's last step stops from it.
+// The steering-rate limit: the road-wheel angle the path needs, atan(wheelbase kappa), changes by
+// |d delta| over the `steer_window_m` ahead of a point; at speed v that takes |d delta| v / window of
+// steering rate, which must stay within steer_rate_fraction * max_steer_rate. A park manoeuvre's
+// clothoid into a full-lock turn (lattice_builder.h) so runs at about 1.5 m/s, where the servo can
+// follow it; measured over a window, a kink between two free-space curves does not stop the car.
 #pragma once
 
 #include <vector>
@@ -20,6 +29,10 @@ struct SpeedProfile {
   double cruise_mps = 10.0;
   double lat_accel_fraction = 0.7;   // of MpcConfig::max_lat_accel_mps2 on curves
   double stop_decel_mps2 = 1.0;      // towards the end of the path
+  double steer_rate_fraction = 0.7;  // of MpcConfig::max_steer_rate_radps, where the curvature changes
+  double steer_window_m = 2.0;       // over which the change of steering is measured
+  double arrival_mps = 1.0;          // the stack sets it from the scenario's goal
+  double arrival_distance_m = 8.0;   // before the path's end, driven at arrival_mps at most
 };
 
 // `corridor` must have a path. Returns config.horizon points.

@@ -222,5 +222,31 @@ TEST_F(CorridorMpcTest, RefusesBadInputWithAStatus) {
   EXPECT_THROW(CorridorMpc{bad}, std::invalid_argument);
 }
 
+// The speed reference slows where the steering must swing (a ramp of curvature to full lock) and
+// arrives at the goal's speed over the last arrival_distance_m.
+TEST_F(CorridorMpcTest, ReferenceSlowsForSteeringSwingsAndArrivesAtTheGoalSpeed) {
+  std::vector<planning::PathPoint> path = testing_road::CentrelinePath(0, 120);
+  const double full_lock = 1.0 / 4.67;
+  for (planning::PathPoint& p : path) p.curvature_1pm = p.pose.x_m < 40.0 ? 0.0 : std::min(1.0, (p.pose.x_m - 40.0) / 2.0) * full_lock;
+  SetPath(path);
+  MpcConfig config;
+  SpeedProfile speed;
+  speed.lat_accel_fraction = 1.0;
+  speed.arrival_mps = 0.5;
+  const std::vector<ReferencePoint> far = BuildReference(corridor_, {10.0, 1.75}, speed, config);
+  // 2 m ahead of x = 40 the steering swings by atan(2.675 / 4.67) = 0.52 rad: at most 0.7 * 0.6 * 2 / 0.52.
+  const double swing = speed.steer_rate_fraction * config.max_steer_rate_radps * speed.steer_window_m /
+                       std::atan(config.wheelbase_m * full_lock);
+  EXPECT_NEAR(far[29].speed_mps, swing, 1e-6);   // s = 40: the window holds the whole swing
+  EXPECT_GT(far[10].speed_mps, 5.0);             // s = 21: nothing to swing, far from the end
+  const std::vector<ReferencePoint> near = BuildReference(corridor_, {100.0, 1.75}, speed, config);
+  for (const ReferencePoint& r : near) {
+    const double s = r.pose.x_m;
+    if (s >= 112.0) EXPECT_LE(r.speed_mps, 0.5 + 1e-9) << s;
+    else EXPECT_LE(r.speed_mps, std::sqrt(0.25 + 2.0 * (112.0 - s)) + 1e-9) << s;
+  }
+  EXPECT_NEAR(near[15].speed_mps, 0.5, 1e-9);   // s = 116
+}
+
 }  // namespace
 }  // namespace autopath::mpc
