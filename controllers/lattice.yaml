@@ -23,6 +23,7 @@ corridor_mpc:
     min_replan_interval_s: 1.0
     check_horizon_m: 80.0
     improvement_threshold_m: 1.0
+    replan_lead_m: 3.0              # a replan starts on the path, this far ahead of the car
   corridor:
     search_radius_m: 12.0
     lane_window_m: 10.0

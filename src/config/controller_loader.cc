@@ -70,6 +70,7 @@ control::PathSupervisorConfig ReadSupervisor(YamlMap m) {
   c.min_replan_interval_s = m.GetDouble("min_replan_interval_s", Range::Closed(0.0, 60.0));
   c.check_horizon_m = m.GetDouble("check_horizon_m", Range{0.0, 1000.0, true, false});
   c.improvement_threshold_m = m.GetDouble("improvement_threshold_m", Range::Closed(0.0, 1000.0));
+  c.replan_lead_m = m.GetDouble("replan_lead_m", Range::Closed(0.0, 100.0));
   m.Finish();
   return c;
 }

@@ -46,34 +46,64 @@ bool PathSupervisor::AheadIsFree(int from_index) const {
   return checker_->IsPathFree(ahead);
 }
 
+PathSupervisor::Start PathSupervisor::ReplanStart(const plant::Measurement& m, bool strayed) const {
+  Start start{m.pose, {}};
+  if (path_.empty() || strayed || config_.replan_lead_m <= 0.0) return start;
+  const int nearest = Nearest(m.pose.position()).second;
+  const double s_start = path_[nearest].s_m + config_.replan_lead_m;
+  std::size_t last = nearest;
+  while (last + 1 < path_.size() && path_[last].s_m < s_start) ++last;
+  if (path_[last].s_m < s_start) return start;   // the path ends within the lead: plan from the car
+  std::vector<Pose2> stretch;
+  for (std::size_t i = nearest; i <= last; ++i) stretch.push_back(path_[i].pose);
+  if (!checker_->IsPathFree(stretch)) return start;
+  for (std::size_t i = nearest; i < last; ++i) {
+    planning::PathPoint p = path_[i];
+    p.s_m -= path_[nearest].s_m;
+    start.kept.push_back(p);
+  }
+  start.pose = path_[last].pose;
+  start.s_m = path_[last].s_m - path_[nearest].s_m;
+  return start;
+}
+
 PathSupervisor::Update PathSupervisor::Step(double t_s, const plant::Measurement& m,
                                             const std::vector<Obstacle>& perceived) {
   Update u;
   const bool new_obstacle = Remember(perceived);
   const bool interval_passed = t_s - last_plan_t_s_ >= config_.min_replan_interval_s;
+  const double distance = path_.empty() ? 0.0 : Nearest(m.pose.position()).first;
+  const bool strayed = !path_.empty() && distance > config_.stray_threshold_m;
   std::string why;
   if (path_.empty()) {
     if (plans_ == 0) why = "first plan";
     else if (interval_passed || new_obstacle) why = "no path yet";
   } else if (new_obstacle) {
     why = "new obstacle seen";
-  } else if (const double distance = Nearest(m.pose.position()).first;
-             distance > config_.stray_threshold_m && interval_passed) {
+  } else if (strayed && interval_passed) {
     why = "strayed " + std::to_string(distance) + " m from the path";
   }
   if (!why.empty()) {
     u.replanned = true;
     ++plans_;
     last_plan_t_s_ = t_s;
-    u.last_plan = plan_(m.pose);
+    const Start start = ReplanStart(m, strayed);
+    u.last_plan = plan_(start.pose);
+    std::vector<planning::PathPoint> candidate = start.kept;
+    if (u.last_plan.IsSolutionUsable()) {
+      for (planning::PathPoint p : u.last_plan.path) {
+        p.s_m += start.s_m;
+        candidate.push_back(p);
+      }
+    }
     const int nearest = path_.empty() ? 0 : Nearest(m.pose.position()).second;
     const bool keep_current = !path_.empty() && u.last_plan.IsSolutionUsable() && new_obstacle &&
                               AheadIsFree(nearest) &&
-                              u.last_plan.length_m > path_.back().s_m - path_[nearest].s_m - config_.improvement_threshold_m;
+                              candidate.back().s_m > path_.back().s_m - path_[nearest].s_m - config_.improvement_threshold_m;
     if (keep_current) {
       u.message = "kept the path (" + why + "): still clear, and no shorter one";
     } else if (u.last_plan.IsSolutionUsable()) {
-      path_ = u.last_plan.path;
+      path_ = std::move(candidate);
       u.path_changed = true;
       u.message = "replanned (" + why + ")";
     } else {

@@ -9,6 +9,14 @@
 // `improvement_threshold_m`: a car mid-manoeuvre keeps a path it can still drive rather than swerving to a
 // marginally better one.
 //
+// Where a replan starts: while the car is on its path (within stray_threshold_m), from the path point
+// `replan_lead_m` ahead of the car, and the new path keeps the current one up to that point. The
+// planner then plans from a pose on the old path rather than from the measured one, so a replan a tick
+// earlier or later (a real-time run through the drive-by-wire plant against a simulated one) gives the
+// same path where the old path still leads to it, instead of a new connection from wherever the car
+// happened to be. A stray replan, a first plan, or one whose lead stretch is no longer clear starts from
+// the car's pose; replan_lead_m = 0 always does.
+//
 // Choices: obstacles are static once seen (the scenarios' items do not move), so memory is keyed by id and
 // a report more than `moved_threshold_m` from the remembered pose counts as new; a stray replan waits
 // `min_replan_interval_s` after the last replan so a car that cannot follow a path does not replan
@@ -33,6 +41,7 @@ struct PathSupervisorConfig {
   double min_replan_interval_s = 1.0;
   double check_horizon_m = 80.0;
   double improvement_threshold_m = 1.0;
+  double replan_lead_m = 3.0;
 };
 
 class PathSupervisor {
@@ -63,6 +72,13 @@ class PathSupervisor {
   // The car's distance from the path and the index of the path point nearest it.
   std::pair<double, int> Nearest(const Vec2& p) const;
   bool AheadIsFree(int from_index) const;
+  // The start of a replan and the stretch of the current path kept before it (see above).
+  struct Start {
+    Pose2 pose;
+    std::vector<planning::PathPoint> kept;   // from the car's nearest point up to the start, s from 0
+    double s_m = 0.0;                        // the start's arc length after the kept stretch
+  };
+  Start ReplanStart(const plant::Measurement& m, bool strayed) const;
 
   PathSupervisorConfig config_;
   collision::CollisionChecker* checker_;

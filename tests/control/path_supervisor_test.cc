@@ -15,8 +15,10 @@ struct FakePlanner {
   int length_m = 100;
   bool fail = false;
   int calls = 0;
+  Pose2 last_start;
   planning::PlanResult operator()(const Pose2& start) {
     ++calls;
+    last_start = start;
     planning::PlanResult r;
     if (fail) {
       r.status = planning::PlanStatus::kNoPath;
@@ -74,7 +76,49 @@ TEST(PathSupervisor, PlansFirstThenOnlyWhenSomethingChanges) {
   f.planner.y = 3.0;
   u = f.supervisor.Step(0.3, At(5, 0), {Barrel("on_path", 20, 0)});
   EXPECT_TRUE(u.path_changed);
-  EXPECT_DOUBLE_EQ(f.supervisor.path().front().pose.y_m, 3.0);
+  EXPECT_DOUBLE_EQ(f.supervisor.path().back().pose.y_m, 3.0);
+}
+
+TEST(PathSupervisor, ReplansFromThePathAheadOfTheCarAndKeepsTheStretchBefore) {
+  // Two cars a fraction of a metre apart on the same path see the same new obstacle: both replans
+  // start from the same pose on the path (the point replan_lead_m ahead), so they give one path.
+  std::vector<std::vector<planning::PathPoint>> paths;
+  for (double x : {10.1, 10.4}) {
+    Fixture f;
+    f.supervisor.Step(0.0, At(0, 0), {});
+    f.planner.y = 3.0;
+    const PathSupervisor::Update u = f.supervisor.Step(1.0, At(x, 0.05), {Barrel("on_path", 40, 0)});
+    ASSERT_TRUE(u.path_changed) << u.message;
+    EXPECT_DOUBLE_EQ(f.planner.last_start.x_m, 13.0);   // path points 1 m apart: the first >= 3 m ahead
+    EXPECT_DOUBLE_EQ(f.planner.last_start.y_m, 0.0);
+    const std::vector<planning::PathPoint>& p = f.supervisor.path();
+    // The kept stretch, from the car's nearest path point, then the new plan; s runs on from 0.
+    EXPECT_DOUBLE_EQ(p.front().pose.x_m, 10.0);
+    EXPECT_DOUBLE_EQ(p.front().s_m, 0.0);
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(p[i].pose.y_m, 0.0);
+    EXPECT_DOUBLE_EQ(p[3].pose.x_m, 13.0);
+    EXPECT_DOUBLE_EQ(p[3].s_m, 3.0);
+    EXPECT_DOUBLE_EQ(p.back().s_m, 103.0);
+    paths.push_back(p);
+  }
+  ASSERT_EQ(paths[0].size(), paths[1].size());
+  for (std::size_t i = 0; i < paths[0].size(); ++i) EXPECT_EQ(paths[0][i].pose.x_m, paths[1][i].pose.x_m);
+}
+
+TEST(PathSupervisor, ReplansFromTheCarWhenItStraysOrTheLeadIsBlocked) {
+  Fixture f;
+  f.supervisor.Step(0.0, At(0, 0), {});
+  // Strayed: from the car's pose.
+  f.supervisor.Step(1.5, At(10, 2.0), {});
+  EXPECT_DOUBLE_EQ(f.planner.last_start.x_m, 10.0);
+  EXPECT_DOUBLE_EQ(f.planner.last_start.y_m, 2.0);
+  EXPECT_DOUBLE_EQ(f.supervisor.path().front().pose.y_m, 0.0);   // the fake plans along y = 0
+  // A barrel 2 m ahead, inside the lead stretch: from the car's pose.
+  f.planner.y = -3.0;
+  const PathSupervisor::Update u = f.supervisor.Step(1.6, At(10.5, 0), {Barrel("close", 12.5, 0)});
+  ASSERT_TRUE(u.path_changed) << u.message;
+  EXPECT_DOUBLE_EQ(f.planner.last_start.x_m, 10.5);
+  EXPECT_DOUBLE_EQ(f.supervisor.path().front().pose.y_m, -3.0);
 }
 
 TEST(PathSupervisor, ReplansWhenTheCarStraysButNotEveryTick) {
