@@ -1,9 +1,9 @@
 // The hardware swap (issue 7, item 5): the same scenario and controller through --plant mujoco and
 // through the drive-by-wire plant driving the emulated MuJoCo Bolt over UDP on loopback, in real time.
-// Both must reach the goal with no collision; on a fixed path (no replanning) they may differ by less
-// than 0.5 m at the worst point. The worst difference is printed (and recorded as a test property).
-// paper_a is driven by the lattice tracker: the corridor MPC's real-time ticks (~30 ms of CPU each) once
-// ended the DBW run early on this machine. The tests run alone (ctest RUN_SERIAL). The wall-clock run widens the link timeouts
+// Both must reach the goal with no collision, and differ by less than 0.5 m at the worst point: on
+// scenario A with the aUToPath stack (hybrid planner, corridor, SCP MPC; replanning as items come into
+// view) and on a fixed path with the lane follower. The worst difference is printed (and recorded as a
+// test property). The tests run alone (ctest RUN_SERIAL). The wall-clock run widens the link timeouts
 // to 10 periods (see realtime_emulator.h): a scheduling hiccup is not what this test is about.
 #include <gtest/gtest.h>
 
@@ -124,13 +124,14 @@ void ExpectWithinTheCarsLimits(const Swap& s) {
 }
 
 TEST(DbwSwap, PaperAThroughMujocoAndThroughTheDbwPlant) {
-  // Both reach the goal with no collision. Their paths are not compared against 0.5 m here: on paper_a
-  // the stack replans as items come into view from behind each other, and a replan a tick earlier or
-  // later in the real-time run gives a different, equally clear path (0.25 to 0.75 m apart seen).
-  const Swap s = RunSwap("paper_a", "lattice_tracker");
+  // The aUToPath stack on scenario A: both reach the goal with no collision, and the paths the car
+  // drove differ by less than 0.5 m at the worst point, though the stack replans as items come into
+  // view from behind each other (replans start on the current path: path_supervisor.h).
+  const Swap s = RunSwap("paper_a", "autopath");
   EXPECT_TRUE(s.direct.metrics.success()) << "mujoco: " << s.direct.metrics.end_reason;
-  EXPECT_TRUE(s.dbw.metrics.reached_goal) << "dbw: " << s.dbw.metrics.end_reason;
+  EXPECT_TRUE(s.dbw.metrics.success()) << "dbw: " << s.dbw.metrics.end_reason;
   EXPECT_EQ(s.dbw.metrics.collisions, 0);
+  EXPECT_LT(s.worst_m, 0.5);
   ExpectWithinTheCarsLimits(s);
 }
 
