@@ -436,8 +436,9 @@ int BenchCourse(const CourseArgs& a) {
     std::printf("wrote %s\n", a.json.c_str());
   }
   if (!a.png.empty()) {
+    // The outcome only: the end reason (printed above) can be longer than the page is wide.
     WriteFigureTen(series, "Commands over " + stacks.front().name + " trial " + std::to_string(plotted_trial) + " (" +
-                               (plotted->metrics.success() ? "success" : plotted->metrics.end_reason) + ")", a.png);
+                               (plotted->metrics.success() ? "success" : "failed") + ")", a.png);
     std::printf("wrote %s (%s trial %d)\n", a.png.c_str(), stacks.front().name.c_str(), plotted_trial);
   }
   return 0;
