@@ -3,7 +3,7 @@ PRESET ?= release
 BUILD_DIR := build/$(PRESET)
 JOBS ?= $(shell nproc)
 DEMO_SCENARIO ?= scenarios/paper_a.yaml
-DEMO_CONTROLLER ?= lattice
+DEMO_CONTROLLER ?= autopath
 
 .PHONY: all setup configure build test test-fast demo bench clean
 

@@ -22,7 +22,7 @@ namespace {
 
 struct RunArgs {
   std::string scenario;
-  std::string controller = "lane_follower";
+  std::string controller = "autopath";
   std::string plant = "mujoco";
   std::optional<std::uint64_t> seed;
   std::string out;

@@ -43,6 +43,7 @@ TEST(Cli, RunsTheDemoScenarioAndWritesMetricsAndTrajectory) {
   EXPECT_TRUE(m["reached_goal"].get<bool>());
   EXPECT_EQ(m["collisions"].get<int>(), 0);
   EXPECT_EQ(m["plant"], "mujoco");
+  EXPECT_EQ(m["controller"], "autopath");   // the default stack
   EXPECT_LE(m["max_steering_angle_rad"].get<double>(), 0.52);
   EXPECT_TRUE(std::filesystem::file_size(out / "trajectory.csv") > 1000);
   std::filesystem::remove_all(out);
@@ -51,7 +52,8 @@ TEST(Cli, RunsTheDemoScenarioAndWritesMetricsAndTrajectory) {
 TEST(Cli, AFailedRunExitsWithOne) {
   // The lane follower ignores obstacles: on scenario A it runs into the items and the run fails.
   const auto out = TempDir("fail");
-  const Outcome o = RunAutopath("run scenarios/paper_a.yaml --plant bicycle --out " + out.string());
+  const Outcome o =
+      RunAutopath("run scenarios/paper_a.yaml --controller lane_follower --plant bicycle --out " + out.string());
   EXPECT_EQ(o.code, 1) << o.output;
   EXPECT_THAT(o.output, HasSubstr("FAILED"));
   std::filesystem::remove_all(out);
