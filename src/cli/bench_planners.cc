@@ -26,6 +26,7 @@
 #include "planning/lattice_planner.h"
 #include "planning/ompl_baseline.h"
 #include "sim/world.h"
+#include "study/statistics.h"
 
 namespace autopath::cli {
 namespace {
@@ -33,18 +34,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double MsSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-
-struct Stats {
-  double median = 0.0, min = 0.0, max = 0.0;
-};
-
-Stats StatsOf(std::vector<double> v) {
-  if (v.empty()) return {};
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  const double median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-  return {median, v.front(), v.back()};
-}
 
 std::vector<std::string> SplitList(const std::string& s) {
   std::vector<std::string> out;
@@ -302,20 +291,20 @@ int BenchPlanners(const PlannersArgs& args) {
       std::string status;
       for (const auto& [s, n] : statuses) status += (status.empty() ? "" : ", ") + s + " " + std::to_string(n);
       if (times.empty()) {
-        const Stats t = StatsOf(run_times);
+        const study::Summary t = study::Summarise(run_times);
         std::printf("  %-8s %-9s runs %d: %s; no solution (runs took median %.3f ms [min %.3f, max %.3f])\n",
                     world->scenario.name.c_str(), planner.c_str(), static_cast<int>(runs.size()), status.c_str(),
                     t.median, t.min, t.max);
       } else {
-        const Stats t = StatsOf(times), l = StatsOf(lengths), fl = StatsOf(first_lengths);
+        const study::Summary t = study::Summarise(times), l = study::Summarise(lengths), fl = study::Summarise(first_lengths);
         std::printf("  %-8s %-9s runs %d: %s; solution time median %.3f ms [min %.3f, max %.3f] (first solution); "
                     "length first %.2f m [min %.2f, max %.2f], final %.2f m [min %.2f, max %.2f]\n",
                     world->scenario.name.c_str(), planner.c_str(), static_cast<int>(runs.size()), status.c_str(),
                     t.median, t.min, t.max, fl.median, fl.min, fl.max, l.median, l.min, l.max);
       }
       table[{world->scenario.name, planner}] = {static_cast<int>(runs.size()), static_cast<int>(times.size()),
-                                                StatsOf(all_first).median, StatsOf(first_lengths).median,
-                                                StatsOf(lengths).median};
+                                                study::Summarise(all_first).median, study::Summarise(first_lengths).median,
+                                                study::Summarise(lengths).median};
       all.insert(all.end(), runs.begin(), runs.end());
     }
   }
@@ -374,7 +363,7 @@ int BenchMap(const MapArgs& args) {
   }
   std::map<planning::EdgeKind, int> kinds;
   for (int e = 0; e < graph.num_edges(); ++e) ++kinds[graph.edge(e).kind];
-  const Stats load = StatsOf(load_ms), index = StatsOf(index_ms), lattice = StatsOf(lattice_ms);
+  const study::Summary load = study::Summarise(load_ms), index = study::Summarise(index_ms), lattice = study::Summarise(lattice_ms);
   std::printf("%s: %zu bytes, origin %.6f, %.6f\n", args.file.c_str(), text.size(), map.geo_origin->lat_deg,
               map.geo_origin->lon_deg);
   std::printf("  %d lanelets -> %zu lanes (%d open to cars), %zu map points (lattice nodes), %zu regulatory elements, "
