@@ -33,6 +33,7 @@ demo: build
 bench: build
 	$(BUILD_DIR)/tests/bench/autopath_bench_plant
 	$(BUILD_DIR)/tests/sim/autopath_bench_closed_loop
+	$(BUILD_DIR)/tests/mpc/autopath_bench_mpc
 	$(BUILD_DIR)/tests/render/autopath_bench_render
 
 clean:
