@@ -6,6 +6,7 @@
 // (paper section III-A: "precomputed map points, which lie along lane centrelines").
 #pragma once
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -74,6 +75,13 @@ struct ParkingSlot {
 inline Pose2 ParkedPose(const ParkingSlot& slot, const VehicleParams& vehicle) {
   const Vec2 p = slot.pose.Transform(-vehicle.rear_axle_to_centre_m(), 0.0);
   return {p.x(), p.y(), slot.pose.yaw_rad};
+}
+
+// Whether `p` lies in `slot`'s rectangle (its lines included).
+inline bool InSlot(const ParkingSlot& slot, const Vec2& p) {
+  const Vec2 d = p - slot.pose.position();
+  const Vec2 h = slot.pose.heading();
+  return std::abs(d.dot(h)) <= 0.5 * slot.length_m && std::abs(h.x() * d.y() - h.y() * d.x()) <= 0.5 * slot.width_m;
 }
 
 struct ParkingLot {

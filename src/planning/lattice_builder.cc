@@ -66,12 +66,6 @@ bool CanCrossTowards(const RoadMap& map, int lane, bool left) {
   return false;
 }
 
-bool InSlot(const map::ParkingSlot& slot, const Vec2& p) {
-  const Vec2 d = p - slot.pose.position();
-  const Vec2 h = slot.pose.heading();
-  return std::abs(d.dot(h)) <= 0.5 * slot.length_m && std::abs(h.x() * d.y() - h.y() * d.x()) <= 0.5 * slot.width_m;
-}
-
 // The park node of every free slot and the park edges into it (see the header).
 void AddParkEdges(const RoadMap& map, const VehicleParams& vehicle, const LatticeConfig& config, LatticeGraph& g) {
   for (int lot = 0; lot < static_cast<int>(map.parking_lots.size()); ++lot) {
@@ -103,10 +97,12 @@ void AddParkEdges(const RoadMap& map, const VehicleParams& vehicle, const Lattic
             e.from = from;
             e.to = target;
             e.kind = EdgeKind::kPark;
+            e.parking_lot = lot;
+            e.parking_slot = si;
             e.length_m = e.cost = turn->curve.length_m;
             e.poses = std::move(turn->curve.poses);
             e.curvature_1pm = std::move(turn->curve.curvature_1pm);
-            for (const Pose2& p : e.poses) e.lanes.push_back(InSlot(slot, p.position()) ? -1 : li);
+            for (const Pose2& p : e.poses) e.lanes.push_back(map::InSlot(slot, p.position()) ? -1 : li);
             g.AddEdge(std::move(e));
             break;   // the lead is shorter than a step: no later point of this lane fits this radius
           }

@@ -41,6 +41,8 @@ struct LatticeEdge {
   std::vector<Pose2> poses;
   std::vector<double> curvature_1pm;
   std::vector<int> lanes;
+  int parking_lot = -1;                 // a park edge: the lot and slot of its `to` node, else -1
+  int parking_slot = -1;
 };
 
 class LatticeGraph {

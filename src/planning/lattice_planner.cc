@@ -32,7 +32,7 @@ std::string FormatFigure(double v) {
 void AppendEdgeToPath(const LatticeEdge& e, PlanResult* result) {
   result->lane_changes += e.kind == EdgeKind::kLaneChange;
   for (std::size_t i = 0; i < e.poses.size(); ++i) {
-    PathPoint p{e.poses[i], 0.0, e.curvature_1pm[i], e.lanes[i]};
+    PathPoint p{e.poses[i], 0.0, e.curvature_1pm[i], e.lanes[i], e.parking_lot, e.parking_slot};
     if (!result->path.empty()) {
       const double ds = (p.pose.position() - result->path.back().pose.position()).norm();
       if (ds < 1e-6) continue;   // the joint between two edges

@@ -65,8 +65,8 @@ std::vector<std::pair<int, double>> DestinationNodes(const LatticeGraph& graph, 
                                                      const collision::CollisionChecker& checker,
                                                      const Destination& destination, std::string* error);
 
-// Appends `edge`'s poses to `result->path` (the joint with the previous edge once), with arc length,
-// and counts a lane change.
+// Appends `edge`'s poses to `result->path` (the joint with the previous edge once), with arc length
+// and the edge's parking slot, and counts a lane change.
 void AppendEdgeToPath(const LatticeEdge& edge, PlanResult* result);
 
 // A figure for a message: "1" and "0.25", not std::to_string's "1.000000".

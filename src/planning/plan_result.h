@@ -20,6 +20,10 @@ struct PathPoint {
   double s_m = 0.0;              // arc length from the path's start
   double curvature_1pm = 0.0;    // signed, positive turning left
   int lane = -1;                 // map lane the point belongs to (the start connection: the lane it joins)
+  // A point of a park manoeuvre (an EdgeKind::kPark edge, lattice_builder.h), from its lead on the lane
+  // to the parked pose: the lot and the slot it parks in (RoadMap::parking_lots); -1 elsewhere.
+  int parking_lot = -1;
+  int parking_slot = -1;
 };
 
 struct PlanResult {
