@@ -23,6 +23,32 @@ bool Fail(std::string* error, const std::string& field, double value, const std:
   return false;
 }
 
+// The vector from the footprint's nearest point to `b`, and how deep `b` lies inside the footprint
+// (> 0 inside, 0 outside).
+Vec2 Separation(const Pose2& centre, const Footprint& fp, const Vec2& b, double* depth) {
+  const Vec2 h = centre.heading();
+  const Vec2 l(-h.y(), h.x());
+  const Vec2 r = b - centre.position();
+  const double u = r.dot(h), w = r.dot(l);
+  const double out_u = std::abs(u) - fp.half_length_m, out_w = std::abs(w) - fp.half_width_m;
+  *depth = std::max(0.0, std::min(-out_u, -out_w));
+  return std::copysign(std::max(out_u, 0.0), u) * h + std::copysign(std::max(out_w, 0.0), w) * l;
+}
+
+double SegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+
+// Appends the points of the segment [a, b) at most `spacing` apart (`a` included, `b` not).
+void Densify(const Vec2& a, const Vec2& b, double spacing, std::vector<Vec2>* out) {
+  const Vec2 ab = b - a;
+  const int pieces = std::max(1, static_cast<int>(std::ceil(ab.norm() / spacing)));
+  for (int k = 0; k < pieces; ++k) out->push_back(a + (static_cast<double>(k) / pieces) * ab);
+}
+
 }  // namespace
 
 bool CorridorConfig::IsValid(std::string* error) const {
@@ -44,8 +70,9 @@ bool CorridorConfig::IsValid(std::string* error) const {
   return true;
 }
 
-Corridor::Corridor(const map::RoadMap& map, const map::MapIndex& index, const CorridorConfig& config)
-    : map_(&map), index_(&index), config_(config) {
+Corridor::Corridor(const map::RoadMap& map, const map::MapIndex& index, const CorridorConfig& config,
+                   const CarShape& car)
+    : map_(&map), index_(&index), config_(config), car_(car) {
   std::string error;
   if (!config_.IsValid(&error)) throw std::invalid_argument(error);
 }
@@ -54,7 +81,8 @@ bool Corridor::SetPath(const std::vector<planning::PathPoint>& path, const std::
                        std::string* message) {
   path_.clear();
   s_.clear();
-  on_centreline_.clear();
+  tracked_.clear();
+  park_footprints_.clear();
   limits_.clear();
   points_.clear();
   points_s_.clear();
@@ -69,6 +97,10 @@ bool Corridor::SetPath(const std::vector<planning::PathPoint>& path, const std::
       return fail("the path has a non-finite pose");
     }
     if (p.lane >= static_cast<int>(map_->lanes.size())) return fail("a path point names a lane the map does not have");
+    if (p.parking_slot >= 0 && (p.parking_lot < 0 || p.parking_lot >= static_cast<int>(map_->parking_lots.size()) ||
+                                p.parking_slot >= static_cast<int>(map_->parking_lots[p.parking_lot].slots.size()))) {
+      return fail("a path point names a parking slot the map does not have");
+    }
   }
   path_ = path;
   s_.resize(path_.size(), 0.0);
@@ -84,6 +116,16 @@ bool Corridor::SetPath(const std::vector<planning::PathPoint>& path, const std::
   box_min_.array() -= config_.search_radius_m;
   box_max_.array() += config_.search_radius_m;
   SelectLanes();
+  std::vector<std::pair<int, int>> parked;   // (lot, slot) of the park manoeuvres
+  for (const planning::PathPoint& p : path_) {
+    if (p.parking_slot < 0) continue;
+    parked.emplace_back(p.parking_lot, p.parking_slot);
+    if (map::InSlot(map_->parking_lots[p.parking_lot].slots[p.parking_slot], p.pose.position())) continue;
+    park_footprints_.push_back({p.pose.x_m + car_.centre_offset_m * std::cos(p.pose.yaw_rad),
+                                p.pose.y_m + car_.centre_offset_m * std::sin(p.pose.yaw_rad), p.pose.yaw_rad});
+  }
+  std::sort(parked.begin(), parked.end());
+  parked.erase(std::unique(parked.begin(), parked.end()), parked.end());
 
   std::vector<int> used;
   for (const std::vector<int>& l : limits_) used.insert(used.end(), l.begin(), l.end());
@@ -91,6 +133,7 @@ bool Corridor::SetPath(const std::vector<planning::PathPoint>& path, const std::
   used.erase(std::unique(used.begin(), used.end()), used.end());
   for (int id : used) AddLanePoints(id / 2, id % 2 == 0 ? Side::kLeft : Side::kRight);
   AddObstaclePoints(obstacles);
+  for (const auto& [lot, slot] : parked) AddSlotLines(lot, slot);
 
   // Sort the candidates by the arc length of their projection, so a query scans only its window.
   std::vector<int> order(points_.size());
@@ -113,7 +156,7 @@ bool Corridor::SetPath(const std::vector<planning::PathPoint>& path, const std::
 void Corridor::SelectLanes() {
   const int n = static_cast<int>(path_.size());
   std::vector<std::vector<int>> lanes(n);
-  on_centreline_.assign(n, false);
+  tracked_.assign(n, false);
   for (int i = 0; i < n; ++i) {
     const Vec2 p = path_[i].pose.position();
     if (path_[i].lane >= 0) lanes[i].push_back(path_[i].lane);
@@ -128,10 +171,11 @@ void Corridor::SelectLanes() {
         const int beside = lateral > 0.0 ? lane.left_neighbour.lane : lane.right_neighbour.lane;
         if (beside >= 0) lanes[i].push_back(beside);
       } else {
-        on_centreline_[i] = path_[i].lane >= 0 && mp.lane == path_[i].lane;
+        tracked_[i] = path_[i].lane >= 0 && mp.lane == path_[i].lane;
       }
       break;
     }
+    if (path_[i].parking_slot >= 0) tracked_[i] = true;
   }
   limits_.assign(n, {});
   int lo = 0, hi = 0;  // the window [lo, hi) of path points within lane_window_m of point i
@@ -194,6 +238,7 @@ void Corridor::AddPoint(BoundaryPoint point) {
   const double distance = offset.norm();
   if (distance > config_.search_radius_m) return;
   if (point.source == BoundaryPoint::Source::kLaneBoundary && distance < config_.crossed_line_distance_m) return;
+  if (CrossedByPark(point)) return;
   point.side = Cross(pr.tangent, offset) >= 0.0 ? Side::kLeft : Side::kRight;
   points_.push_back(point);
   points_s_.push_back(pr.s_m);
@@ -205,18 +250,61 @@ void Corridor::AddLanePoints(int lane, Side lane_side) {
   bp.source = BoundaryPoint::Source::kLaneBoundary;
   bp.lane = lane;
   bp.lane_side = lane_side;
-  for (std::size_t i = 0; i < b.points.size(); ++i) {
-    if (i + 1 == b.points.size()) {
-      bp.position = b.points[i];
-      AddPoint(bp);
-      break;
+  std::vector<Vec2> points;
+  for (std::size_t i = 0; i + 1 < b.points.size(); ++i) Densify(b.points[i], b.points[i + 1], config_.boundary_spacing_m, &points);
+  if (!b.points.empty()) points.push_back(b.points.back());
+  for (const Vec2& p : points) {
+    bp.position = p;
+    AddPoint(bp);
+  }
+}
+
+bool Corridor::CrossedByPark(const BoundaryPoint& point) const {
+  if (point.source == BoundaryPoint::Source::kObstacle || park_footprints_.empty()) return false;
+  const double crossed = config_.crossed_line_distance_m;
+  if (point.source == BoundaryPoint::Source::kLaneBoundary) {
+    bool near_lot = false;
+    for (const map::ParkingLot& lot : map_->parking_lots) {
+      for (std::size_t i = 0; i < lot.outline.size() && !near_lot; ++i) {
+        near_lot = SegmentDistance(point.position, lot.outline[i], lot.outline[(i + 1) % lot.outline.size()]) <= crossed;
+      }
     }
-    const Vec2 a = b.points[i];
-    const Vec2 ab = b.points[i + 1] - a;
-    const int pieces = std::max(1, static_cast<int>(std::ceil(ab.norm() / config_.boundary_spacing_m)));
-    for (int k = 0; k < pieces; ++k) {
-      bp.position = a + (static_cast<double>(k) / pieces) * ab;
-      AddPoint(bp);
+    if (!near_lot) return false;
+  }
+  for (const Pose2& centre : park_footprints_) {
+    double depth = 0.0;
+    if (Separation(centre, car_.footprint, point.position, &depth).norm() <= crossed) return true;
+  }
+  return false;
+}
+
+void Corridor::AddSlotLines(int lot, int slot) {
+  const std::vector<map::ParkingSlot>& slots = map_->parking_lots[lot].slots;
+  std::vector<std::pair<Vec2, Vec2>> lines;   // entrance end, far end
+  BoundaryPoint bp;
+  bp.source = BoundaryPoint::Source::kSlotLine;
+  bp.parking_lot = lot;
+  for (int k = std::max(0, slot - 1); k <= std::min<int>(slot + 1, static_cast<int>(slots.size()) - 1); ++k) {
+    const map::ParkingSlot& sl = slots[k];
+    bp.parking_slot = k;
+    for (const double side : {0.5, -0.5}) {
+      const Vec2 a = sl.pose.Transform(-0.5 * sl.length_m, side * sl.width_m);
+      const Vec2 b = sl.pose.Transform(0.5 * sl.length_m, side * sl.width_m);
+      // A line two slots share once (its ends within the densification of the other's).
+      const double same = 0.5 * config_.boundary_spacing_m;
+      if (std::any_of(lines.begin(), lines.end(), [&](const auto& l) {
+            return (l.first - a).norm() < same && (l.second - b).norm() < same;
+          })) {
+        continue;
+      }
+      lines.emplace_back(a, b);
+      std::vector<Vec2> points;
+      Densify(a, b, config_.boundary_spacing_m, &points);
+      points.push_back(b);
+      for (const Vec2& p : points) {
+        bp.position = p;
+        AddPoint(bp);
+      }
     }
   }
 }
@@ -238,33 +326,14 @@ void Corridor::AddObstaclePoints(const std::vector<Obstacle>& obstacles) {
     const double hl = 0.5 * ob.length_m, hw = 0.5 * ob.width_m;
     const Vec2 corners[4] = {ob.pose.Transform(hl, hw), ob.pose.Transform(-hl, hw), ob.pose.Transform(-hl, -hw),
                              ob.pose.Transform(hl, -hw)};
-    for (int c = 0; c < 4; ++c) {
-      const Vec2 a = corners[c];
-      const Vec2 ab = corners[(c + 1) % 4] - a;
-      const int pieces = std::max(1, static_cast<int>(std::ceil(ab.norm() / config_.box_edge_spacing_m)));
-      for (int k = 0; k < pieces; ++k) {
-        bp.position = a + (static_cast<double>(k) / pieces) * ab;
-        AddPoint(bp);
-      }
+    std::vector<Vec2> points;
+    for (int c = 0; c < 4; ++c) Densify(corners[c], corners[(c + 1) % 4], config_.box_edge_spacing_m, &points);
+    for (const Vec2& p : points) {
+      bp.position = p;
+      AddPoint(bp);
     }
   }
 }
-
-namespace {
-
-// The vector from the footprint's nearest point to `b`, and how deep `b` lies inside the footprint
-// (> 0 inside, 0 outside).
-Vec2 Separation(const Pose2& centre, const Footprint& fp, const Vec2& b, double* depth) {
-  const Vec2 h = centre.heading();
-  const Vec2 l(-h.y(), h.x());
-  const Vec2 r = b - centre.position();
-  const double u = r.dot(h), w = r.dot(l);
-  const double out_u = std::abs(u) - fp.half_length_m, out_w = std::abs(w) - fp.half_width_m;
-  *depth = std::max(0.0, std::min(-out_u, -out_w));
-  return std::copysign(std::max(out_u, 0.0), u) * h + std::copysign(std::max(out_w, 0.0), w) * l;
-}
-
-}  // namespace
 
 double FootprintExcess(const HalfPlane& h, const Pose2& centre, const Footprint& footprint) {
   if (!h.active) return -std::numeric_limits<double>::infinity();

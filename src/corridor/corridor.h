@@ -23,6 +23,25 @@
 // - Lane-line points closer than `crossed_line_distance_m` to the planner's path are lines the plan
 //   itself crosses (leaving a lane into free space); they are dropped, or they would pinch the corridor
 //   shut. Obstacle points are never dropped.
+// - Parking (a path that ends with a park manoeuvre, PathPoint::parking_slot >= 0 on its points):
+//   the map's lots have no lanes, so the corridor in a lot is bounded by slot lines. The side lines
+//   of the target slot and of its two neighbours in the lot's list (a lot lists its slots side by
+//   side: procedural_map.cc) are candidates, densified like lane boundaries; the lines two slots
+//   share are taken once. A slot line is always a limit (it belongs to no lane of the union). The
+//   manoeuvre crosses lines with the car's body, not only with its rear axle: a quarter turn into a
+//   2.7 m slot from a 7 m road sweeps the outer front corner up to 0.5 m over the target slot's own
+//   side line near its entrance (the planner's path does; even a full-lock turn could not avoid it
+//   without starting beyond the far road edge), and the body crosses the road edge on the lot side
+//   along the whole entrance. So, as a crossed lane line, a slot-line point, or a lane-boundary point
+//   within `crossed_line_distance_m` of a lot's outline (the lot-side road edge), is dropped when it
+//   lies within `crossed_line_distance_m` of the car's footprint (`CarShape`) at a pose of the park
+//   manoeuvre's lead and turn (its rear axle not yet in the slot: in the slot the car drives parallel
+//   to the lines, 0.47 m from each when centred, and crosses none); every other one bounds the car,
+//   so beside the parked car its slot's lines hold it in the slot and the neighbours' far lines bound
+//   the swing.
+// - Tracking (eq. (5)): the paper tracks the reference where a lane centreline is the reference; a
+//   park manoeuvre is a map-defined reference too (its curve ends at the slot's parked pose), so its
+//   points are tracked as well (Tracked).
 // - Lane boundaries are densified to at most `boundary_spacing_m` between points (Lanelet2 ways can
 //   have points tens of metres apart); barrels and cones give `circle_points` points on their circle;
 //   boxes give their corners and points every `box_edge_spacing_m` along their edges (corners alone
@@ -68,13 +87,15 @@ struct CorridorConfig {
 enum class Side { kLeft, kRight };
 
 struct BoundaryPoint {
-  enum class Source { kLaneBoundary, kObstacle };
+  enum class Source { kLaneBoundary, kObstacle, kSlotLine };
   Vec2 position = Vec2::Zero();
   Side side = Side::kLeft;
   Source source = Source::kLaneBoundary;
   int lane = -1;                         // lane boundaries: the lane and which of its sides
   Side lane_side = Side::kLeft;
   int obstacle = -1;                     // obstacles: index into the obstacles given to SetPath
+  int parking_lot = -1;                  // slot lines: the lot and a slot the line bounds
+  int parking_slot = -1;
 };
 
 // alpha x + beta y <= gamma, (alpha, beta) the unit outward normal. Inactive: alpha = beta = 0,
@@ -104,6 +125,13 @@ struct Footprint {
   double half_width_m = 0.0;
 };
 
+// The car about a path pose (a rear-axle pose): its footprint, centred `centre_offset_m` ahead along
+// the heading. The corridor measures a park manoeuvre's crossings with it (see the choices above).
+struct CarShape {
+  Footprint footprint;
+  double centre_offset_m = 0.0;
+};
+
 // How far the footprint at `centre` reaches beyond the half-plane: max over the rectangle of
 // alpha x + beta y, minus gamma (> 0 outside); -inf when the half-plane is inactive.
 double FootprintExcess(const HalfPlane& h, const Pose2& centre, const Footprint& footprint);
@@ -111,7 +139,9 @@ double FootprintExcess(const HalfPlane& h, const Pose2& centre, const Footprint&
 class Corridor {
  public:
   // Throws std::invalid_argument when `config` is not valid (the config layer validates it first).
-  Corridor(const map::RoadMap& map, const map::MapIndex& index, const CorridorConfig& config);
+  // `car` is the shape whose park manoeuvres the corridor opens lines for (a point by default).
+  Corridor(const map::RoadMap& map, const map::MapIndex& index, const CorridorConfig& config,
+           const CarShape& car = {});
 
   // Gathers and classifies the candidate points about `path` (the planner's path, rear-axle poses,
   // in order) and `obstacles`. Returns false with a message, and leaves the corridor empty, when the
@@ -126,9 +156,9 @@ class Corridor {
   std::vector<CorridorStep> Linearize(const std::vector<Pose2>& query, const Footprint& footprint,
                                       double inset_m) const;
 
-  // Whether path point `i` lies on a lane centreline (within off_centre_m of the map point of its own
-  // lane): where eq. (5) turns the tracking weight on.
-  bool OnCentreline(int i) const { return on_centreline_[i]; }
+  // Whether eq. (5) tracks path point `i`: it lies on a lane centreline (within off_centre_m of the
+  // map point of its own lane) or on a park manoeuvre.
+  bool Tracked(int i) const { return tracked_[i]; }
 
   double length_m() const { return s_.empty() ? 0.0 : s_.back(); }
 
@@ -149,6 +179,8 @@ class Corridor {
   void SelectLanes();
   void AddLanePoints(int lane, Side lane_side);
   void AddObstaclePoints(const std::vector<Obstacle>& obstacles);
+  void AddSlotLines(int lot, int slot);
+  bool CrossedByPark(const BoundaryPoint& point) const;
   void AddPoint(BoundaryPoint point);
   HalfPlane Plane(const Pose2& q, const Footprint& footprint, double s_q, const Vec2& side_normal, Side side,
                   int path_point, double inset_m) const;
@@ -156,9 +188,11 @@ class Corridor {
   const map::RoadMap* map_;
   const map::MapIndex* index_;
   CorridorConfig config_;
+  CarShape car_;
   std::vector<planning::PathPoint> path_;
   std::vector<double> s_;                      // arc length along the path, per path point
-  std::vector<bool> on_centreline_;
+  std::vector<bool> tracked_;
+  std::vector<Pose2> park_footprints_;         // footprint centres on the park manoeuvre's lead and turn
   std::vector<std::vector<int>> limits_;       // per path point: boundary ids (2 lane + side) in force
   std::vector<BoundaryPoint> points_;          // sorted by points_s_
   std::vector<double> points_s_;               // arc length of each point's projection on the path

@@ -28,7 +28,9 @@ Vec2 Foot(const corridor::HalfPlane& h, const Vec2& q) { return q - h.Excess(q) 
 CorridorMpcTracker::CorridorMpcTracker(const map::RoadMap& map, const MpcConfig& mpc,
                                        const corridor::CorridorConfig& corridor, const SpeedProfile& speed)
     : index_(std::make_unique<map::MapIndex>(map)),
-      corridor_(std::make_unique<corridor::Corridor>(map, *index_, corridor)),
+      corridor_(std::make_unique<corridor::Corridor>(
+          map, *index_, corridor,
+          corridor::CarShape{{mpc.half_length_m, mpc.half_width_m}, mpc.centre_offset_m})),
       mpc_(std::make_unique<CorridorMpc>(mpc)),
       speed_(speed) {}
 

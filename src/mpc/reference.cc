@@ -45,7 +45,7 @@ std::vector<ReferencePoint> BuildReference(const corridor::Corridor& corridor, c
       r.pose = {a.x_m + t * (b.x_m - a.x_m), a.y_m + t * (b.y_m - a.y_m),
                 a.yaw_rad + t * WrapAngle(b.yaw_rad - a.yaw_rad)};
       r.pose.yaw_rad = WrapAngle(r.pose.yaw_rad);
-      r.track = corridor.OnCentreline(static_cast<int>(seg)) && corridor.OnCentreline(static_cast<int>(seg + 1));
+      r.track = corridor.Tracked(static_cast<int>(seg)) && corridor.Tracked(static_cast<int>(seg + 1));
       curvature = std::max(std::abs(path[seg].curvature_1pm), std::abs(path[seg + 1].curvature_1pm));
     }
     double v = speed.cruise_mps;

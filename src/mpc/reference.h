@@ -1,6 +1,7 @@
 // The MPC's reference (eq. (4)-(5), section III-C): the planner's path sampled every d metres ahead
 // of the car's projection on it, with a speed reference and the tracking flag of eq. (5) (on only
-// where the path point is on a lane centreline, as the corridor reports).
+// where the path points are tracked, as the corridor reports: on a lane centreline or a park
+// manoeuvre).
 //
 // Choices: the speed reference is the smallest of the cruise speed, the lane's curvature limit
 // sqrt(lat_accel_fraction * a_lat,max / |kappa|), a steering-rate limit and a stop profile

@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 
+#include "common/vehicle_params.h"
 #include "tests/corridor/test_road.h"
 
 namespace autopath::corridor {
@@ -13,6 +16,8 @@ namespace {
 using testing_road::CentrelinePath;
 using testing_road::DetourPath;
 using testing_road::LaneChangePath;
+using testing_road::ParkingRoad;
+using testing_road::ParkPath;
 using testing_road::TwoLaneRoad;
 
 constexpr double kInset = 1.0;
@@ -50,7 +55,7 @@ TEST_F(CorridorTest, StraightLaneUsesItsOwnBoundaries) {
     EXPECT_NEAR(step.right.beta, -1.0, 1e-9);
     EXPECT_NEAR(step.right.gamma, -kInset, 1e-9);
     EXPECT_FALSE(step.left.fallback_normal);
-    EXPECT_TRUE(corridor_.OnCentreline(static_cast<int>(x)));
+    EXPECT_TRUE(corridor_.Tracked(static_cast<int>(x)));
   }
 }
 
@@ -61,7 +66,7 @@ TEST_F(CorridorTest, LaneChangeOpensTheAdjacentLane) {
   const CorridorStep mid = At(30.0, 3.5);
   EXPECT_NEAR(Point(mid.left).position.y(), 7.0, 1e-9);
   EXPECT_NEAR(Point(mid.right).position.y(), 0.0, 1e-9);
-  EXPECT_FALSE(corridor_.OnCentreline(30));
+  EXPECT_FALSE(corridor_.Tracked(30));
   // Well before and after the change, each lane is bounded by its own lines again.
   const CorridorStep before = At(5.0, 1.75);
   EXPECT_NEAR(Point(before.left).position.y(), 3.5, 1e-9);
@@ -110,7 +115,7 @@ TEST_F(CorridorTest, FreeSpaceDetourUsesTheNearestMapPointsLanes) {
   const CorridorStep step = At(30.0, 4.75);
   EXPECT_NEAR(Point(step.left).position.y(), 7.0, 1e-9);
   EXPECT_NEAR(Point(step.right).position.y(), 0.0, 1e-9);
-  EXPECT_FALSE(corridor_.OnCentreline(30));
+  EXPECT_FALSE(corridor_.Tracked(30));
 }
 
 TEST_F(CorridorTest, OutsideTheCorridorFallsBackToTheSideNormal) {
@@ -168,6 +173,138 @@ TEST(FootprintExcessTest, IsTheRectanglesSupport) {
   EXPECT_NEAR(FootprintExcess(line, centre, car), 1.75 + 0.9 * std::cos(yaw) + 2.15 * std::sin(yaw) - 3.0, 1e-12);
   EXPECT_NEAR(FootprintExcess(line, centre, {}), line.Excess(centre.position()), 1e-12);
   EXPECT_EQ(FootprintExcess(HalfPlane{}, centre, car), -std::numeric_limits<double>::infinity());
+}
+
+// Parking into slot 3 of a lot on the right (slots 2.7 m wide from x = 60, y from 0 to -5.5; slot 3
+// spans x in [68.1, 70.8]) from lane 1, the corridor measuring crossings with the Bolt's rectangle.
+class ParkingCorridorTest : public ::testing::Test {
+ protected:
+  ParkingCorridorTest()
+      : map_(ParkingRoad()),
+        index_(map_),
+        corridor_(map_, index_, CorridorConfig{},
+                  CarShape{{0.5 * vehicle_.length_m, 0.5 * vehicle_.width_m}, vehicle_.rear_axle_to_centre_m()}),
+        path_(ParkPath(map_, 3)) {}
+
+  Pose2 Centre(const Pose2& rear_axle) const {
+    return {rear_axle.x_m + vehicle_.rear_axle_to_centre_m() * std::cos(rear_axle.yaw_rad),
+            rear_axle.y_m + vehicle_.rear_axle_to_centre_m() * std::sin(rear_axle.yaw_rad), rear_axle.yaw_rad};
+  }
+  Footprint Car() const { return {0.5 * vehicle_.length_m, 0.5 * vehicle_.width_m}; }
+
+  VehicleParams vehicle_;
+  map::RoadMap map_;
+  map::MapIndex index_;
+  Corridor corridor_;
+  std::vector<planning::PathPoint> path_;
+};
+
+TEST_F(ParkingCorridorTest, ParkManoeuvrePointsAreMarkedAndTracked) {
+  ASSERT_FALSE(path_.empty());
+  std::string message;
+  ASSERT_TRUE(corridor_.SetPath(path_, {}, &message)) << message;
+  int park_points = 0, in_slot = 0;
+  for (int i = 0; i < static_cast<int>(path_.size()); ++i) {
+    const planning::PathPoint& p = path_[i];
+    if (p.parking_slot < 0) {
+      EXPECT_LT(p.pose.x_m, 70.0);   // the lane-1 approach, on its centreline
+      EXPECT_TRUE(corridor_.Tracked(i)) << i;
+      continue;
+    }
+    ++park_points;
+    EXPECT_EQ(p.parking_lot, 0);
+    EXPECT_EQ(p.parking_slot, 3);
+    in_slot += p.lane < 0;
+    // On the turn and in the slot the point is off every centreline, and still tracked.
+    EXPECT_TRUE(corridor_.Tracked(i)) << i;
+  }
+  EXPECT_GE(park_points, 8);
+  EXPECT_GE(in_slot, 1);   // the last straight, inside the slot: lane -1
+  EXPECT_NEAR(path_.back().pose.y_m, -2.75 + vehicle_.rear_axle_to_centre_m(), 1e-9);
+}
+
+TEST_F(ParkingCorridorTest, SlotLinesBoundTheParkedCar) {
+  std::string message;
+  ASSERT_TRUE(corridor_.SetPath(path_, {}, &message)) << message;
+  // Slot lines: the target's and its neighbours' (slots 2 to 4), each line once: x = 65.4, 68.1,
+  // 70.8 and 73.5.
+  std::set<long> line_x;
+  int slot_points = 0;
+  for (const BoundaryPoint& p : corridor_.points()) {
+    if (p.source != BoundaryPoint::Source::kSlotLine) continue;
+    ++slot_points;
+    EXPECT_EQ(p.parking_lot, 0);
+    EXPECT_GE(p.parking_slot, 2);
+    EXPECT_LE(p.parking_slot, 4);
+    EXPECT_LE(p.position.y(), 1e-9);
+    EXPECT_GE(p.position.y(), -5.5 - 1e-9);
+    line_x.insert(std::lround(p.position.x() * 10.0));
+    EXPECT_EQ(p.side, p.position.x() > 69.45 ? Side::kLeft : Side::kRight);   // heading -y: +x is left
+  }
+  EXPECT_EQ(line_x, (std::set<long>{654, 681, 708, 735}));
+  EXPECT_LE(slot_points, 4 * 12);
+  // Parked: the half-planes pass through slot 3's own lines on both sides, 0.465 m from the car.
+  const Pose2 parked = Centre(path_.back().pose);
+  const CorridorStep step = corridor_.Linearize({parked}, Car(), 0.35).front();
+  ASSERT_TRUE(step.left.active && step.right.active);
+  const BoundaryPoint& left = corridor_.points()[step.left.point];
+  const BoundaryPoint& right = corridor_.points()[step.right.point];
+  EXPECT_EQ(left.source, BoundaryPoint::Source::kSlotLine);
+  EXPECT_EQ(right.source, BoundaryPoint::Source::kSlotLine);
+  EXPECT_NEAR(left.position.x(), 70.8, 1e-9);
+  EXPECT_NEAR(right.position.x(), 68.1, 1e-9);
+  EXPECT_NEAR(step.left.alpha, 1.0, 1e-9);
+  EXPECT_NEAR(FootprintExcess(step.left, parked, Car()), 0.35 - (1.35 - 0.5 * vehicle_.width_m), 1e-9);
+  EXPECT_NEAR(FootprintExcess(step.right, parked, Car()), 0.35 - (1.35 - 0.5 * vehicle_.width_m), 1e-9);
+  // A car 0.5 m to the left in the slot is outside the left line's half-plane.
+  const Pose2 shifted{parked.x_m + 0.5, parked.y_m, parked.yaw_rad};
+  EXPECT_GT(FootprintExcess(corridor_.Linearize({shifted}, Car(), 0.35).front().left, shifted, Car()), 0.0);
+}
+
+TEST_F(ParkingCorridorTest, TheManoeuvreCrossesTheLotSideRoadEdgeAndItsSlotsEntrance) {
+  std::string message;
+  ASSERT_TRUE(corridor_.SetPath(path_, {}, &message)) << message;
+  bool far_edge_before_lot = false, edge_at_slot3 = false, deep_left_line = false, left_line_entrance = false;
+  for (const BoundaryPoint& p : corridor_.points()) {
+    const Vec2& q = p.position;
+    if (p.source == BoundaryPoint::Source::kLaneBoundary && std::abs(q.y()) < 1e-9) {
+      far_edge_before_lot |= q.x() < 58.0;
+      edge_at_slot3 |= q.x() > 68.1 && q.x() < 70.8;
+    }
+    if (p.source == BoundaryPoint::Source::kSlotLine && std::abs(q.x() - 70.8) < 1e-9) {
+      deep_left_line |= q.y() < -4.0;
+      left_line_entrance |= q.y() > -0.25;
+    }
+  }
+  EXPECT_TRUE(far_edge_before_lot);   // the road edge is still a limit before the lot
+  EXPECT_FALSE(edge_at_slot3);        // ... but not across the slot's entrance
+  EXPECT_TRUE(deep_left_line);        // the slot's line holds deep in the slot
+  EXPECT_FALSE(left_line_entrance);   // ... but the outer front corner sweeps over its entrance end
+  // The plan itself satisfies every half-plane at the MPC's inset (margin + buffer): the corridor does
+  // not shut the manoeuvre it was built about.
+  std::vector<Pose2> centres;
+  for (const planning::PathPoint& p : path_) centres.push_back(Centre(p.pose));
+  const std::vector<CorridorStep> steps = corridor_.Linearize(centres, Car(), 0.35);
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    EXPECT_LE(FootprintExcess(steps[k].left, centres[k], Car()), 0.0) << k;
+    EXPECT_LE(FootprintExcess(steps[k].right, centres[k], Car()), 0.0) << k;
+  }
+}
+
+TEST_F(ParkingCorridorTest, APointCarCrossesOnlyWhereItsPathDoes) {
+  // Without the car's shape the lines are crossed at the rear axle only: the slot line's entrance
+  // end stays.
+  Corridor point_car(map_, index_, CorridorConfig{});
+  std::string message;
+  ASSERT_TRUE(point_car.SetPath(path_, {}, &message)) << message;
+  EXPECT_TRUE(std::any_of(point_car.points().begin(), point_car.points().end(), [](const BoundaryPoint& p) {
+    return p.source == BoundaryPoint::Source::kSlotLine && std::abs(p.position.x() - 70.8) < 1e-9 &&
+           p.position.y() > -0.25;
+  }));
+  std::vector<planning::PathPoint> bad = path_;
+  bad.back().parking_slot = 6;
+  EXPECT_FALSE(point_car.SetPath(bad, {}, &message));
+  EXPECT_EQ(message, "a path point names a parking slot the map does not have");
 }
 
 TEST_F(CorridorTest, RejectsShortPathsAndBadConfig) {

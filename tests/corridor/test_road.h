@@ -1,6 +1,7 @@
 // Hand-made roads and paths for the corridor and MPC tests: a straight two-lane road along +x
 // (lane 0 centred at y = 1.75 between the road edge y = 0 and the dashed line y = 3.5, lane 1 centred
-// at y = 5.25 up to the road edge y = 7), and paths over it.
+// at y = 5.25 up to the road edge y = 7), optionally with a parking lot on the right, and paths over
+// it.
 #pragma once
 
 #include <cmath>
@@ -9,18 +10,57 @@
 
 #include "map/map_index.h"
 #include "map/procedural_map.h"
+#include "planning/lattice_builder.h"
+#include "planning/lattice_planner.h"
 #include "planning/plan_result.h"
 
 namespace autopath::testing_road {
 
-inline map::RoadMap TwoLaneRoad(double length_m = 200.0) {
+inline scenario::RoadSpec TwoLaneSpec(double length_m) {
   scenario::RoadSpec spec;
   spec.num_lanes = 2;
   spec.lane_width_m = 3.5;
   spec.lines = {scenario::LineType::kRoadEdge, scenario::LineType::kDashed, scenario::LineType::kRoadEdge};
   spec.lane_reversed = {false, false};
   spec.segments = {scenario::RoadSegment{scenario::RoadSegment::Kind::kStraight, length_m, 0.0}};
+  return spec;
+}
+
+inline map::RoadMap TwoLaneRoad(double length_m = 200.0) { return map::BuildProceduralMap(TwoLaneSpec(length_m)); }
+
+// TwoLaneRoad with the in-car course's parking lot on the right (y from 0 down to -5.5): six slots
+// 2.7 m wide from x = 60, nose-in yaw -pi/2, all free.
+inline map::RoadMap ParkingRoad() {
+  scenario::RoadSpec spec = TwoLaneSpec(200.0);
+  scenario::ParkingArea lot;
+  lot.side = scenario::ParkingArea::Side::kRight;
+  lot.start_s_m = 60.0;
+  lot.num_slots = 6;
+  spec.parking = lot;
   return map::BuildProceduralMap(spec);
+}
+
+// Along lane 1's centreline from x = 40, then the lattice's park edge from lane 1 into `slot` (at the
+// default lattice config's first radius margin), as the planner returns it.
+inline std::vector<planning::PathPoint> ParkPath(const map::RoadMap& map, int slot) {
+  const planning::LatticeGraph g = planning::BuildLattice(map, VehicleParams{}, planning::LatticeConfig{});
+  for (int e = 0; e < g.num_edges(); ++e) {
+    const planning::LatticeEdge& edge = g.edge(e);
+    if (edge.kind != planning::EdgeKind::kPark || edge.parking_slot != slot || g.node(edge.from).lane != 1) continue;
+    planning::PlanResult result;
+    for (int k = 0; map.point(1, k).pose.x_m < g.node(edge.from).pose.x_m - 1e-9; ++k) {
+      const map::MapPoint& mp = map.point(1, k);
+      if (mp.pose.x_m < 40.0) continue;
+      planning::LatticeEdge follow;
+      follow.poses = {mp.pose};
+      follow.curvature_1pm = {0.0};
+      follow.lanes = {1};
+      planning::AppendEdgeToPath(follow, &result);
+    }
+    planning::AppendEdgeToPath(edge, &result);
+    return result.path;
+  }
+  return {};
 }
 
 // A path y = lateral(x) for x in [x0, x1] every 1 m, rear-axle poses along the curve; `lane(x)` the
