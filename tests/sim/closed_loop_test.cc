@@ -2,6 +2,7 @@
 // goals with no collision and within the paper's Table II limits.
 #include <gtest/gtest.h>
 
+#include "common/geometry.h"
 #include "config/controller_loader.h"
 #include "config/scenario_loader.h"
 #include "plant/bicycle_plant.h"
@@ -74,6 +75,27 @@ TEST(ClosedLoop, AutopathStackThreadsScenarioBsGap) {
   EXPECT_TRUE(m.success()) << m.end_reason;
   EXPECT_EQ(m.collisions, 0);
   ExpectWithinTableII(m);
+}
+
+TEST(ClosedLoop, AutopathStackParksInTheInCarCoursesSlot3OnMujoco) {
+  // Section V's course: past the four barrels, round the curve and nose-in into the one free slot
+  // (slot 3), the corridor bounded there by the slot lines.
+  const scenario::Scenario sc = config::LoadScenario(kRoot + "/scenarios/in_car_course.yaml");
+  const control::ControllerConfig cc = config::LoadControllerConfig(kRoot + "/controllers/autopath.yaml");
+  const World world(sc);
+  plant::MujocoPlant plant(plant::MujocoPlantConfig{}, sc.obstacles);
+  auto ctrl = control::MakeController(cc);
+  const RunResult run = RunClosedLoop(world.Setup(1.0 / cc.rate_hz, &plant), plant, *ctrl);
+  const RunMetrics& m = run.metrics;
+  EXPECT_TRUE(m.success()) << m.end_reason;
+  EXPECT_EQ(m.collisions, 0);
+  ExpectWithinTableII(m);
+  EXPECT_LE(m.max_steering_rate_radps, VehicleParams{}.max_steer_rate_radps);
+  // Where the goal is judged (1 m, 0.5 rad, 0.5 m/s), the rear axle is in slot 3 and in no other.
+  ASSERT_FALSE(run.log.empty());
+  const Vec2 rear_axle = run.log.back().measurement.pose.position();
+  const std::vector<map::ParkingSlot>& slots = world.map().parking_lots.at(0).slots;
+  for (int k = 0; k < static_cast<int>(slots.size()); ++k) EXPECT_EQ(map::InSlot(slots[k], rear_axle), k == 3) << k;
 }
 
 TEST(ClosedLoop, LatticeTrackerStopsInFrontOfScenarioBsBlockedRoad) {
