@@ -31,6 +31,7 @@ mpc::MpcConfig ReadMpcConfig(YamlMap m, const VehicleParams& vehicle) {
   c.max_jerk_mps3 = Limit(m, "max_jerk_mps3", vehicle.max_long_jerk_mps3);
   c.max_lat_accel_mps2 = Limit(m, "max_lat_accel_mps2", vehicle.max_lat_accel_mps2);
   c.max_solver_iterations = m.GetInt("max_solver_iterations", Range::Closed(1, 10000));
+  c.max_warm_solver_iterations = m.GetInt("max_warm_solver_iterations", Range::Closed(1, 10000));
   c.max_solver_time_s = m.GetDouble("max_solver_time_s", Range{0.0, 10.0, true, false});
   c.linear_solver = m.GetEnum<mpc::LinearSolver>(
       "linear_solver", {{"eigen_ldlt", mpc::LinearSolver::kEigenLdlt}, {"mumps", mpc::LinearSolver::kMumps}});

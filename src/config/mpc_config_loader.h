@@ -5,7 +5,7 @@
 //
 // mpc:       horizon, step_m, scp_iterations, stop_when_converged, converged_tol_m, buffer_m, margin_m,
 //            min_speed_mps, max_speed_mps, max_steer_rad, max_accel_mps2, max_steer_step_rad,
-//            max_steer_rate_radps, max_jerk_mps3, max_lat_accel_mps2, max_solver_iterations,
+//            max_steer_rate_radps, max_jerk_mps3, max_lat_accel_mps2, max_solver_iterations, max_warm_solver_iterations,
 //            max_solver_time_s, linear_solver (eigen_ldlt | mumps), weights {speed, steer, accel, steer_step, tracking, slack_left,
 //            slack_right}
 // corridor:  search_radius_m, lane_window_m, off_centre_m, crossed_line_distance_m,

@@ -268,8 +268,22 @@ void CorridorMpc::Fill(const std::vector<double>& z, const MpcState& start, MpcR
   }
 }
 
-MpcResult CorridorMpc::Solve(const MpcState& start_in, double previous_accel_mps2,
+MpcResult CorridorMpc::Solve(const MpcState& start, double previous_accel_mps2,
                              const std::vector<ReferencePoint>& reference, const corridor::Corridor& corridor) {
+  MpcResult result = SolveOnce(start, previous_accel_mps2, reference, corridor);
+  if (!result.warm_started || result.IsSolutionUsable() || result.status == MpcStatus::kInvalidInput) return result;
+  // A warm start that did not solve: the same tick again from a cold start.
+  ResetWarmStart();
+  MpcResult cold = SolveOnce(start, previous_accel_mps2, reference, corridor);
+  cold.message = "warm start failed (" + result.message + "); cold start: " + cold.message;
+  cold.retried_cold = true;
+  cold.solve_time_s += result.solve_time_s;
+  cold.iterations.insert(cold.iterations.begin(), result.iterations.begin(), result.iterations.end());
+  return cold;
+}
+
+MpcResult CorridorMpc::SolveOnce(const MpcState& start_in, double previous_accel_mps2,
+                                 const std::vector<ReferencePoint>& reference, const corridor::Corridor& corridor) {
   const auto t0 = Clock::now();
   MpcResult result;
   const int N = config_.horizon;
@@ -343,6 +357,9 @@ MpcResult CorridorMpc::Solve(const MpcState& start_in, double previous_accel_mps
         set(steps[k].left, &s.alpha_l, &s.beta_l, &s.gamma_l);
         set(steps[k].right, &s.alpha_r, &s.beta_r, &s.gamma_r);
       }
+      // The tick's first solve from the previous tick's solution: capped (mpc_config.h).
+      o.SetIntegerValue("max_iter", it == 0 && result.warm_started ? config_.max_warm_solver_iterations
+                                                                   : config_.max_solver_iterations);
       if (nlp.warm) {
         o.SetStringValue("warm_start_init_point", "yes");
         o.SetStringValue("mehrotra_algorithm", "yes");

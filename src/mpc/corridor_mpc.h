@@ -31,6 +31,10 @@
 //   multipliers are shifted by tau, interpolated linearly between stages. Past the old horizon the
 //   tail continues straight at constant speed and steering, with the last stage's multipliers. A start more than warm_start_max_offset_m
 //   off the previous trajectory, or a failed previous tick, gives a cold start.
+// - A warm start can fail where a cold one succeeds: seen at standstill on a perturbed root scenario,
+//   where the previous tick's solution had relaxed half-planes (recovery, below) and its multipliers
+//   left Ipopt at 100 iterations with a large dual infeasibility every other tick, and the car, its
+//   command reset by each failure, never moved off. So a failed warm solve is retried cold at once.
 // - The Ipopt wall-time limit (max_solver_time_s) is the one decision that depends on time; it is set
 //   well above a normal solve so results are reproducible.
 //
@@ -103,6 +107,7 @@ struct MpcResult {
   std::vector<MpcIteration> iterations;         // every SCP iteration run, the failed one included
   bool converged = false;                       // stopped because the plan moved < converged_tol_m
   bool warm_started = false;
+  bool retried_cold = false;                    // the warm start failed and the tick was solved again cold
   double solve_time_s = 0.0;                    // wall time of the whole Solve
 
   bool IsSolutionUsable() const { return status == MpcStatus::kSolved; }
@@ -122,7 +127,9 @@ class CorridorMpc {
   CorridorMpc& operator=(CorridorMpc&&) noexcept;
 
   // One tick. `previous_accel_mps2` is the acceleration applied since the last tick (for the jerk
-  // limit); `reference` has horizon() points; `corridor` has its path set. Never throws.
+  // limit); `reference` has horizon() points; `corridor` has its path set. When a warm-started solve
+  // fails, the tick is solved again from a cold start (retried_cold; both solves' iterations and time
+  // are reported). Never throws.
   MpcResult Solve(const MpcState& start, double previous_accel_mps2, const std::vector<ReferencePoint>& reference,
                   const corridor::Corridor& corridor);
 
@@ -136,6 +143,8 @@ class CorridorMpc {
 
  private:
   struct Solver;
+  MpcResult SolveOnce(const MpcState& start, double previous_accel_mps2, const std::vector<ReferencePoint>& reference,
+                      const corridor::Corridor& corridor);
   void ColdGuess(const MpcState& start, const std::vector<ReferencePoint>& reference);
   bool ShiftWarmStart(const MpcState& start);
   std::vector<Pose2> Centres(const std::vector<double>& z) const;

@@ -42,6 +42,9 @@ bool MpcConfig::IsValid(std::string* error) const {
   if (!NonNegative(half_length_m)) return Fail(error, "half_length_m", half_length_m, ">= 0");
   if (!NonNegative(half_width_m)) return Fail(error, "half_width_m", half_width_m, ">= 0");
   if (max_solver_iterations < 1) return Fail(error, "max_solver_iterations", max_solver_iterations, ">= 1");
+  if (max_warm_solver_iterations < 1) {
+    return Fail(error, "max_warm_solver_iterations", max_warm_solver_iterations, ">= 1");
+  }
   if (!Positive(max_solver_time_s)) return Fail(error, "max_solver_time_s", max_solver_time_s, "> 0");
   const std::pair<const char*, double> weights_list[] = {
       {"weights.speed", weights.speed},           {"weights.steer", weights.steer},

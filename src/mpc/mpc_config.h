@@ -48,6 +48,11 @@ struct MpcConfig {
   double half_length_m = 0.5 * VehicleParams{}.length_m;                // the footprint rectangle
   double half_width_m = 0.5 * VehicleParams{}.width_m;
   int max_solver_iterations = 100;          // Ipopt max_iter per SCP iteration
+  // Ipopt max_iter of a tick's first solve when it starts from the previous tick's solution: a good
+  // warm start converges in a few iterations, and one that has not by then is abandoned for the cold
+  // retry (corridor_mpc.h) instead of running on. Later SCP iterations of a tick use
+  // max_solver_iterations.
+  int max_warm_solver_iterations = 30;
   double max_solver_time_s = 0.5;           // Ipopt max_cpu_time per SCP iteration
   LinearSolver linear_solver = LinearSolver::kEigenLdlt;
   MpcWeights weights;

@@ -24,6 +24,7 @@ const char* kMpc = R"(mpc:
   max_jerk_mps3: 0.8
   max_lat_accel_mps2: 2.5
   max_solver_iterations: 80
+  max_warm_solver_iterations: 20
   max_solver_time_s: 0.3
   linear_solver: mumps
   weights: {speed: 1, steer: 2, accel: 3, steer_step: 400, tracking: 0.5, slack_left: 60, slack_right: 70}
@@ -57,6 +58,7 @@ TEST(MpcConfigLoader, ReadsEveryField) {
   EXPECT_EQ(c.margin_m, 0.05);
   EXPECT_EQ(c.half_width_m, 0.5 * VehicleParams{}.width_m);
   EXPECT_EQ(c.linear_solver, mpc::LinearSolver::kMumps);
+  EXPECT_EQ(c.max_warm_solver_iterations, 20);
   EXPECT_EQ(k.circle_points, 12);
   EXPECT_EQ(k.box_edge_spacing_m, 0.4);
   EXPECT_TRUE(c.IsValid(nullptr));

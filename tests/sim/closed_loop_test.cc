@@ -15,8 +15,10 @@ namespace {
 
 const std::string kRoot = AUTOPATH_SOURCE_DIR;
 
+// `scenario` is a name in scenarios/ or a path.
 RunMetrics RunScenario(const std::string& scenario, const std::string& controller, bool mujoco) {
-  const scenario::Scenario sc = config::LoadScenario(kRoot + "/scenarios/" + scenario + ".yaml");
+  const std::string file = scenario.find('/') == std::string::npos ? kRoot + "/scenarios/" + scenario + ".yaml" : scenario;
+  const scenario::Scenario sc = config::LoadScenario(file);
   const control::ControllerConfig cc = config::LoadControllerConfig(kRoot + "/controllers/" + controller + ".yaml");
   const World world(sc);
   std::unique_ptr<plant::Plant> plant;
@@ -66,13 +68,30 @@ TEST(ClosedLoop, LatticeCorridorMpcStackDrivesScenarioAOnMujoco) {
   ExpectWithinTableII(m);
 }
 
-TEST(ClosedLoop, AutopathStackThreadsScenarioBsGap) {
-  // The hybrid planner finds the 2 m passage the lattice cannot; the corridor MPC drives it. On the
-  // bicycle plant: on MuJoCo the chassis, rolled by a degree or two, still grazes the barricade at about
-  // a centimetre of planar clearance (the MPC constrains the footprint's centre line, not its corners),
-  // which the issue notes record as open.
-  const RunMetrics m = RunScenario("paper_b", "autopath", false);
+TEST(ClosedLoop, AutopathStackDrivesScenarioAOnMujoco) {
+  const RunMetrics m = RunScenario("paper_a", "autopath", true);
   EXPECT_TRUE(m.success()) << m.end_reason;
+  EXPECT_EQ(m.collisions, 0);
+  EXPECT_GT(m.min_obstacle_distance_m, 0.2);
+  ExpectWithinTableII(m);
+}
+
+TEST(ClosedLoop, AutopathStackThreadsScenarioBsGapOnMujoco) {
+  // The hybrid planner finds the 2 m passage the lattice cannot; the corridor MPC, constraining the
+  // car's whole rectangle, drives it with MuJoCo's contacts counted as collisions (2.0 m for a 1.77 m
+  // car: at most 0.115 m a side).
+  const RunMetrics m = RunScenario("paper_b", "autopath", true);
+  EXPECT_TRUE(m.success()) << m.end_reason;
+  EXPECT_EQ(m.collisions, 0);
+  EXPECT_GT(m.min_obstacle_distance_m, 0.0);
+  ExpectWithinTableII(m);
+}
+
+TEST(ClosedLoop, AutopathStackLaunchesWhereWarmStartsFail) {
+  // From standstill on a perturbed root scenario: the car must get going (it sat still for 40 s when a
+  // failed warm solve was left to the next tick).
+  const RunMetrics m = RunScenario(kRoot + "/tests/sim/data/scp_root_10.yaml", "autopath", false);
+  EXPECT_GT(m.distance_travelled_m, 30.0) << m.end_reason;
   EXPECT_EQ(m.collisions, 0);
   ExpectWithinTableII(m);
 }
