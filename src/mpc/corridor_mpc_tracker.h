@@ -11,8 +11,9 @@
 //   the tracker brakes with the deceleration that stops the car at the end, at most max_accel_mps2,
 //   and holds the steering; the status says so.
 // - Visuals: `path` is the planner's path, `trajectory` the MPC's plan; corridor_left/right are the
-//   feet of the footprint centres on the (inset) half-planes, boundary_points_left/right the boundary
-//   points the half-planes pass through.
+//   feet of the footprint centres on the half-planes (the boundary moved in by margin and buffer:
+//   the line the car's side keeps to), boundary_points_left/right the boundary points the half-planes
+//   pass through.
 // Never throws after construction. Not thread-safe.
 #pragma once
 
