@@ -39,6 +39,14 @@ void ExpectWithinTableII(const RunMetrics& m) {
   EXPECT_LE(m.max_steering_angle_rad, v.max_steer_rad);
 }
 
+// Reached the goal with no collision, at least `min_clearance_m` from every obstacle, within Table II.
+void ExpectSafeArrival(const RunMetrics& m, double min_clearance_m) {
+  EXPECT_TRUE(m.success()) << m.end_reason;
+  EXPECT_EQ(m.collisions, 0);
+  EXPECT_GT(m.min_obstacle_distance_m, min_clearance_m);
+  ExpectWithinTableII(m);
+}
+
 TEST(ClosedLoop, LaneFollowerDrivesTheDemoRoadOnMujoco) {
   const RunMetrics m = RunScenario("demo_curve", "lane_follower", true);
   EXPECT_TRUE(m.success()) << m.end_reason;
@@ -61,30 +69,18 @@ TEST(ClosedLoop, LatticeTrackerOnTheBicyclePlant) {
 
 TEST(ClosedLoop, LatticeCorridorMpcStackDrivesScenarioAOnMujoco) {
   // The lattice planner, the corridor and the SCP corridor MPC (k = 4) on the MuJoCo Bolt.
-  const RunMetrics m = RunScenario("paper_a", "lattice", true);
-  EXPECT_TRUE(m.success()) << m.end_reason;
-  EXPECT_EQ(m.collisions, 0);
-  EXPECT_GT(m.min_obstacle_distance_m, 0.2);
-  ExpectWithinTableII(m);
+  ExpectSafeArrival(RunScenario("paper_a", "lattice", true), 0.2);
 }
 
 TEST(ClosedLoop, AutopathStackDrivesScenarioAOnMujoco) {
-  const RunMetrics m = RunScenario("paper_a", "autopath", true);
-  EXPECT_TRUE(m.success()) << m.end_reason;
-  EXPECT_EQ(m.collisions, 0);
-  EXPECT_GT(m.min_obstacle_distance_m, 0.2);
-  ExpectWithinTableII(m);
+  ExpectSafeArrival(RunScenario("paper_a", "autopath", true), 0.2);
 }
 
 TEST(ClosedLoop, AutopathStackThreadsScenarioBsGapOnMujoco) {
   // The hybrid planner finds the 2 m passage the lattice cannot; the corridor MPC, constraining the
   // car's whole rectangle, drives it with MuJoCo's contacts counted as collisions (2.0 m for a 1.77 m
   // car: at most 0.115 m a side).
-  const RunMetrics m = RunScenario("paper_b", "autopath", true);
-  EXPECT_TRUE(m.success()) << m.end_reason;
-  EXPECT_EQ(m.collisions, 0);
-  EXPECT_GT(m.min_obstacle_distance_m, 0.0);
-  ExpectWithinTableII(m);
+  ExpectSafeArrival(RunScenario("paper_b", "autopath", true), 0.0);
 }
 
 TEST(ClosedLoop, AutopathStackLaunchesWhereWarmStartsFail) {
