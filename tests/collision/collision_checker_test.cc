@@ -3,9 +3,13 @@
 #include <cmath>
 
 #include "collision/collision_checker.h"
+#include "../support/obstacles.h"
 
 namespace autopath::collision {
 namespace {
+
+using testing::MakeBarrel;
+using testing::MakeBox;
 
 // The Bolt: length 4.306, width 1.770, front overhang 0.86, wheelbase 2.675, so the rear overhang is
 // 0.771 and, with the rear axle at the origin heading +x, the footprint spans x in [-0.771, 3.535] and
@@ -13,27 +17,6 @@ namespace {
 constexpr double kFront = 3.535;
 constexpr double kRear = -0.771;
 constexpr double kSide = 0.885;
-
-Obstacle Barrel(double x, double y, double radius = 0.3) {
-  Obstacle o;
-  o.id = "barrel";
-  o.kind = ObstacleKind::kBarrel;
-  o.pose = {x, y, 0.0};
-  o.radius_m = radius;
-  o.height_m = 0.9;
-  return o;
-}
-
-Obstacle Box(double x, double y, double yaw, double length, double width, ObstacleKind kind = ObstacleKind::kBarricade) {
-  Obstacle o;
-  o.id = "box";
-  o.kind = kind;
-  o.pose = {x, y, yaw};
-  o.length_m = length;
-  o.width_m = width;
-  o.height_m = 1.0;
-  return o;
-}
 
 CollisionChecker Checker(const std::vector<Obstacle>& obstacles, double margin = 0.1) {
   CollisionConfig config;
@@ -51,23 +34,23 @@ TEST(CollisionChecker, FootprintFiguresMatchTheVehicle) {
 
 TEST(CollisionChecker, BarrelAheadTouchingJustInsideMarginAndJustClear) {
   {
-    const CollisionChecker c = Checker({Barrel(kFront + 0.3, 0.0)});   // touching the bumper
+    const CollisionChecker c = Checker({MakeBarrel(kFront + 0.3, 0.0)});   // touching the bumper
     EXPECT_FALSE(c.IsPoseFree({}));
     EXPECT_NEAR(c.Distance({}).distance_m, 0.0, 1e-6);
     EXPECT_EQ(c.Distance({}).obstacle, 0);
   }
   {
-    const CollisionChecker c = Checker({Barrel(kFront + 0.3 + 0.05, 0.0)});   // inside the 0.1 m margin
+    const CollisionChecker c = Checker({MakeBarrel(kFront + 0.3 + 0.05, 0.0)});   // inside the 0.1 m margin
     EXPECT_FALSE(c.IsPoseFree({}));
     EXPECT_NEAR(c.Distance({}).distance_m, 0.05, 1e-6);
   }
   {
-    const CollisionChecker c = Checker({Barrel(kFront + 0.3 + 0.12, 0.0)});   // just clear of it
+    const CollisionChecker c = Checker({MakeBarrel(kFront + 0.3 + 0.12, 0.0)});   // just clear of it
     EXPECT_TRUE(c.IsPoseFree({}));
     EXPECT_NEAR(c.Distance({}).distance_m, 0.12, 1e-6);
   }
   {
-    const CollisionChecker c = Checker({Barrel(kFront + 0.3 - 0.2, 0.0)});   // 0.2 m into the car
+    const CollisionChecker c = Checker({MakeBarrel(kFront + 0.3 - 0.2, 0.0)});   // 0.2 m into the car
     EXPECT_FALSE(c.IsPoseFree({}));
     EXPECT_NEAR(c.Distance({}).distance_m, -0.2, 0.01);
   }
@@ -75,39 +58,40 @@ TEST(CollisionChecker, BarrelAheadTouchingJustInsideMarginAndJustClear) {
 
 TEST(CollisionChecker, BoxBesideAndBehind) {
   // A 1 m cube 0.3 m left of the side, then 0.05 m behind the rear bumper.
-  const CollisionChecker beside = Checker({Box(1.0, kSide + 0.5 + 0.3, 0.0, 1.0, 1.0)});
+  const CollisionChecker beside = Checker({MakeBox(1.0, kSide + 0.5 + 0.3, 0.0, 1.0, 1.0)});
   EXPECT_TRUE(beside.IsPoseFree({}));
   EXPECT_NEAR(beside.Distance({}).distance_m, 0.3, 1e-6);
-  const CollisionChecker behind = Checker({Box(kRear - 0.5 - 0.05, 0.0, 0.0, 1.0, 1.0, ObstacleKind::kSign)});
+  const CollisionChecker behind = Checker({MakeBox(kRear - 0.5 - 0.05, 0.0, 0.0, 1.0, 1.0, ObstacleKind::kSign)});
   EXPECT_FALSE(behind.IsPoseFree({}));
-  EXPECT_TRUE(Checker({Box(kRear - 0.5 - 0.05, 0.0, 0.0, 1.0, 1.0)}, 0.0).IsPoseFree({}));
+  EXPECT_TRUE(Checker({MakeBox(kRear - 0.5 - 0.05, 0.0, 0.0, 1.0, 1.0)}, 0.0).IsPoseFree({}));
   EXPECT_NEAR(behind.Distance({}).distance_m, 0.05, 1e-6);
 }
 
 TEST(CollisionChecker, RotatedCarAndRotatedBox) {
   // Car heading north: the bumper is at y = 3.535, the sides at x = +-0.885.
   const Pose2 north{0.0, 0.0, M_PI_2};
-  const CollisionChecker ahead = Checker({Barrel(0.0, kFront + 0.3 + 0.2)});
+  const CollisionChecker ahead = Checker({MakeBarrel(0.0, kFront + 0.3 + 0.2)});
   EXPECT_TRUE(ahead.IsPoseFree(north));
   EXPECT_NEAR(ahead.Distance(north).distance_m, 0.2, 1e-6);
   EXPECT_FALSE(ahead.IsPoseFree({0.0, 0.3, M_PI_2}));   // 0.3 m further north it overlaps by 0.1
   // A 1 m square turned 45 deg, its corner pointing at the middle of the front bumper.
   const double half_diagonal = std::sqrt(0.5);
-  const CollisionChecker diamond = Checker({Box(kFront + half_diagonal + 0.15, 0.0, M_PI_4, 1.0, 1.0)});
+  const CollisionChecker diamond = Checker({MakeBox(kFront + half_diagonal + 0.15, 0.0, M_PI_4, 1.0, 1.0)});
   EXPECT_TRUE(diamond.IsPoseFree({}));
   EXPECT_NEAR(diamond.Distance({}).distance_m, 0.15, 1e-6);
   // The car turned 30 deg about its rear axle: its front-left corner moves to
   // (3.535 cos 30 - 0.885 sin 30, 3.535 sin 30 + 0.885 cos 30) = (2.619, 2.534).
   const double yaw = M_PI / 6.0;
   const Vec2 corner(kFront * std::cos(yaw) - kSide * std::sin(yaw), kFront * std::sin(yaw) + kSide * std::cos(yaw));
-  const CollisionChecker at_corner = Checker({Barrel(corner.x(), corner.y() + 0.3 + 0.25)});
+  const CollisionChecker at_corner = Checker({MakeBarrel(corner.x(), corner.y() + 0.3 + 0.25)});
   EXPECT_NEAR(at_corner.Distance({0.0, 0.0, yaw}).distance_m, 0.25, 1e-3);
   EXPECT_TRUE(at_corner.IsPoseFree({0.0, 0.0, yaw}));
   EXPECT_FALSE(at_corner.IsPoseFree({0.0, 0.3, yaw}));
 }
 
 TEST(CollisionChecker, NearestOfSeveralObstaclesAndNone) {
-  const CollisionChecker c = Checker({Barrel(20.0, 0.0), Barrel(kFront + 1.3, 0.0), Box(0.0, -5.0, 0.0, 2.0, 2.0)});
+  const CollisionChecker c =
+      Checker({MakeBarrel(20.0, 0.0), MakeBarrel(kFront + 1.3, 0.0), MakeBox(0.0, -5.0, 0.0, 2.0, 2.0)});
   const ObstacleDistance d = c.Distance({});
   EXPECT_EQ(d.obstacle, 1);
   EXPECT_NEAR(d.distance_m, 1.0, 1e-6);
@@ -118,12 +102,12 @@ TEST(CollisionChecker, NearestOfSeveralObstaclesAndNone) {
 
 TEST(CollisionChecker, PathChecksAtTheResolutionAndCounts) {
   const std::vector<Pose2> straight{{0.0, 0.0, 0.0}, {10.0, 0.0, 0.0}, {20.0, 0.0, 0.0}};
-  const CollisionChecker clear = Checker({Barrel(12.0, kSide + 0.3 + 0.15)});
+  const CollisionChecker clear = Checker({MakeBarrel(12.0, kSide + 0.3 + 0.15)});
   EXPECT_TRUE(clear.IsPathFree(straight));
   EXPECT_EQ(clear.pose_checks(), 81);   // every 0.25 m over 20 m, both ends included
   clear.ResetCounters();
   // A barrel that every node of the path clears but the footprint meets between the nodes.
-  const CollisionChecker mid = Checker({Barrel(10.0 + kFront + 3.0, 0.0)});
+  const CollisionChecker mid = Checker({MakeBarrel(10.0 + kFront + 3.0, 0.0)});
   for (const Pose2& p : straight) EXPECT_TRUE(mid.IsPoseFree(p));
   mid.ResetCounters();
   EXPECT_FALSE(mid.IsPathFree(straight));

@@ -13,30 +13,13 @@
 #include "planning/hybrid_planner.h"
 #include "planning/lattice_planner.h"
 #include "test_maps.h"
+#include "../support/obstacles.h"
 
 namespace autopath::planning {
 namespace {
 
-Obstacle Barrel(double x, double y, double radius_m = 0.3) {
-  Obstacle o;
-  o.id = "barrel";
-  o.kind = ObstacleKind::kBarrel;
-  o.pose = {x, y, 0.0};
-  o.radius_m = radius_m;
-  o.height_m = 0.9;
-  return o;
-}
-
-Obstacle Barricade(double x, double y, double length_m, double width_m) {
-  Obstacle o;
-  o.id = "barricade";
-  o.kind = ObstacleKind::kBarricade;
-  o.pose = {x, y, 0.0};
-  o.length_m = length_m;
-  o.width_m = width_m;
-  o.height_m = 1.0;
-  return o;
-}
+using autopath::testing::MakeBarrel;
+using autopath::testing::MakeBox;
 
 // A clock that advances a fixed step each time it is read: budgets end after a known amount of work.
 HybridPlanner::TimeSource StepClock(double step_s) {
@@ -104,7 +87,7 @@ HybridPlannerConfig Config(std::uint64_t seed = 1) {
 // fits past on the right. The lattice has no lane to change to.
 TEST(HybridPlanner, BlockedLaneIsDetouredThroughSamples) {
   const World w(map::BuildProceduralMap(testing::Road(1, 80.0, {map::LineType::kRoadEdge, map::LineType::kRoadEdge})),
-                {Barrel(40.0, 1.75 + 1.2)});
+                {MakeBarrel(40.0, 1.75 + 1.2)});
   const Destination goal{{75.0, 1.75, 0.0}};
   LatticePlanner lattice(w.graph, w.index, w.checker, w.vehicle, w.lattice, {});
   ASSERT_TRUE(lattice.SetDestination(goal));
@@ -122,7 +105,7 @@ TEST(HybridPlanner, BlockedLaneIsDetouredThroughSamples) {
 // A solid line between two lanes: a detour into the other lane would cross it, so there is none.
 TEST(HybridPlanner, SamplesDoNotCrossASolidLine) {
   const World w(map::BuildProceduralMap(testing::Road(2, 80.0, {map::LineType::kRoadEdge, map::LineType::kSolid, map::LineType::kRoadEdge})),
-                {Barricade(40.0, 1.75, 2.0, 3.4)});
+                {MakeBox(40.0, 1.75, 0.0, 2.0, 3.4, ObstacleKind::kBarricade, "barricade")});
   HybridPlannerConfig c = Config();
   c.max_batches = 20;
   const HybridPlanResult r = w.Planner(c, {{75.0, 1.75, 0.0}})->Plan({5.0, 1.75, 0.0});
@@ -132,7 +115,7 @@ TEST(HybridPlanner, SamplesDoNotCrossASolidLine) {
 
 TEST(HybridPlanner, SameSeedSameResultOtherSeedOtherSamples) {
   const World w(map::BuildProceduralMap(testing::Road(1, 80.0, {map::LineType::kRoadEdge, map::LineType::kRoadEdge})),
-                {Barrel(40.0, 1.75 + 1.2)});
+                {MakeBarrel(40.0, 1.75 + 1.2)});
   HybridPlannerConfig c = Config(7);
   c.stop_rule = HybridPlannerConfig::StopRule::kBudget;
   c.max_batches = 6;
@@ -158,7 +141,8 @@ TEST(HybridPlanner, SameSeedSameResultOtherSeedOtherSamples) {
 // The road is closed across both lanes: no path, and the search ends at the budget of a clock that
 // advances 1 ms a read (so the budget is a fixed amount of work), however many samples it drew.
 TEST(HybridPlanner, UnreachableGoalEndsInNoPathAtTheBudget) {
-  const World w(map::BuildProceduralMap(testing::TwoLanes(80.0)), {Barricade(40.0, 3.5, 2.0, 7.4)});
+  const World w(map::BuildProceduralMap(testing::TwoLanes(80.0)),
+                {MakeBox(40.0, 3.5, 0.0, 2.0, 7.4, ObstacleKind::kBarricade, "barricade")});
   HybridPlannerConfig c = Config();
   c.time_budget_s = 0.5;
   const HybridPlanResult r = w.Planner(c, {{75.0, 1.75, 0.0}}, StepClock(1e-3))->Plan({5.0, 1.75, 0.0});
@@ -175,7 +159,7 @@ TEST(HybridPlanner, UnreachableGoalEndsInNoPathAtTheBudget) {
 
 TEST(HybridPlanner, KeepsImprovingWithinTheBudgetAndReportsEachSolution) {
   const World w(map::BuildProceduralMap(testing::Road(1, 80.0, {map::LineType::kRoadEdge, map::LineType::kRoadEdge})),
-                {Barrel(40.0, 1.75 + 1.2)});
+                {MakeBarrel(40.0, 1.75 + 1.2)});
   HybridPlannerConfig c = Config();
   c.stop_rule = HybridPlannerConfig::StopRule::kBudget;
   c.time_budget_s = 0.08;
@@ -205,7 +189,7 @@ TEST(HybridPlanner, StartsFromACarMidLaneChange) {
 }
 
 TEST(HybridPlanner, InvalidStartGoalAndConfig) {
-  const World w(map::BuildProceduralMap(testing::TwoLanes(80.0)), {Barrel(40.0, 1.75)});
+  const World w(map::BuildProceduralMap(testing::TwoLanes(80.0)), {MakeBarrel(40.0, 1.75)});
   HybridPlanner p(w.graph, w.index, w.checker, w.vehicle, w.lattice, Config());
   EXPECT_EQ(p.Plan({5.0, 1.75, 0.0}).status, PlanStatus::kInvalidGoal);
   std::string message;
