@@ -46,10 +46,9 @@ bool PathSupervisor::AheadIsFree(int from_index) const {
   return checker_->IsPathFree(ahead);
 }
 
-PathSupervisor::Start PathSupervisor::ReplanStart(const plant::Measurement& m, bool strayed) const {
+PathSupervisor::Start PathSupervisor::ReplanStart(const plant::Measurement& m, int nearest, bool strayed) const {
   Start start{m.pose, {}};
   if (path_.empty() || strayed || config_.replan_lead_m <= 0.0) return start;
-  const int nearest = Nearest(m.pose.position()).second;
   const double s_start = path_[nearest].s_m + config_.replan_lead_m;
   std::size_t last = nearest;
   while (last + 1 < path_.size() && path_[last].s_m < s_start) ++last;
@@ -72,7 +71,7 @@ PathSupervisor::Update PathSupervisor::Step(double t_s, const plant::Measurement
   Update u;
   const bool new_obstacle = Remember(perceived);
   const bool interval_passed = t_s - last_plan_t_s_ >= config_.min_replan_interval_s;
-  const double distance = path_.empty() ? 0.0 : Nearest(m.pose.position()).first;
+  const auto [distance, nearest] = path_.empty() ? std::pair<double, int>{0.0, 0} : Nearest(m.pose.position());
   const bool strayed = !path_.empty() && distance > config_.stray_threshold_m;
   std::string why;
   if (path_.empty()) {
@@ -87,7 +86,7 @@ PathSupervisor::Update PathSupervisor::Step(double t_s, const plant::Measurement
     u.replanned = true;
     ++plans_;
     last_plan_t_s_ = t_s;
-    const Start start = ReplanStart(m, strayed);
+    const Start start = ReplanStart(m, nearest, strayed);
     u.last_plan = plan_(start.pose);
     std::vector<planning::PathPoint> candidate = start.kept;
     if (u.last_plan.IsSolutionUsable()) {
@@ -96,7 +95,6 @@ PathSupervisor::Update PathSupervisor::Step(double t_s, const plant::Measurement
         candidate.push_back(p);
       }
     }
-    const int nearest = path_.empty() ? 0 : Nearest(m.pose.position()).second;
     const bool keep_current = !path_.empty() && u.last_plan.IsSolutionUsable() && new_obstacle &&
                               AheadIsFree(nearest) &&
                               candidate.back().s_m > path_.back().s_m - path_[nearest].s_m - config_.improvement_threshold_m;

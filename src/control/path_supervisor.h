@@ -72,13 +72,14 @@ class PathSupervisor {
   // The car's distance from the path and the index of the path point nearest it.
   std::pair<double, int> Nearest(const Vec2& p) const;
   bool AheadIsFree(int from_index) const;
-  // The start of a replan and the stretch of the current path kept before it (see above).
+  // The start of a replan and the stretch of the current path kept before it (see above); `nearest`
+  // is the index of the path point nearest the car.
   struct Start {
     Pose2 pose;
     std::vector<planning::PathPoint> kept;   // from the car's nearest point up to the start, s from 0
     double s_m = 0.0;                        // the start's arc length after the kept stretch
   };
-  Start ReplanStart(const plant::Measurement& m, bool strayed) const;
+  Start ReplanStart(const plant::Measurement& m, int nearest, bool strayed) const;
 
   PathSupervisorConfig config_;
   collision::CollisionChecker* checker_;
