@@ -1,4 +1,3 @@
 autopath_module(collision
-  SOURCES collision_checker.cc
-  PUBLIC_DEPS autopath::common
-  PRIVATE_DEPS fcl)
+  SOURCES collision_checker.cc planar_shapes.cc
+  PUBLIC_DEPS autopath::common)

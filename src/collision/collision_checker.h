@@ -1,28 +1,32 @@
 // The vehicle's collision model (issue 4, item 4): the Bolt EUV's footprint rectangle (its real length
 // and width, from VehicleParams) against the roadway items (cylinders for barrels and cones, boxes for
-// barricades, signs and parked cars), with FCL. Poses are rear-axle poses; the footprint's centre is
+// barricades, signs and parked cars), in exact planar geometry. Poses are rear-axle poses; the footprint's centre is
 // rear_axle_to_centre_m() ahead of the rear axle.
 //
 // Choices:
-// - The check is planar. FCL works in 3D, so every shape is extruded to one common height, centred on
-//   the ground plane: FCL's answers are then the planar ones (a low cone cannot be "passed over", and a
-//   penetration is never resolved upwards).
+// - The check is planar and exact: the footprint is a rectangle, a cylinder a circle and a box a
+//   rectangle, compared with the closed forms of collision/planar_shapes.h (rectangle-circle distance
+//   field, separating axes and corner distances for two rectangles). FCL was used before; its signed
+//   distance (libccd EPA) aborted the process on touching and penetrating boxes (FCL issues 322 and
+//   578) and threw on degenerate faces, and its 3-D shapes had to be extruded to be planar.
 // - Free/in-collision checks use the footprint grown by `safety_margin_m` on every side (a rectangle,
 //   so the margin is exact along the sides and slightly conservative at the corners); distance queries
-//   use the real footprint, so the runner's metrics measure what the car touches.
-// - Obstacles sit in a dynamic AABB tree (FCL broad phase); SetObstacles rebuilds it and calls
-//   update(), which FCL needs after objects change (shared/DEPENDENCIES.md, trap 7). FCL's default GJK
-//   solver (GST_LIBCCD) is kept: GST_INDEP gave wrong signs on penetrating box/cylinder pairs.
+//   use the real footprint, so the runner's metrics measure what the car touches. Touching counts as
+//   in collision.
+// - No broad-phase tree: scenarios hold tens of obstacles, and a bounding-circle test per obstacle
+//   (skip it when the circles about the two centres cannot meet, or cannot beat the nearest so far)
+//   costs less than a tree query would.
 // - Counters report how many poses were checked; the planners report them per plan.
-// Not thread-safe (the counters and the query object are mutable state).
+// Not thread-safe (the counter is mutable state).
 #pragma once
 
 #include <cstdint>
 #include <limits>
-#include <memory>
 #include <string>
+#include <variant>
 #include <vector>
 
+#include "collision/planar_shapes.h"
 #include "common/geometry.h"
 #include "common/obstacle.h"
 #include "common/vehicle_params.h"
@@ -41,8 +45,8 @@ struct CollisionConfig {
 
 struct ObstacleDistance {
   // Signed distance from the real footprint to the nearest obstacle surface: positive when clear,
-  // zero when touching, negative when penetrating (by about the penetration depth). +inf with no
-  // obstacles.
+  // zero when touching, negative when penetrating (minus the penetration depth: the shortest
+  // translation that separates them). +inf with no obstacles.
   double distance_m = std::numeric_limits<double>::infinity();
   int obstacle = -1;                 // index into the obstacles given to SetObstacles, -1 if none
 };
@@ -51,9 +55,6 @@ class CollisionChecker {
  public:
   // Throws std::invalid_argument if `config` is not valid (the config layer validates it first).
   CollisionChecker(const VehicleParams& vehicle, const CollisionConfig& config);
-  ~CollisionChecker();
-  CollisionChecker(CollisionChecker&&) noexcept;
-  CollisionChecker& operator=(CollisionChecker&&) noexcept;
 
   // Replaces the obstacle set (e.g. when perception reports new items).
   void SetObstacles(const std::vector<Obstacle>& obstacles);
@@ -67,8 +68,8 @@ class CollisionChecker {
   // the shorter way. Stops at the first pose in collision. A single pose is checked as a pose.
   bool IsPathFree(const std::vector<Pose2>& poses) const;
 
-  // Signed distance of the real footprint at `pose` to the nearest obstacle (see ObstacleDistance).
-  // Never throws: where FCL's signed distance fails on touching shapes, a touching pair reads 0.
+  // Signed distance of the real footprint at `pose` to the nearest obstacle (see ObstacleDistance):
+  // exact to rounding, the penetration depth included. Never throws.
   ObstacleDistance Distance(const Pose2& pose) const;
 
   std::int64_t pose_checks() const { return pose_checks_; }
@@ -78,11 +79,20 @@ class CollisionChecker {
   const VehicleParams& vehicle() const { return vehicle_; }
 
  private:
-  struct Fcl;
+  // An obstacle as a planar shape, with the radius of a circle about its centre that holds it.
+  struct Placed {
+    std::variant<Circle, Rectangle> shape;
+    Vec2 centre;
+    double reach_m = 0.0;
+  };
+
+  // The footprint at rear-axle pose `pose`, grown by `margin_m` on every side.
+  Rectangle Footprint(const Pose2& pose, double margin_m) const;
+
   VehicleParams vehicle_;
   CollisionConfig config_;
   std::vector<Obstacle> obstacles_;
-  std::unique_ptr<Fcl> fcl_;
+  std::vector<Placed> placed_;       // obstacles_ in the same order
   mutable std::int64_t pose_checks_ = 0;
 };
 
