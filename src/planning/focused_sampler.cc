@@ -2,25 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
-#include <limits>
 #include <stdexcept>
 
 namespace autopath::planning {
 namespace {
 
 Pose2 Shifted(const Pose2& p, const Vec2& d) { return {p.x_m + d.x(), p.y_m + d.y(), p.yaw_rad}; }
-
-// The signed distance, or NaN where FCL's penetration solver (libccd EPA) gives up: it throws
-// std::logic_error on a degenerate (zero-area) face of a touching box pair. A NaN step falls back to
-// the minimum step of the searches below, which only makes them slower there.
-double DistanceOrNaN(const collision::CollisionChecker& checker, const Pose2& p) {
-  try {
-    return checker.Distance(p).distance_m;
-  } catch (const std::exception&) {
-    return std::numeric_limits<double>::quiet_NaN();
-  }
-}
 
 }  // namespace
 
@@ -101,8 +88,7 @@ std::optional<double> FocusedSampler::FirstFree(const Pose2& p, const Vec2& dir,
   for (double t = from; t <= to;) {
     const Pose2 q = Shifted(p, t * dir);
     if (checker_->IsPoseFree(q)) return t;
-    const double step = margin - DistanceOrNaN(*checker_, q);
-    t += step > config_.retract_min_step_m ? step : config_.retract_min_step_m;   // NaN: the minimum
+    t += std::max(margin - checker_->Distance(q).distance_m, config_.retract_min_step_m);
   }
   return std::nullopt;
 }
@@ -113,9 +99,8 @@ double FocusedSampler::EndOfFree(const Pose2& p, const Vec2& dir, double from, d
   const double margin = std::sqrt(2.0) * checker_->config().safety_margin_m;
   double t = from;
   while (t < to) {
-    const double clear = DistanceOrNaN(*checker_, Shifted(p, t * dir)) - margin;
-    const double step = clear > config_.retract_min_step_m ? clear : config_.retract_min_step_m;   // NaN: the minimum
-    const double next = std::min(to, t + step);
+    const double clear = checker_->Distance(Shifted(p, t * dir)).distance_m - margin;
+    const double next = std::min(to, t + std::max(clear, config_.retract_min_step_m));
     if (!checker_->IsPoseFree(Shifted(p, next * dir))) return t;
     t = next;
   }

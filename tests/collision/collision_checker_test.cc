@@ -129,7 +129,8 @@ TEST(CollisionChecker, InvalidConfigIsRefused) {
 namespace autopath::collision {
 namespace {
 
-// FCL's signed distance (libccd) can throw on touching boxes; Distance must still answer.
+// Boxes face to face, edge to edge and corner to corner, touching (on which FCL's signed distance, used
+// before, threw): Distance reads 0.
 TEST(CollisionCheckerDistance, TouchingBoxesAnswerWithoutThrowing) {
   const VehicleParams v;
   CollisionChecker checker(v, CollisionConfig{});
