@@ -1,8 +1,8 @@
 cmake_minimum_required(VERSION 3.25)
 project(autopath VERSION 0.1.0 LANGUAGES C CXX)
 
-# C++20 throughout; the CMake configs of OMPL and FCL are used instead of their pkg-config flags,
-# which carry -std=c++14 / -std=c++11 (shared/DEPENDENCIES.md, trap 10).
+# C++20 throughout; OMPL's CMake config is used instead of its pkg-config flags, which carry
+# -std=c++14 (shared/DEPENDENCIES.md, trap 10).
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

@@ -6,7 +6,6 @@ find_package(yaml-cpp REQUIRED)          # 0.7.0: target `yaml-cpp`, no namespac
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(mujoco REQUIRED)            # needs libqhull-dev (trap 1)
-find_package(fcl REQUIRED)               # target `fcl`
 find_package(ompl REQUIRED)              # no target: OMPL_INCLUDE_DIRS / OMPL_LIBRARIES (trap 2)
 find_package(pugixml REQUIRED)
 # Debian ships only a find module, with variables and no target: wrap it in one.

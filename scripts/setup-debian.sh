@@ -9,7 +9,6 @@ packages=(
   libeigen3-dev
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libboost-dev
   coinor-libipopt-dev
-  libfcl-dev
   libosmesa6-dev
   ffmpeg libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libpugixml-dev libgeographiclib-dev
