@@ -2,29 +2,18 @@
 
 #include <cmath>
 
-#include "collision/collision_checker.h"
 #include "../support/obstacles.h"
+#include "bolt_checker.h"
 
 namespace autopath::collision {
 namespace {
 
+using testing::Checker;
+using testing::kFront;
+using testing::kRear;
+using testing::kSide;
 using testing::MakeBarrel;
 using testing::MakeBox;
-
-// The Bolt: length 4.306, width 1.770, front overhang 0.86, wheelbase 2.675, so the rear overhang is
-// 0.771 and, with the rear axle at the origin heading +x, the footprint spans x in [-0.771, 3.535] and
-// y in [-0.885, 0.885].
-constexpr double kFront = 3.535;
-constexpr double kRear = -0.771;
-constexpr double kSide = 0.885;
-
-CollisionChecker Checker(const std::vector<Obstacle>& obstacles, double margin = 0.1) {
-  CollisionConfig config;
-  config.safety_margin_m = margin;
-  CollisionChecker checker(VehicleParams{}, config);
-  checker.SetObstacles(obstacles);
-  return checker;
-}
 
 TEST(CollisionChecker, FootprintFiguresMatchTheVehicle) {
   const VehicleParams v;

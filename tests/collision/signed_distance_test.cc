@@ -18,12 +18,16 @@
 #include <random>
 #include <vector>
 
-#include "collision/collision_checker.h"
 #include "../support/obstacles.h"
+#include "bolt_checker.h"
 
 namespace autopath::collision {
 namespace {
 
+using testing::Checker;
+using testing::kCentre;
+using testing::kFront;
+using testing::kSide;
 using testing::MakeBarrel;
 using testing::MakeBox;
 
@@ -80,14 +84,6 @@ double RefSignedDistance(const RefShape& a, const RefShape& b) {
 }
 
 constexpr double kTolerance = 1e-9;   // metres; both sides are exact to rounding
-
-CollisionChecker Checker(const std::vector<Obstacle>& obstacles, double margin_m = 0.1) {
-  CollisionConfig config;
-  config.safety_margin_m = margin_m;
-  CollisionChecker checker(VehicleParams{}, config);
-  checker.SetObstacles(obstacles);
-  return checker;
-}
 
 // A random obstacle near a random car pose, at a reference signed distance of `target_m` from the real
 // footprint: along a random ray from the footprint's centre, where the distance (convex along the ray,
@@ -197,12 +193,6 @@ TEST(SignedDistance, PosesThatAbortedFcl) {
   EXPECT_EQ(tally.penetrating, 1);
 }
 
-// The Bolt with its rear axle at the origin heading +x spans x in [-0.771, 3.535], y in [-0.885, 0.885]
-// (tests/collision/collision_checker_test.cc).
-constexpr double kFront = 3.535;
-constexpr double kRear = -0.771;
-constexpr double kSide = 0.885;
-constexpr double kCentre = 0.5 * (kFront + kRear);
 
 TEST(SignedDistance, EdgeToEdgeAndCornerToCorner) {
   // A 2 x 1 box whose long edge lies on the car's left side, half of it past the front bumper.
