@@ -14,8 +14,8 @@
 //   use the real footprint, so the runner's metrics measure what the car touches. Touching counts as
 //   in collision.
 // - No broad-phase tree: a bounding-circle test per obstacle skips those that cannot meet or beat the
-//   nearest so far; with 256 obstacles a pose check takes about 0.25 us and a distance 2.3 us, with
-//   FCL's AABB tree 3 and 106 us (tests/collision/collision_bench.cc). Scenarios hold tens.
+//   nearest so far; with 256 obstacles a pose check takes about 0.2 us and a distance 2 us, with
+//   FCL's AABB tree 3 and 100 us (tests/collision/collision_bench.cc). Scenarios hold tens.
 // - Counters report how many poses were checked; the planners report them per plan.
 // Not thread-safe (the counter is mutable state).
 #pragma once
