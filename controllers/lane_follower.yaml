@@ -2,6 +2,7 @@
 # loop. It ignores obstacles. Schema: controllers/README.md.
 type: lane_follower
 rate_hz: 20
+command_latency: {mode: measured}      # when a tick's command reaches a simulated car (README "Latency")
 lane_follower:
   max_start_offset_m: 3.0
   tracker:

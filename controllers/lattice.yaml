@@ -3,6 +3,7 @@
 # stack (sections III-B, III-C). Schema: controllers/README.md.
 type: corridor_mpc
 rate_hz: 20
+command_latency: {mode: measured}      # when a tick's command reaches a simulated car (README "Latency")
 corridor_mpc:
   planner: lattice
   lattice:
@@ -24,6 +25,7 @@ corridor_mpc:
     check_horizon_m: 80.0
     improvement_threshold_m: 1.0
     replan_lead_m: 3.0              # a replan starts on the path, this far ahead of the car
+    planner_latency: {mode: measured}   # when a plan arrives in simulated time (README "Latency")
   corridor:
     search_radius_m: 12.0
     lane_window_m: 10.0

@@ -36,7 +36,7 @@ sim::RunResult RunTrial(const scenario::Scenario& sc, const control::ControllerC
   const sim::World world(sc);
   std::unique_ptr<plant::Plant> plant = MakePlant(plant_name, world.scenario());
   std::unique_ptr<control::Controller> controller = control::MakeController(cc);
-  const sim::RunSetup setup = world.Setup(1.0 / cc.rate_hz, plant.get());
+  const sim::RunSetup setup = world.Setup(cc, plant.get());
   return sim::RunClosedLoop(setup, *plant, *controller);
 }
 

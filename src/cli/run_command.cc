@@ -36,7 +36,7 @@ int Run(const RunArgs& args) {
   const sim::World world(sc);
   std::unique_ptr<plant::Plant> plant = MakePlant(args.plant, world.scenario());
   std::unique_ptr<control::Controller> controller = control::MakeController(controller_config);
-  const sim::RunSetup setup = world.Setup(1.0 / controller_config.rate_hz, plant.get());
+  const sim::RunSetup setup = world.Setup(controller_config, plant.get());
   std::unique_ptr<render::VideoRecorder> recorder;
   std::vector<sim::TickObserver*> observers;
   if (args.video.any()) {

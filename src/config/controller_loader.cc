@@ -63,6 +63,35 @@ collision::CollisionConfig ReadCollision(YamlMap m) {
   return c;
 }
 
+// `latency.planner` / a supervisor's planner_latency: {mode: zero|fixed|modelled|measured, ...}.
+control::PlannerLatency ReadPlannerLatency(YamlMap m) {
+  using Mode = control::PlannerLatency::Mode;
+  control::PlannerLatency c;
+  c.mode = m.GetEnum("mode", std::map<std::string, Mode>{
+                                 {"zero", Mode::kZero}, {"fixed", Mode::kFixed}, {"modelled", Mode::kModelled},
+                                 {"measured", Mode::kMeasured}});
+  const Range seconds = Range::Closed(0.0, 60.0);
+  if (c.mode == Mode::kFixed) c.fixed_s = m.GetDouble("fixed_s", seconds);
+  if (c.mode == Mode::kModelled) {
+    c.base_s = m.GetDouble("base_s", seconds);
+    c.per_check_s = m.GetDouble("per_check_s", Range::Closed(0.0, 1.0));
+    c.per_expansion_s = m.GetDouble("per_expansion_s", Range::Closed(0.0, 1.0));
+  }
+  m.Finish();
+  CheckValid(c, m);
+  return c;
+}
+
+control::CommandLatency ReadCommandLatency(YamlMap m) {
+  using Mode = control::CommandLatency::Mode;
+  control::CommandLatency c;
+  c.mode = m.GetEnum("mode", std::map<std::string, Mode>{
+                                 {"zero", Mode::kZero}, {"fixed", Mode::kFixed}, {"measured", Mode::kMeasured}});
+  if (c.mode == Mode::kFixed) c.fixed_s = m.GetDouble("fixed_s", Range::Closed(0.0, 1.0));
+  m.Finish();
+  return c;
+}
+
 control::PathSupervisorConfig ReadSupervisor(YamlMap m) {
   control::PathSupervisorConfig c;
   c.stray_threshold_m = m.GetDouble("stray_threshold_m", Range{0.0, 20.0, true, false});
@@ -71,6 +100,7 @@ control::PathSupervisorConfig ReadSupervisor(YamlMap m) {
   c.check_horizon_m = m.GetDouble("check_horizon_m", Range{0.0, 1000.0, true, false});
   c.improvement_threshold_m = m.GetDouble("improvement_threshold_m", Range::Closed(0.0, 1000.0));
   c.replan_lead_m = m.GetDouble("replan_lead_m", Range::Closed(0.0, 100.0));
+  c.planner_latency = ReadPlannerLatency(m.Child("planner_latency"));
   m.Finish();
   return c;
 }
@@ -138,6 +168,10 @@ control::ControllerConfig LoadControllerConfigFromString(const std::string& text
                                     {"lattice_tracker", control::ControllerConfig::Type::kLatticeTracker},
                                     {"corridor_mpc", control::ControllerConfig::Type::kCorridorMpc}});
   c.rate_hz = root.GetDouble("rate_hz", Range::Closed(1.0, 200.0));
+  c.command_latency = ReadCommandLatency(root.Child("command_latency"));
+  if (c.command_latency.fixed_s > 1.0 / c.rate_hz) {
+    root.Fail("command_latency", "fixed_s must not exceed the control period (1 / rate_hz)");
+  }
   switch (c.type) {
     case control::ControllerConfig::Type::kLaneFollower: {
       YamlMap lf = root.Child("lane_follower");

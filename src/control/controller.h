@@ -25,6 +25,8 @@ struct ControllerContext {
   const scenario::Scenario* scenario = nullptr;  // outlives the run
   const map::RoadMap* map = nullptr;             // outlives the run
   VehicleParams vehicle;
+  // The stack runs on the wall clock (the car): its computation's latency is real, not modelled.
+  bool real_time = false;
 };
 
 struct TickInput {
@@ -57,6 +59,22 @@ struct TickOutput {
   // Wall time of the optimiser's solve this tick (the corridor MPC's, all SCP iterations), when the
   // stack ran one; the paper's Fig. 7 measures it.
   std::optional<double> solve_time_s;
+  // The latency of a plan whose result the stack took in this tick (planner_worker.h), if one did.
+  std::optional<double> plan_latency_s;
+};
+
+// When a tick's command reaches the car, in simulated time (issue 12, item 1): a command computed
+// from the measurement at t is applied at t + the latency. On a real-time plant the latency is the
+// real one and this is not used. kZero is the idealised loop of the paper's simulator; kMeasured
+// charges the tick's thread CPU time (realistic, not reproducible); kFixed a constant, the default,
+// set in the shipped controller files from the tick's measured p99 (controllers/README.md).
+struct CommandLatency {
+  enum class Mode { kZero, kFixed, kMeasured };
+  Mode mode = Mode::kZero;
+  double fixed_s = 0.0;
+
+  // The latency charged for a tick that took `cpu_s` of thread CPU time.
+  double Of(double cpu_s) const { return mode == Mode::kFixed ? fixed_s : mode == Mode::kMeasured ? cpu_s : 0.0; }
 };
 
 class Controller {

@@ -17,6 +17,7 @@ struct ControllerConfig {
   enum class Type { kLaneFollower, kLatticeTracker, kCorridorMpc };
   Type type = Type::kLaneFollower;
   double rate_hz = 20.0;               // control ticks per second
+  CommandLatency command_latency;      // when the tick's command reaches a simulated car
   LaneFollowerConfig lane_follower;    // when type == kLaneFollower
   LatticeTrackerConfig lattice_tracker;  // when type == kLatticeTracker
   MpcStackConfig corridor_mpc;         // when type == kCorridorMpc

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+
 namespace autopath::control {
 
 LatticeTracker::LatticeTracker(const LatticeTrackerConfig& config, double period_s)
@@ -18,27 +19,37 @@ void LatticeTracker::DoReset(const ControllerContext& context) {
   map_ = context.map;
   supervisor_.reset();
   planner_.reset();
+  plan_checker_.reset();
   checker_.reset();
   index_.reset();
   graph_.emplace(planning::BuildLattice(*context.map, context.vehicle, config_.lattice));
   index_.emplace(*context.map);
   checker_.emplace(context.vehicle, config_.collision);
-  planner_.emplace(*graph_, *index_, *checker_, context.vehicle, config_.lattice, config_.planner);
+  plan_checker_.emplace(context.vehicle, config_.collision);
+  planner_.emplace(*graph_, *index_, *plan_checker_, context.vehicle, config_.lattice, config_.planner);
   const scenario::Goal& goal = context.scenario->goal;
   destination_error_.clear();
   planner_->SetDestination(planning::DestinationOf(goal), &destination_error_);
-  supervisor_.emplace(config_.supervisor, &*checker_,
-                      [this](const Pose2& start) { return planner_->Plan(start); });
+  supervisor_.emplace(
+      config_.supervisor, &*checker_,
+      [this](const Pose2& start, const std::vector<Obstacle>& obstacles) {
+        plan_checker_->SetObstacles(obstacles);
+        return planner_->Plan(start);
+      },
+      context.real_time);
   tracker_.emplace(config_.tracker, context.vehicle, period_s_);
 }
 
 TickOutput LatticeTracker::DoTick(const TickInput& input) {
+  TickOutput out = Step(input);
+  out.plan_latency_s = supervisor_->taken_latency_s();
+  return out;
+}
+
+TickOutput LatticeTracker::Step(const TickInput& input) {
   TickOutput out;
   const PathSupervisor::Update u = supervisor_->Step(input.t_s, input.measurement, input.perceived);
-  if (!u.has_path) {
-    out.status = {ControllerStatus::Code::kFailed, u.message};
-    return out;
-  }
+  if (!u.has_path) return NoPathOutput(u, input.measurement);
   if (u.path_changed) {
     TrackedPath path;
     const std::vector<planning::PathPoint>& points = supervisor_->path();

@@ -35,6 +35,7 @@ class LatticeTracker final : public Controller {
   void DoReset(const ControllerContext& context) override;
   TickOutput DoTick(const TickInput& input) override;
   std::string DoName() const override { return "lattice_tracker"; }
+  TickOutput Step(const TickInput& input);   // the tick before its plan latency is recorded
 
   LatticeTrackerConfig config_;
   double period_s_;
@@ -42,7 +43,8 @@ class LatticeTracker final : public Controller {
   // Built at Reset, in this order (each refers to the ones before).
   std::optional<planning::LatticeGraph> graph_;
   std::optional<map::MapIndex> index_;
-  std::optional<collision::CollisionChecker> checker_;
+  std::optional<collision::CollisionChecker> checker_;        // the supervisor's (control thread)
+  std::optional<collision::CollisionChecker> plan_checker_;   // the planner's (planner thread)
   std::optional<planning::LatticePlanner> planner_;
   std::optional<PathSupervisor> supervisor_;
   std::optional<PathTracker> tracker_;

@@ -36,27 +36,35 @@ void MpcStack::DoReset(const ControllerContext& context) {
   supervisor_.reset();
   lattice_planner_.reset();
   hybrid_planner_.reset();
+  plan_checker_.reset();
   checker_.reset();
   index_.reset();
   graph_.emplace(planning::BuildLattice(*context.map, context.vehicle, config_.lattice));
   index_.emplace(*context.map);
   checker_.emplace(context.vehicle, config_.collision);
+  plan_checker_.emplace(context.vehicle, config_.collision);
   const scenario::Goal& goal = context.scenario->goal;
   const planning::Destination destination = planning::DestinationOf(goal);
-  PathSupervisor::PlanFn plan;
+  PlannerWorker::PlanFn plan;
   if (config_.planner == MpcStackConfig::Planner::kLattice) {
-    lattice_planner_.emplace(*graph_, *index_, *checker_, context.vehicle, config_.lattice, config_.lattice_planner);
+    lattice_planner_.emplace(*graph_, *index_, *plan_checker_, context.vehicle, config_.lattice, config_.lattice_planner);
     lattice_planner_->SetDestination(destination);
-    plan = [this](const Pose2& start) { return lattice_planner_->Plan(start); };
+    plan = [this](const Pose2& start, const std::vector<Obstacle>& obstacles) {
+      plan_checker_->SetObstacles(obstacles);
+      return lattice_planner_->Plan(start);
+    };
   } else {
     planning::HybridPlannerConfig hybrid = config_.hybrid_planner;
     hybrid.seed = context.scenario->seed;
-    hybrid_planner_ = std::make_unique<planning::HybridPlanner>(*graph_, *index_, *checker_, context.vehicle,
+    hybrid_planner_ = std::make_unique<planning::HybridPlanner>(*graph_, *index_, *plan_checker_, context.vehicle,
                                                                 config_.lattice, hybrid);
     hybrid_planner_->SetDestination(destination);
-    plan = [this](const Pose2& start) -> planning::PlanResult { return hybrid_planner_->Plan(start); };
+    plan = [this](const Pose2& start, const std::vector<Obstacle>& obstacles) -> planning::PlanResult {
+      plan_checker_->SetObstacles(obstacles);
+      return hybrid_planner_->Plan(start);
+    };
   }
-  supervisor_.emplace(config_.supervisor, &*checker_, std::move(plan));
+  supervisor_.emplace(config_.supervisor, &*checker_, std::move(plan), context.real_time);
   mpc::SpeedProfile speed = config_.speed;
   speed.arrival_mps = goal.max_speed_mps;
   mpc_ = std::make_unique<mpc::CorridorMpcTracker>(*context.map, config_.mpc, config_.corridor, speed);
@@ -93,6 +101,7 @@ TickOutput MpcStack::Fallback(const TickInput& input, const std::string& why) {
 
 TickOutput MpcStack::DoTick(const TickInput& input) {
   TickOutput out = Step(input);
+  out.plan_latency_s = supervisor_->taken_latency_s();
   if (out.status.ok()) {
     // Whichever produced it (the MPC or the fallback), the command sent holds the limits in time.
     out.command = LimitCommand(out.command, last_command_, input.measurement.speed_mps, vehicle_, period_s_,
@@ -105,11 +114,7 @@ TickOutput MpcStack::DoTick(const TickInput& input) {
 TickOutput MpcStack::Step(const TickInput& input) {
   const plant::Measurement& m = input.measurement;
   const PathSupervisor::Update u = supervisor_->Step(input.t_s, m, input.perceived);
-  if (!u.has_path) {
-    TickOutput out;
-    out.status = {ControllerStatus::Code::kFailed, u.message};
-    return out;
-  }
+  if (!u.has_path) return NoPathOutput(u, m);
   std::string message;
   if (!mpc_->SetPlan(supervisor_->path(), supervisor_->known_obstacles(), &message)) {
     return Fallback(input, "the corridor refused the path: " + message);

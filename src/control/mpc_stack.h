@@ -68,7 +68,8 @@ class MpcStack final : public Controller {
   // Built at Reset, in this order (each refers to the ones before).
   std::optional<planning::LatticeGraph> graph_;
   std::optional<map::MapIndex> index_;
-  std::optional<collision::CollisionChecker> checker_;
+  std::optional<collision::CollisionChecker> checker_;        // the supervisor's (control thread)
+  std::optional<collision::CollisionChecker> plan_checker_;   // the planner's (planner thread)
   std::optional<planning::LatticePlanner> lattice_planner_;
   std::unique_ptr<planning::HybridPlanner> hybrid_planner_;
   std::optional<PathSupervisor> supervisor_;

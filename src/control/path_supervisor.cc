@@ -1,11 +1,21 @@
 #include "control/path_supervisor.h"
 
+#include <algorithm>
 #include <limits>
+#include <optional>
+
+#include "control/stopping.h"
 
 namespace autopath::control {
+namespace {
 
-PathSupervisor::PathSupervisor(const PathSupervisorConfig& config, collision::CollisionChecker* checker, PlanFn plan)
-    : config_(config), checker_(checker), plan_(std::move(plan)) {}
+constexpr double kHoldDecel_mps2 = 1.0;   // a brake request that holds the car at standstill
+
+}  // namespace
+
+PathSupervisor::PathSupervisor(const PathSupervisorConfig& config, collision::CollisionChecker* checker,
+                               PlannerWorker::PlanFn plan, bool real_time)
+    : config_(config), checker_(checker), worker_(std::move(plan), config.planner_latency, real_time) {}
 
 bool PathSupervisor::Remember(const std::vector<Obstacle>& perceived) {
   bool changed = false;
@@ -49,7 +59,8 @@ bool PathSupervisor::AheadIsFree(int from_index) const {
 PathSupervisor::Start PathSupervisor::ReplanStart(const plant::Measurement& m, int nearest, bool strayed) const {
   Start start{m.pose, {}};
   if (path_.empty() || strayed || config_.replan_lead_m <= 0.0) return start;
-  const double s_start = path_[nearest].s_m + config_.replan_lead_m;
+  const double lead_m = config_.replan_lead_m + std::max(0.0, m.speed_mps) * worker_.max_latency_s();
+  const double s_start = path_[nearest].s_m + lead_m;
   std::size_t last = nearest;
   while (last + 1 < path_.size() && path_[last].s_m < s_start) ++last;
   if (path_[last].s_m < s_start) return start;   // the path ends within the lead: plan from the car
@@ -66,56 +77,87 @@ PathSupervisor::Start PathSupervisor::ReplanStart(const plant::Measurement& m, i
   return start;
 }
 
+void PathSupervisor::TakeResult(PlannerWorker::Result result, const Vec2& car, Update* u) {
+  u->replanned = true;
+  u->plan_latency_s = result.latency_s;
+  u->last_plan = std::move(result.plan);
+  const planning::PlanResult& plan = u->last_plan;
+  const Request& rq = request_;
+  std::vector<planning::PathPoint> candidate = rq.start.kept;
+  if (plan.IsSolutionUsable()) {
+    for (planning::PathPoint p : plan.path) {
+      p.s_m += rq.start.s_m;
+      candidate.push_back(p);
+    }
+  }
+  const int nearest = path_.empty() ? 0 : Nearest(car).second;
+  const bool keep_current = !path_.empty() && plan.IsSolutionUsable() && rq.new_obstacle && AheadIsFree(nearest) &&
+                            candidate.back().s_m > path_.back().s_m - path_[rq.nearest].s_m - config_.improvement_threshold_m;
+  if (keep_current) {
+    u->message = "kept the path (" + rq.why + "): still clear, and no shorter one";
+  } else if (plan.IsSolutionUsable()) {
+    path_ = std::move(candidate);
+    u->path_changed = true;
+    u->message = "replanned (" + rq.why + ")";
+  } else {
+    u->message = "plan failed (" + rq.why + "): " + plan.message;
+    // Keep the last good path while it is clear of everything known.
+    if (!path_.empty() && !AheadIsFree(nearest)) {
+      path_.clear();
+      u->message += "; the last path is blocked";
+    }
+  }
+}
+
+void PathSupervisor::TakeDueResult(double t_s, const Vec2& car, Update* u) {
+  if (std::optional<PlannerWorker::Result> result = worker_.Poll(t_s)) {
+    taken_latency_s_ = result->latency_s;
+    TakeResult(std::move(*result), car, u);
+  }
+}
+
 PathSupervisor::Update PathSupervisor::Step(double t_s, const plant::Measurement& m,
                                             const std::vector<Obstacle>& perceived) {
   Update u;
-  const bool new_obstacle = Remember(perceived);
+  taken_latency_s_.reset();
+  // A plan in flight did not know of an obstacle seen now: it is replanned for once the worker is free.
+  if (Remember(perceived)) pending_new_obstacle_ = true;
+  TakeDueResult(t_s, m.pose.position(), &u);
   const bool interval_passed = t_s - last_plan_t_s_ >= config_.min_replan_interval_s;
   const auto [distance, nearest] = path_.empty() ? std::pair<double, int>{0.0, 0} : Nearest(m.pose.position());
   const bool strayed = !path_.empty() && distance > config_.stray_threshold_m;
   std::string why;
   if (path_.empty()) {
     if (plans_ == 0) why = "first plan";
-    else if (interval_passed || new_obstacle) why = "no path yet";
-  } else if (new_obstacle) {
+    else if (interval_passed || pending_new_obstacle_) why = "no path yet";
+  } else if (pending_new_obstacle_) {
     why = "new obstacle seen";
   } else if (strayed && interval_passed) {
     why = "strayed " + std::to_string(distance) + " m from the path";
   }
-  if (!why.empty()) {
-    u.replanned = true;
+  if (!why.empty() && !worker_.busy()) {
+    request_ = {why, pending_new_obstacle_, nearest, ReplanStart(m, nearest, strayed)};
+    worker_.Submit(t_s, request_.start.pose, known_list_);
+    pending_new_obstacle_ = false;
     ++plans_;
     last_plan_t_s_ = t_s;
-    const Start start = ReplanStart(m, nearest, strayed);
-    u.last_plan = plan_(start.pose);
-    std::vector<planning::PathPoint> candidate = start.kept;
-    if (u.last_plan.IsSolutionUsable()) {
-      for (planning::PathPoint p : u.last_plan.path) {
-        p.s_m += start.s_m;
-        candidate.push_back(p);
-      }
-    }
-    const bool keep_current = !path_.empty() && u.last_plan.IsSolutionUsable() && new_obstacle &&
-                              AheadIsFree(nearest) &&
-                              candidate.back().s_m > path_.back().s_m - path_[nearest].s_m - config_.improvement_threshold_m;
-    if (keep_current) {
-      u.message = "kept the path (" + why + "): still clear, and no shorter one";
-    } else if (u.last_plan.IsSolutionUsable()) {
-      path_ = std::move(candidate);
-      u.path_changed = true;
-      u.message = "replanned (" + why + ")";
-    } else {
-      u.message = "plan failed (" + why + "): " + u.last_plan.message;
-      // Keep the last good path while it is clear of everything known.
-      if (!path_.empty() && !AheadIsFree(nearest)) {
-        path_.clear();
-        u.message += "; the last path is blocked";
-      }
-    }
+    TakeDueResult(t_s, m.pose.position(), &u);   // due at once with no latency
   }
+  u.planning = worker_.busy();
   u.has_path = !path_.empty();
-  if (!u.has_path && u.message.empty()) u.message = "no path";
+  if (!u.has_path && u.message.empty()) u.message = u.planning ? "waiting for the planner (" + request_.why + ")" : "no path";
   return u;
+}
+
+TickOutput NoPathOutput(const PathSupervisor::Update& u, const plant::Measurement& m) {
+  TickOutput out;
+  if (u.planning && ControlledStop::Stopped(m)) {
+    out.command = {m.stamp_s, -kHoldDecel_mps2, m.steer_rad};
+    out.status.message = u.message;
+  } else {
+    out.status = {ControllerStatus::Code::kFailed, u.message};
+  }
+  return out;
 }
 
 }  // namespace autopath::control

@@ -17,6 +17,14 @@
 // happened to be. A stray replan, a first plan, or one whose lead stretch is no longer clear starts from
 // the car's pose; replan_lead_m = 0 always does.
 //
+// Planning off the control tick (issue 12, item 1): plans run on a PlannerWorker (planner_worker.h)
+// and arrive after their latency; Step never waits for one on a real-time stack. Until a replan's
+// result arrives the car keeps the path it has (the speed governor holds it to a speed it can stop
+// from before anything now seen on it); a reason to replan that comes up while a plan is in flight
+// (an obstacle seen meanwhile) is kept and submitted the tick the worker is free. The lead of a replan
+// grows by the distance the car covers in the largest planner latency seen so far, so the new path
+// still starts ahead of the car when it arrives.
+//
 // Choices: obstacles are static once seen (the scenarios' items do not move), so memory is keyed by id and
 // a report more than `moved_threshold_m` from the remembered pose counts as new; a stray replan waits
 // `min_replan_interval_s` after the last replan so a car that cannot follow a path does not replan
@@ -25,11 +33,14 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "collision/collision_checker.h"
 #include "common/obstacle.h"
+#include "control/controller.h"
+#include "control/planner_worker.h"
 #include "planning/plan_result.h"
 #include "plant/plant.h"
 
@@ -42,30 +53,36 @@ struct PathSupervisorConfig {
   double check_horizon_m = 80.0;
   double improvement_threshold_m = 1.0;
   double replan_lead_m = 3.0;
+  PlannerLatency planner_latency;    // when a plan's result arrives in simulated time (planner_worker.h)
 };
 
 class PathSupervisor {
  public:
-  using PlanFn = std::function<planning::PlanResult(const Pose2& start)>;
-
-  // `checker` holds the obstacles the planner plans against; the supervisor replaces them with the
-  // remembered ones. Both must outlive the supervisor.
-  PathSupervisor(const PathSupervisorConfig& config, collision::CollisionChecker* checker, PlanFn plan);
+  // `checker` is the supervisor's own (the control thread's): it holds the remembered obstacles for
+  // the checks of the path ahead, and must outlive the supervisor. `plan` runs on the worker with the
+  // remembered obstacles at submit time (planner_worker.h); `real_time`: the stack runs on the wall
+  // clock. Throws std::invalid_argument for an invalid latency.
+  PathSupervisor(const PathSupervisorConfig& config, collision::CollisionChecker* checker, PlannerWorker::PlanFn plan,
+                 bool real_time = false);
 
   struct Update {
-    bool replanned = false;          // a new plan was made this step (it may have failed)
+    bool replanned = false;          // a plan's result arrived this step (it may have failed)
     bool path_changed = false;       // path() is a new path
     bool has_path = false;
+    bool planning = false;           // a plan is in flight
     std::string message;             // why it replanned, or why there is no path
-    planning::PlanResult last_plan;  // the figures of the plan made this step, if any
+    planning::PlanResult last_plan;  // the figures of the plan that arrived this step, if any
+    double plan_latency_s = 0.0;     // that plan's latency (PlannerWorker::Result::latency_s)
   };
 
-  // One control tick: takes in `perceived`, replans if needed.
+  // One control tick: takes in `perceived`, hands over a plan that is due, asks for one if needed.
   Update Step(double t_s, const plant::Measurement& m, const std::vector<Obstacle>& perceived);
 
   const std::vector<planning::PathPoint>& path() const { return path_; }
   const std::vector<Obstacle>& known_obstacles() const { return known_list_; }
   int plans() const { return plans_; }
+  // The latency of the plan whose result the last Step took in, if it took one.
+  std::optional<double> taken_latency_s() const { return taken_latency_s_; }
 
  private:
   bool Remember(const std::vector<Obstacle>& perceived);
@@ -80,15 +97,35 @@ class PathSupervisor {
     double s_m = 0.0;                        // the start's arc length after the kept stretch
   };
   Start ReplanStart(const plant::Measurement& m, int nearest, bool strayed) const;
+  // Takes in a plan's result: the new path, or the current one kept, or none (see the header).
+  void TakeResult(PlannerWorker::Result result, const Vec2& car, Update* u);
+  void TakeDueResult(double t_s, const Vec2& car, Update* u);
+
+  // What a plan in flight was asked for, to take its result in.
+  struct Request {
+    std::string why;
+    bool new_obstacle = false;
+    int nearest = 0;                 // the car's nearest path point then
+    Start start;
+  };
 
   PathSupervisorConfig config_;
   collision::CollisionChecker* checker_;
-  PlanFn plan_;
   std::map<std::string, Obstacle> known_;
   std::vector<Obstacle> known_list_;
   std::vector<planning::PathPoint> path_;
   double last_plan_t_s_ = -1e9;
   int plans_ = 0;
+  std::optional<double> taken_latency_s_;
+  Request request_;                  // the plan in flight, if worker_.busy()
+  std::string pending_why_;          // a reason to replan that came while one was in flight
+  bool pending_new_obstacle_ = false;
+  PlannerWorker worker_;             // last: its thread stops before the state above goes
 };
+
+// What a stack answers on a tick its supervisor has no path: at standstill with the first plan (or a
+// replan) in flight, brakes held and the steering where it is, status ok; otherwise kFailed with the
+// supervisor's reason, and the runner's stop takes the car.
+TickOutput NoPathOutput(const PathSupervisor::Update& u, const plant::Measurement& m);
 
 }  // namespace autopath::control

@@ -33,6 +33,15 @@ struct RunMetrics {
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   int ticks = 0;
+  // The stack's timing (issue 12, item 1). Latencies are what the run charged (simulated, reproducible;
+  // real on a real-time plant); the tick's CPU time is measured (not reproducible), over the ticks the
+  // stack drove.
+  double max_command_latency_s = 0.0;
+  double max_plan_latency_s = 0.0;
+  int plans_taken = 0;
+  double tick_cpu_median_s = 0.0;
+  double tick_cpu_p99_s = 0.0;
+  double tick_cpu_max_s = 0.0;
 
   bool success() const { return reached_goal && collisions == 0; }
 };

@@ -33,7 +33,11 @@ nlohmann::json MetricsToJson(const RunMetrics& m) {
           {"sim_time_s", m.sim_time_s},
           {"wall_time_s", m.wall_time_s},
           {"real_time_factor", m.wall_time_s > 0.0 ? m.sim_time_s / m.wall_time_s : 0.0},
-          {"ticks", m.ticks}};
+          {"ticks", m.ticks},
+          {"max_command_latency_s", m.max_command_latency_s},
+          {"max_plan_latency_s", m.max_plan_latency_s},
+          {"plans_taken", m.plans_taken},
+          {"tick_cpu_s", {{"median", m.tick_cpu_median_s}, {"p99", m.tick_cpu_p99_s}, {"max", m.tick_cpu_max_s}}}};
 }
 
 void WriteFileAtomically(const std::string& path, const std::string& text) {

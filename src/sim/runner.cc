@@ -1,5 +1,8 @@
 #include "sim/runner.h"
 
+#include <time.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -30,6 +33,37 @@ void Accumulate(RunMetrics& r, const TickRecord& now, const TickRecord* prev, co
   r.max_long_jerk_mps3 = std::max(r.max_long_jerk_mps3, std::abs(d.long_jerk_mps3));
   r.max_steering_rate_radps = std::max(r.max_steering_rate_radps, std::abs(d.steering_rate_radps));
   r.max_measured_long_jerk_mps3 = std::max(r.max_measured_long_jerk_mps3, std::abs(d.measured_long_jerk_mps3));
+}
+
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// The value below which a `share` of `values` lie (nearest rank); 0 for none.
+double Quantile(std::vector<double> values, double share) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const auto rank = static_cast<std::size_t>(std::ceil(share * static_cast<double>(values.size())));
+  return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
+}
+
+// The stack's timing over the run: its tick's CPU time, the latencies charged.
+void SummariseTiming(const std::vector<TickRecord>& log, RunMetrics& r) {
+  std::vector<double> cpu;
+  for (const TickRecord& t : log) {
+    if (t.stopping) continue;
+    cpu.push_back(t.tick_cpu_s);
+    r.max_command_latency_s = std::max(r.max_command_latency_s, t.command_latency_s);
+    if (t.plan_latency_s) {
+      ++r.plans_taken;
+      r.max_plan_latency_s = std::max(r.max_plan_latency_s, *t.plan_latency_s);
+    }
+  }
+  r.tick_cpu_median_s = Quantile(cpu, 0.5);
+  r.tick_cpu_p99_s = Quantile(cpu, 0.99);
+  r.tick_cpu_max_s = Quantile(cpu, 1.0);
 }
 
 }  // namespace
@@ -68,7 +102,8 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
   metrics.seed = sc.seed;
 
   plant.Reset({sc.start, sc.start_speed_mps, 0.0});
-  controller.Reset({&sc, setup.map, setup.vehicle});
+  const bool real_time = plant.clock() == plant::ClockKind::kWallClock;
+  controller.Reset({&sc, setup.map, setup.vehicle, real_time});
   control::ControlledStop stop(setup.vehicle, dt, setup.stop_decel_mps2);
   std::optional<std::string> stop_reason;
   plant::Command last_command{0.0, 0.0, 0.0};
@@ -105,7 +140,10 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
       stop.Begin(last_command);
     }
     if (!stop_reason) {
+      const double cpu0 = ThreadCpuSeconds();
       out = controller.Tick({t, m, rec.perceived});
+      rec.tick_cpu_s = ThreadCpuSeconds() - cpu0;
+      if (!real_time) rec.command_latency_s = std::min(setup.command_latency.Of(rec.tick_cpu_s), dt);
       if (!out.status.ok()) {
         stop_reason = "controller failed: " + out.status.message;
         stop.Begin(last_command);
@@ -120,6 +158,7 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
     rec.command = out.command;
     rec.status = out.status.message;
     rec.solve_time_s = out.solve_time_s;
+    rec.plan_latency_s = out.plan_latency_s;
 
     result.log.push_back(rec);
     const std::size_t n = result.log.size();
@@ -139,6 +178,7 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
       metrics.end_reason = "stopped: " + *stop_reason;
       break;
     }
+    if (rec.command_latency_s > 0.0) plant.AdvanceTo(t + rec.command_latency_s);
     plant.Apply(out.command);
     last_command = out.command;
     plant.AdvanceTo(t + dt);
@@ -148,6 +188,7 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
   metrics.ticks = static_cast<int>(result.log.size());
   metrics.sim_time_s = last.t_s;
   metrics.final_goal_distance_m = (last.measurement.pose.position() - sc.goal.pose.position()).norm();
+  SummariseTiming(result.log, metrics);
   metrics.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   for (TickObserver* o : observers) o->OnFinish(metrics);
   return result;

@@ -5,6 +5,10 @@
 // `stale_after_s`, hands the car to a ControlledStop, and the run ends, stopped, with that reason. A plant
 // fault ends the run at once (the plant has stopped commanding). The run also ends when the goal is
 // reached (position, heading and speed within the scenario's tolerances) or the time limit passes.
+// Time does not stand still while the stack computes (issue 12, item 1): on a simulated plant the
+// command computed from the measurement at t is applied at t + its latency (RunSetup::command_latency),
+// the previous command acting until then; on a real-time plant it is applied when the tick returns.
+// The controller's context says which, so its planner's results arrive after a modelled latency too.
 // Obstacle clearance is measured every tick by the supplied function (a collision model); a tick with
 // clearance <= 0, or with a contact the plant reports, is touching; each start of touching is a
 // collision, and a run with any collision fails even if it reaches the goal.
@@ -36,6 +40,9 @@ struct TickRecord {
   bool stopping = false;               // the controlled stop has the car
   std::string status;                  // the controller's message, or the stop's reason
   std::optional<double> solve_time_s;  // the controller's optimiser this tick (control::TickOutput::solve_time_s)
+  double tick_cpu_s = 0.0;             // the controller's tick, thread CPU time (not reproducible)
+  double command_latency_s = 0.0;      // when after t_s the command reached the plant (RunSetup::command_latency)
+  std::optional<double> plan_latency_s;  // a plan the stack took in this tick (control::TickOutput::plan_latency_s)
 };
 
 // The Table III quantities at one tick, signed, as RunMetrics defines them (metrics.h), which keeps
@@ -58,6 +65,9 @@ struct RunSetup {
   double control_period_s = 0.05;
   double stale_after_s = 0.2;          // a measurement older than this triggers the controlled stop
   double stop_decel_mps2 = 2.5;        // the controlled stop's deceleration, below the 3.0 Table II limit for the plants' overshoot
+  // When a tick's command reaches a simulated plant (the controller file's command_latency); a
+  // real-time plant's latency is the real one.
+  control::CommandLatency command_latency;
   perception::SensorMount sensor_mount;
   // Footprint clearance at a rear-axle pose; required.
   std::function<double(const Pose2&)> clearance_m;

@@ -44,4 +44,10 @@ RunSetup World::Setup(double control_period_s, const plant::Plant* plant) const 
   return setup;
 }
 
+RunSetup World::Setup(const control::ControllerConfig& stack, const plant::Plant* plant) const {
+  RunSetup setup = Setup(1.0 / stack.rate_hz, plant);
+  setup.command_latency = stack.command_latency;
+  return setup;
+}
+
 }  // namespace autopath::sim

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "collision/collision_checker.h"
+#include "control/controller_factory.h"
 #include "map/road_map.h"
 #include "scenario/scenario.h"
 #include "sim/runner.h"
@@ -34,6 +35,8 @@ class World {
   // With a MuJoCo plant, the plant's obstacle contacts count as touching too (RunSetup::plant_contact_steps);
   // `plant` must then outlive the setup.
   RunSetup Setup(double control_period_s, const plant::Plant* plant = nullptr) const;
+  // The same for a controller stack: its rate and its command latency.
+  RunSetup Setup(const control::ControllerConfig& stack, const plant::Plant* plant = nullptr) const;
 
  private:
   scenario::Scenario scenario_;

@@ -40,7 +40,8 @@ plant::Measurement At(double x, double y) {
 
 struct Fixture {
   Fixture() : checker(VehicleParams{}, collision::CollisionConfig{}),
-              supervisor(PathSupervisorConfig{}, &checker, [this](const Pose2& s) { return planner(s); }) {}
+              supervisor(PathSupervisorConfig{}, &checker,
+                         [this](const Pose2& s, const std::vector<Obstacle>&) { return planner(s); }) {}
   FakePlanner planner;
   collision::CollisionChecker checker;
   PathSupervisor supervisor;

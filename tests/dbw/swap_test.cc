@@ -70,7 +70,7 @@ Swap RunSwap(const std::string& scenario, const std::string& controller) {
   const scenario::Scenario sc = config::LoadScenario(kRoot + "/scenarios/" + scenario + ".yaml");
   const control::ControllerConfig cc = config::LoadControllerConfig(kRoot + "/controllers/" + controller + ".yaml");
   const sim::World world(sc);
-  const sim::RunSetup setup = world.Setup(1.0 / cc.rate_hz);
+  const sim::RunSetup setup = world.Setup(cc);
   Swap out;
 
   plant::MujocoPlant direct(plant::MujocoPlantConfig{}, sc.obstacles);

@@ -38,7 +38,7 @@ void RunLoop(benchmark::State& state, const std::string& scenario, const std::st
       config::LoadControllerConfig(std::string(AUTOPATH_SOURCE_DIR) + "/controllers/" + controller);
   adjust(&cc);
   const sim::World world(sc);
-  const sim::RunSetup setup = world.Setup(1.0 / cc.rate_hz);
+  const sim::RunSetup setup = world.Setup(cc);
   double sim_s = 0.0, cpu_s = 0.0;
   for (auto _ : state) {
     auto plant = make_plant(sc);

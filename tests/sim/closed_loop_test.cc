@@ -28,7 +28,7 @@ RunMetrics RunScenario(const std::string& scenario, const std::string& controlle
     plant = std::make_unique<plant::BicyclePlant>();
   }
   auto ctrl = control::MakeController(cc);
-  return RunClosedLoop(world.Setup(1.0 / cc.rate_hz, plant.get()), *plant, *ctrl).metrics;
+  return RunClosedLoop(world.Setup(cc, plant.get()), *plant, *ctrl).metrics;
 }
 
 void ExpectWithinTableII(const RunMetrics& m) {
@@ -100,7 +100,7 @@ TEST(ClosedLoop, AutopathStackParksInTheInCarCoursesSlot3OnMujoco) {
   const World world(sc);
   plant::MujocoPlant plant(plant::MujocoPlantConfig{}, sc.obstacles);
   auto ctrl = control::MakeController(cc);
-  const RunResult run = RunClosedLoop(world.Setup(1.0 / cc.rate_hz, &plant), plant, *ctrl);
+  const RunResult run = RunClosedLoop(world.Setup(cc, &plant), plant, *ctrl);
   const RunMetrics& m = run.metrics;
   EXPECT_TRUE(m.success()) << m.end_reason;
   EXPECT_EQ(m.collisions, 0);
