@@ -3,7 +3,7 @@
 # stack (sections III-B, III-C). Schema: controllers/README.md.
 type: corridor_mpc
 rate_hz: 20
-command_latency: {mode: measured}      # when a tick's command reaches a simulated car (README "Latency")
+command_latency: {mode: fixed, fixed_s: 0.02}   # simulated; the MPC tick's p95 on an idle machine is 17 ms (README "Latency")
 corridor_mpc:
   planner: lattice
   lattice:
@@ -25,7 +25,7 @@ corridor_mpc:
     check_horizon_m: 80.0
     improvement_threshold_m: 1.0
     replan_lead_m: 3.0              # a replan starts on the path, this far ahead of the car
-    planner_latency: {mode: measured}   # when a plan arrives in simulated time (README "Latency")
+    planner_latency: {mode: modelled, base_s: 0.0, per_check_s: 6.0e-6, per_expansion_s: 0.0}   # simulated: about 6 us of CPU a footprint check, fitted to measured plans (README "Latency")
   corridor:
     search_radius_m: 12.0
     lane_window_m: 10.0

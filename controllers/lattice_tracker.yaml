@@ -3,7 +3,7 @@
 # "Lattice" baseline, with a path tracker in place of the corridor MPC. Schema: controllers/README.md.
 type: lattice_tracker
 rate_hz: 20
-command_latency: {mode: measured}      # when a tick's command reaches a simulated car (README "Latency")
+command_latency: {mode: fixed, fixed_s: 0.001}   # simulated; a pure-pursuit tick takes well under 1 ms (README "Latency")
 lattice_tracker:
   tracker:
     lookahead_min_m: 4.0
@@ -34,4 +34,4 @@ lattice_tracker:
     check_horizon_m: 80.0
     improvement_threshold_m: 1.0
     replan_lead_m: 3.0              # a replan starts on the path, this far ahead of the car
-    planner_latency: {mode: measured}   # when a plan arrives in simulated time (README "Latency")
+    planner_latency: {mode: modelled, base_s: 0.0, per_check_s: 6.0e-6, per_expansion_s: 0.0}   # simulated: about 6 us of CPU a footprint check, fitted to measured plans (README "Latency")
