@@ -191,7 +191,7 @@ std::unique_ptr<plant::Plant> MakeDbwPlant() {
   dbw::DbwVehicleConfig config = config::LoadDbwVehicleConfig(ResolveVehicle(a.vehicle, "--dbw-vehicle"));
   std::unique_ptr<dbw::Bus> bus = OpenBus(a.bus);
   auto pose = dbw::UdpPoseChannel::Receiver(dbw::ParseUdpUrl(a.pose, "--pose"));
-  return std::make_unique<dbw::DbwPlant>(std::move(config), dbw::DbwPlantOptions{}, std::move(bus), std::move(pose),
+  return std::make_unique<dbw::DbwPlant>(std::move(config), dbw::DbwPlantOptions{.link_thread = true}, std::move(bus), std::move(pose),
                                          std::make_unique<dbw::WallClock>());
 }
 

@@ -7,6 +7,8 @@
 namespace autopath::control {
 namespace {
 
+constexpr double kRealTimeBudgetShare = 0.6;   // of the control period, for the MPC's solve on the car
+
 void CopyVisuals(const mpc::TrackerOutput& t, Visuals* v) {
   v->path = t.path;
   v->corridor_left = t.corridor_left;
@@ -68,6 +70,8 @@ void MpcStack::DoReset(const ControllerContext& context) {
   mpc::SpeedProfile speed = config_.speed;
   speed.arrival_mps = goal.max_speed_mps;
   mpc_ = std::make_unique<mpc::CorridorMpcTracker>(*context.map, config_.mpc, config_.corridor, speed);
+  // On the car a tick must not hold the command past its period (see the header).
+  if (context.real_time) mpc_->SetTickBudget(kRealTimeBudgetShare * period_s_);
   fallback_.emplace(config_.fallback_tracker, context.vehicle, period_s_);
   last_command_ = {};
   last_good_mpc_t_s_ = -1.0;

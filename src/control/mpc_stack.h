@@ -5,6 +5,12 @@
 // (sections III-B and III-C) turning the path into a trajectory and its commands. The hybrid planner
 // is seeded with the scenario's seed, so a run is reproducible for a seed.
 //
+// Real time (issue 12, item 1): the planner runs beside the tick (path_supervisor.h, planner_worker.h);
+// on a real-time stack (the car) the MPC's solve gets 60 % of the control period as its wall-clock
+// budget (CorridorMpc::SetTickBudget), the rest left for the corridor, the limits and the link; a tick
+// whose solve cannot finish in it falls back as a failed solve does. In simulation there is no budget:
+// the tick's cost is charged as the command's latency instead, so runs stay reproducible.
+//
 // Fallbacks, as the brief asks: when the MPC fails on a tick, the car follows the last good MPC
 // trajectory with the path tracker while that trajectory lasts and at most `mpc_failure_grace_s`; when
 // the planner has no path (or the grace runs out), the stack reports kFailed with the reason and the

@@ -13,6 +13,8 @@ namespace {
 constexpr double kEchoHistoryS = 4.0;
 // Times within this of each other count as equal (plant time is a difference of clock readings).
 constexpr double kTimeEpsS = 1e-9;
+// The link thread wakes at least this often to check its timeouts.
+constexpr double kLinkPollS = 0.002;
 
 const char* ReportName(std::uint32_t message_id) {
   const MessageSpec* m = FindMessage(message_id);
@@ -63,9 +65,51 @@ DbwPlant::DbwPlant(DbwVehicleConfig config, DbwPlantOptions options, std::unique
   owned_clock_ = std::move(clock);
 }
 
-double DbwPlant::DoTime() const { return phase_ == Phase::kIdle ? 0.0 : clock_.Now() - t0_; }
+DbwPlant::~DbwPlant() { StopLink(); }
+
+void DbwPlant::StopLink() {
+  if (!link_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    link_stop_ = true;
+  }
+  link_.join();
+  link_stop_ = false;
+}
+
+bool DbwPlant::engaged() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return phase_ == Phase::kEngaged;
+}
+
+DbwLinkStats DbwPlant::stats() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return stats_;
+}
+
+plant::Measurement DbwPlant::DoMeasure() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return measurement_;
+}
+
+plant::PlantStatus DbwPlant::DoStatus() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return status_;
+}
+
+void DbwPlant::DoRefuse(const std::string& reason) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Fault(reason);
+}
+
+double DbwPlant::DoTime() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return phase_ == Phase::kIdle ? 0.0 : clock_.Now() - t0_;
+}
 
 void DbwPlant::DoReset(const plant::VehicleState& state) {
+  StopLink();
+  std::unique_lock<std::mutex> lock(mutex_);
   t0_ = clock_.Now();
   phase_ = Phase::kDisabling;
   phase_start_s_ = 0.0;
@@ -98,11 +142,32 @@ void DbwPlant::DoReset(const plant::VehicleState& state) {
   }
   while (pose_.Poll()) {
   }
+  lock.unlock();
+  if (options_.link_thread) link_ = std::thread([this] { LinkLoop(); });
 }
 
 void DbwPlant::DoApply(const plant::Command& command) {
+  std::lock_guard<std::mutex> lock(mutex_);
   command_ = command;
   have_command_ = true;
+}
+
+void DbwPlant::LinkLoop() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!link_stop_) {
+    const double now_s = clock_.Now() - t0_;
+    Service(now_s);
+    const double wait_s = std::clamp(NextWake(now_s + kLinkPollS) - now_s, 0.0, kLinkPollS);
+    lock.unlock();
+    CanFrame frame;
+    const ReceiveResult r = bus_.Receive(&frame, wait_s);
+    lock.lock();
+    if (r == ReceiveResult::kFrame) {
+      HandleFrame(frame, clock_.Now() - t0_);
+    } else if (r == ReceiveResult::kError && phase_ != Phase::kIdle) {
+      Fault("bus receive error on " + bus_.name() + ": " + bus_.last_error());
+    }
+  }
 }
 
 void DbwPlant::Fault(const std::string& reason) {
@@ -113,6 +178,10 @@ void DbwPlant::Fault(const std::string& reason) {
 }
 
 void DbwPlant::DoAdvanceTo(double t_s) {
+  if (link_.joinable()) {
+    clock_.SleepUntil(t0_ + t_s);   // the link thread does the rest
+    return;
+  }
   while (true) {
     const double now_s = clock_.Now() - t0_;
     Service(now_s);

@@ -32,6 +32,16 @@
 //  - a command timeout: the newest Apply()'d command is older than command_timeout_s (the stack died);
 //  - the handshake did not finish within enable_timeout_s; a bus send error.
 //
+// The link thread (DbwPlantOptions::link_thread, what the command-line program and the car use): the
+// bus is serviced on a thread of the plant's own, so the 30 Hz bursts go out every period and the reports
+// are watched whatever the stack's tick costs; Apply() only posts the newest command and AdvanceTo()
+// only waits. The car's command timeout then guards the link, and `command_timeout_s` the stack (a stack
+// that stops applying commands faults the plant). The PACMod3 timeout of 3 periods (100 ms) is far below
+// a corridor-MPC tick on a loaded core, and the issue-12 runs tripped it while the stack computed: a
+// drive-by-wire node that sends only when its caller gets round to it is the design error, not the
+// timeout. Without the thread (tests on a ManualClock) the bus is serviced inside AdvanceTo, step by
+// step, as before. Every public call is safe against the link thread.
+//
 // Measurement: pose, lateral speed, yaw rate and accelerations from the newest pose sample, speed from
 // VEHICLE_SPEED_RPT, road-wheel angle from STEERING_RPT OUTPUT_VALUE / (sign * ratio), wheel speeds from
 // WHEEL_SPEED_RPT (axle 1 = front). Its stamp is the plant time the newest pose sample arrived.
@@ -43,6 +53,8 @@
 #include <deque>
 #include <map>
 #include <memory>
+#include <mutex>
+#include <thread>
 #include <string>
 #include <vector>
 
@@ -61,6 +73,7 @@ struct DbwPlantOptions {
   double command_timeout_s = 0.5;   // the stack must Apply() a command at least this often
   double pose_timeout_s = 0.2;
   int disable_periods = 2;          // ENABLE=0 bursts before the first ENABLE=1
+  bool link_thread = false;         // service the bus on a thread of its own (see the header)
 };
 
 // What the adapter measured of its own link, for the figures of issue 7.
@@ -80,8 +93,10 @@ class DbwPlant final : public plant::Plant {
   DbwPlant(DbwVehicleConfig config, DbwPlantOptions options, std::unique_ptr<Bus> bus,
            std::unique_ptr<PoseChannel> pose, std::unique_ptr<Clock> clock);
 
-  bool engaged() const { return phase_ == Phase::kEngaged; }
-  const DbwLinkStats& stats() const { return stats_; }
+  ~DbwPlant() override;
+
+  bool engaged() const;
+  DbwLinkStats stats() const;
   const DbwVehicleConfig& config() const { return config_; }
 
  private:
@@ -90,12 +105,12 @@ class DbwPlant final : public plant::Plant {
   void DoReset(const plant::VehicleState& state) override;
   void DoApply(const plant::Command& command) override;
   void DoAdvanceTo(double t_s) override;
-  plant::Measurement DoMeasure() const override { return measurement_; }
-  plant::PlantStatus DoStatus() const override { return status_; }
+  plant::Measurement DoMeasure() const override;
+  plant::PlantStatus DoStatus() const override;
   double DoTime() const override;
   plant::ClockKind DoClock() const override { return plant::ClockKind::kWallClock; }
   std::string DoName() const override { return "dbw"; }
-  void DoRefuse(const std::string& reason) override { Fault(reason); }
+  void DoRefuse(const std::string& reason) override;
 
   void Fault(const std::string& reason);
   void Service(double now_s);                  // one pass: receive, check, send what is due
@@ -106,6 +121,8 @@ class DbwPlant final : public plant::Plant {
   void SendDue(double now_s);
   double NextWake(double target_s) const;
   double FrameDue() const;   // when the outbox's front frame may leave
+  void LinkLoop();           // the link thread's body: Service and receive until told to stop
+  void StopLink();
 
   std::unique_ptr<Bus> owned_bus_;            // set only by the owning constructor
   std::unique_ptr<PoseChannel> owned_pose_;
@@ -148,6 +165,11 @@ class DbwPlant final : public plant::Plant {
   bool have_echo_ = false;
 
   DbwLinkStats stats_;
+
+  // Guards everything above against the link thread (when there is one).
+  mutable std::mutex mutex_;
+  bool link_stop_ = false;
+  std::thread link_;
 };
 
 }  // namespace autopath::dbw

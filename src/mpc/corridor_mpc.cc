@@ -268,13 +268,22 @@ void CorridorMpc::Fill(const std::vector<double>& z, const MpcState& start, MpcR
   }
 }
 
+bool CorridorMpc::BudgetSpent(Clock::time_point t_tick) const {
+  return tick_budget_s_ > 0.0 && Seconds(t_tick) >= tick_budget_s_;
+}
+
 MpcResult CorridorMpc::Solve(const MpcState& start, double previous_accel_mps2,
                              const std::vector<ReferencePoint>& reference, const corridor::Corridor& corridor) {
-  MpcResult result = SolveOnce(start, previous_accel_mps2, reference, corridor);
+  const auto t_tick = Clock::now();
+  MpcResult result = SolveOnce(start, previous_accel_mps2, reference, corridor, t_tick);
   if (!result.warm_started || result.IsSolutionUsable() || result.status == MpcStatus::kInvalidInput) return result;
+  if (BudgetSpent(t_tick)) {
+    result.message += "; the tick budget is spent: the next tick starts cold";
+    return result;
+  }
   // A warm start that did not solve: the same tick again from a cold start.
   ResetWarmStart();
-  MpcResult cold = SolveOnce(start, previous_accel_mps2, reference, corridor);
+  MpcResult cold = SolveOnce(start, previous_accel_mps2, reference, corridor, t_tick);
   cold.message = "warm start failed (" + result.message + "); cold start: " + cold.message;
   cold.retried_cold = true;
   cold.solve_time_s += result.solve_time_s;
@@ -283,7 +292,8 @@ MpcResult CorridorMpc::Solve(const MpcState& start, double previous_accel_mps2,
 }
 
 MpcResult CorridorMpc::SolveOnce(const MpcState& start_in, double previous_accel_mps2,
-                                 const std::vector<ReferencePoint>& reference, const corridor::Corridor& corridor) {
+                                 const std::vector<ReferencePoint>& reference, const corridor::Corridor& corridor,
+                                 Clock::time_point t_tick) {
   const auto t0 = Clock::now();
   MpcResult result;
   const int N = config_.horizon;
@@ -341,6 +351,10 @@ MpcResult CorridorMpc::SolveOnce(const MpcState& start_in, double previous_accel
     bool solved_any = false;
     Ipopt::OptionsList& o = *solver_->app->Options();
     for (int it = 0; it < config_.scp_iterations; ++it) {
+      if (solved_any && BudgetSpent(t_tick)) {
+        result.message = std::to_string(it) + " SCP iteration(s), stopped at the tick budget";
+        break;
+      }
       MpcIteration record;
       for (int k = 0; k < N; ++k) {
         CorridorNlp::Stage& s = nlp.stages[k];

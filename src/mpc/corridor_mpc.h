@@ -52,6 +52,7 @@
 // when the restoration phase runs with Mehrotra's algorithm. Solve never throws. Not thread-safe.
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -136,6 +137,14 @@ class CorridorMpc {
   // Forgets the warm start (a new plan, a reset).
   void ResetWarmStart();
 
+  // A real-time stack's wall-clock budget for one Solve (0, the default: none). Once it is spent the
+  // SCP loop stops and keeps the last accepted iterate ("stopped at the tick budget"), and a failed
+  // warm start is not retried cold in the same tick (the next tick starts cold: a failed tick keeps
+  // no warm start). On the car a tick so never holds the command past its period; in simulation no
+  // budget is set, so runs are reproducible, and the tick's cost is charged as its command latency
+  // (sim/runner.h) and reported.
+  void SetTickBudget(double seconds) { tick_budget_s_ = seconds; }
+
   const MpcConfig& config() const { return config_; }
   int horizon() const { return config_.horizon; }
 
@@ -143,8 +152,10 @@ class CorridorMpc {
 
  private:
   struct Solver;
+  // `t_tick` is when the tick's Solve began (for the tick budget).
   MpcResult SolveOnce(const MpcState& start, double previous_accel_mps2, const std::vector<ReferencePoint>& reference,
-                      const corridor::Corridor& corridor);
+                      const corridor::Corridor& corridor, std::chrono::steady_clock::time_point t_tick);
+  bool BudgetSpent(std::chrono::steady_clock::time_point t_tick) const;
   void ColdGuess(const MpcState& start, const std::vector<ReferencePoint>& reference);
   bool ShiftWarmStart(const MpcState& start);
   std::vector<Pose2> Centres(const std::vector<double>& z) const;
@@ -154,6 +165,7 @@ class CorridorMpc {
   void Fill(const std::vector<double>& z, const MpcState& start, MpcResult* result) const;
 
   MpcConfig config_;
+  double tick_budget_s_ = 0.0;
   std::unique_ptr<Solver> solver_;
   // The last accepted solution and its multipliers (the warm start of the next tick).
   bool have_warm_ = false;

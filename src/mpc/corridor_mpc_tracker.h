@@ -65,6 +65,7 @@ class CorridorMpcTracker {
   TrackerOutput Tick(const MpcState& measured, double previous_accel_mps2);
 
   const CorridorMpc& mpc() const { return *mpc_; }
+  void SetTickBudget(double seconds) { mpc_->SetTickBudget(seconds); }   // CorridorMpc::SetTickBudget
   const corridor::Corridor& corridor() const { return *corridor_; }
 
  private:

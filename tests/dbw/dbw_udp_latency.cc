@@ -61,11 +61,12 @@ int main(int argc, char** argv) {
     std::printf("plant faulted: %s\n", plant.status().reason.c_str());
     return 1;
   }
-  const auto& lat = plant.stats().echo_latency_s;
+  const DbwLinkStats stats = plant.stats();
+  const std::vector<double>& lat = stats.echo_latency_s;
   std::printf("UDP loopback, %.0f s: command-to-report latency over %zu samples: median %.2f ms, p99 %.2f ms, max %.2f ms\n",
               seconds, lat.size(), Percentile(lat, 0.5) * 1e3, Percentile(lat, 0.99) * 1e3,
               Percentile(lat, 1.0) * 1e3);
   PrintIntervals("STEERING_CMD arrivals at the car", car.vehicle().stats().steering_cmd_arrivals_s, config.command_period_s);
-  PrintIntervals("command bursts at the adapter", plant.stats().burst_times_s, config.command_period_s);
+  PrintIntervals("command bursts at the adapter", stats.burst_times_s, config.command_period_s);
   return 0;
 }

@@ -3,8 +3,10 @@
 // Both must reach the goal with no collision, and differ by less than 0.5 m at the worst point: on
 // scenario A with the aUToPath stack (hybrid planner, corridor, SCP MPC; replanning as items come into
 // view) and on a fixed path with the lane follower. The worst difference is printed (and recorded as a
-// test property). The tests run alone (ctest RUN_SERIAL). The wall-clock run widens the link timeouts
-// to 10 periods (see realtime_emulator.h): a scheduling hiccup is not what this test is about.
+// test property). The tests run alone (ctest RUN_SERIAL). The vehicle file's timeouts are used as
+// shipped (3 periods, 100 ms): the adapter services the link on its own thread (dbw_plant.h) and the
+// planner runs beside the control tick (control/planner_worker.h), so neither a replan nor an MPC solve
+// holds the command bursts up.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -78,8 +80,6 @@ Swap RunSwap(const std::string& scenario, const std::string& controller) {
   out.direct = sim::RunClosedLoop(setup, direct, *controller_a);
 
   out.config = config::LoadDbwVehicleConfig(kRoot + "/models/vehicles/bolt_euv_2022_dbw.yaml");
-  out.config.timeout_periods = 10;
-  out.config.enable_timeout_s = 3.0;
   plant::MujocoPlant emulated(plant::MujocoPlantConfig{}, sc.obstacles);
   dbw::VehicleSideOptions car_options;
   car_options.vehicle = out.config;
@@ -95,7 +95,7 @@ Swap RunSwap(const std::string& scenario, const std::string& controller) {
 
   auto bus = dbw::UdpBus::Connect({"127.0.0.1", car_bus->local_port()});
   dbw::WallClock clock;
-  dbw::DbwPlant dbw_plant(out.config, {.command_timeout_s = 1.0, .pose_timeout_s = 0.5}, *bus, *pose_rx, clock);
+  dbw::DbwPlant dbw_plant(out.config, {.link_thread = true}, *bus, *pose_rx, clock);
   auto controller_b = control::MakeController(cc);
   out.dbw = sim::RunClosedLoop(setup, dbw_plant, *controller_b);
   stop = true;
