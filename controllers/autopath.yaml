@@ -76,6 +76,10 @@ corridor_mpc:
     cruise_mps: 10.0
     lat_accel_fraction: 0.7
     stop_decel_mps2: 1.0
+  stop_governor:                    # the speed reference stays one the car can stop from (jerk-limited)
+    decel_mps2: 2.5                 # the runner's comfort stop: below Table II's 3.0 for the plants' overshoot
+    jerk_mps3: 0.9                  # Table II
+    margin_m: 1.0                   # before the first blocked or unseen point of the path
   fallback_tracker:
     lookahead_min_m: 4.0
     lookahead_time_s: 0.5

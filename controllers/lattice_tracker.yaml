@@ -33,3 +33,7 @@ lattice_tracker:
     check_horizon_m: 80.0
     improvement_threshold_m: 1.0
     replan_lead_m: 3.0              # a replan starts on the path, this far ahead of the car
+  stop_governor:                    # the speed reference stays one the car can stop from (jerk-limited)
+    decel_mps2: 2.5                 # the runner's comfort stop: below Table II's 3.0 for the plants' overshoot
+    jerk_mps3: 0.9                  # Table II
+    margin_m: 1.0                   # before the first blocked or unseen point of the path

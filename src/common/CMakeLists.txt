@@ -1,3 +1,3 @@
 autopath_module(common
-  SOURCES input_error.cc obstacle.cc output_file.cc
+  SOURCES braking.cc input_error.cc obstacle.cc output_file.cc
   PUBLIC_DEPS Eigen3::Eigen)

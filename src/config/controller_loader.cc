@@ -75,6 +75,16 @@ control::PathSupervisorConfig ReadSupervisor(YamlMap m) {
   return c;
 }
 
+control::StopGovernorConfig ReadGovernor(YamlMap m) {
+  control::StopGovernorConfig c;
+  c.brake.decel_mps2 = m.GetDouble("decel_mps2", Range{0.0, 3.0, true, false});
+  c.brake.jerk_mps3 = m.GetDouble("jerk_mps3", Range{0.0, 10.0, true, false});
+  c.margin_m = m.GetDouble("margin_m", Range::Closed(0.0, 20.0));
+  m.Finish();
+  CheckValid(c, m);
+  return c;
+}
+
 planning::FocusedSamplerConfig ReadSampler(YamlMap m) {
   planning::FocusedSamplerConfig c;
   c.sigma_long_m = m.GetDouble("sigma_long_m", Range{0.0, 50.0, true, false});
@@ -154,6 +164,7 @@ control::ControllerConfig LoadControllerConfigFromString(const std::string& text
       t.planner = ReadPlanner(lt.Child("planner"));
       t.collision = ReadCollision(lt.Child("collision"));
       t.supervisor = ReadSupervisor(lt.Child("supervisor"));
+      t.governor = ReadGovernor(lt.Child("stop_governor"));
       lt.Finish();
       break;
     }
@@ -174,6 +185,7 @@ control::ControllerConfig LoadControllerConfigFromString(const std::string& text
       t.corridor = ReadCorridorConfig(cm.Child("corridor"));
       t.mpc = ReadMpcConfig(cm.Child("mpc"), VehicleParams{});
       t.speed = ReadSpeedProfile(cm.Child("speed"));
+      t.governor = ReadGovernor(cm.Child("stop_governor"));
       t.fallback_tracker = ReadTracker(cm.Child("fallback_tracker"));
       t.mpc_failure_grace_s = cm.GetDouble("mpc_failure_grace_s", Range::Closed(0.0, 10.0));
       cm.Finish();

@@ -4,7 +4,8 @@
 // built by MakeController (controller_factory.h).
 //
 // Ticks never throw: a stack that cannot go on says so in its status (kFailed with a message); the runner
-// then brakes the car to a controlled stop (control/stopping.h) and reports the reason.
+// then brings the car to a minimum-risk stop along the last path the stack followed (control/stopping.h,
+// TickOutput::stop_path), keeps ticking the stack, and hands the car back when it reports ok again.
 #pragma once
 
 #include <memory>
@@ -16,6 +17,7 @@
 #include "common/obstacle.h"
 #include "common/vehicle_params.h"
 #include "map/road_map.h"
+#include "perception/perception.h"
 #include "plant/plant.h"
 #include "scenario/scenario.h"
 
@@ -25,6 +27,7 @@ struct ControllerContext {
   const scenario::Scenario* scenario = nullptr;  // outlives the run
   const map::RoadMap* map = nullptr;             // outlives the run
   VehicleParams vehicle;
+  perception::SensorMount sensor_mount;          // where the sensor perception reports from sits
 };
 
 struct TickInput {
@@ -57,6 +60,9 @@ struct TickOutput {
   // Wall time of the optimiser's solve this tick (the corridor MPC's, all SCP iterations), when the
   // stack ran one; the paper's Fig. 7 measures it.
   std::optional<double> solve_time_s;
+  // The rear-axle poses of the path the stack is following (its last valid path), whenever it has
+  // one: what the runner's minimum-risk stop steers along if the stack fails (issue 12, item 3).
+  std::vector<Pose2> stop_path;
 };
 
 class Controller {

@@ -95,6 +95,7 @@ TickOutput LaneFollower::DoTick(const TickInput& input) {
     return out;
   }
   out.command = tracker_->Track(input.measurement);
+  out.stop_path = tracker_->path().poses;
   out.status.message = "following the lane, " + std::to_string(static_cast<int>(tracker_->remaining_m())) + " m to go";
   for (const Pose2& p : tracker_->path().poses) out.visuals.path.push_back(p.position());
   return out;

@@ -1,6 +1,8 @@
 // The testbed's lane follower: drives the lane the car starts in, through the lanes' successors, to
 // the map point nearest the goal, with a PathTracker (pure pursuit and a speed profile). It ignores
 // obstacles: it is the simplest real end-to-end controller, for the testbed before a planner drives.
+// So it has no stop governor either (it knows no obstacle to stop before); its lane route is its stop
+// path.
 #pragma once
 
 #include <memory>

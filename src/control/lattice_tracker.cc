@@ -7,7 +7,8 @@ namespace autopath::control {
 LatticeTracker::LatticeTracker(const LatticeTrackerConfig& config, double period_s)
     : config_(config), period_s_(period_s) {
   std::string error;
-  if (!config.lattice.IsValid(&error) || !config.planner.IsValid(&error) || !config.collision.IsValid(&error)) {
+  if (!config.lattice.IsValid(&error) || !config.planner.IsValid(&error) || !config.collision.IsValid(&error) ||
+      !config.governor.IsValid(&error)) {
     throw std::invalid_argument("LatticeTracker: " + error);
   }
 }
@@ -30,6 +31,7 @@ void LatticeTracker::DoReset(const ControllerContext& context) {
   supervisor_.emplace(config_.supervisor, &*checker_,
                       [this](const Pose2& start) { return planner_->Plan(start); });
   tracker_.emplace(config_.tracker, context.vehicle, period_s_);
+  governor_.emplace(config_.governor, context.vehicle, config_.collision, context.scenario->sensor, context.sensor_mount);
 }
 
 TickOutput LatticeTracker::DoTick(const TickInput& input) {
@@ -51,7 +53,11 @@ TickOutput LatticeTracker::DoTick(const TickInput& input) {
     }
     tracker_->SetPath(std::move(path));
   }
-  out.command = tracker_->Track(input.measurement);
+  const plant::Measurement& m = input.measurement;
+  out.stop_path = tracker_->path().poses;
+  tracker_->SetStop(governor_->Limit(supervisor_->known_obstacles(), out.stop_path, tracker_->Locate(m.pose.position()),
+                                     m.pose, tracker_->last_command().accel_mps2));
+  out.command = tracker_->Track(m);
   out.status.message = u.replanned ? u.message
                                    : "tracking the lattice path, " +
                                          std::to_string(static_cast<int>(tracker_->remaining_m())) + " m to go";

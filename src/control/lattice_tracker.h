@@ -1,7 +1,8 @@
 // The lattice stack of the testbed (issue 4, item 6): the lattice planner plans over the map against the
 // obstacles perception has reported, a PathSupervisor keeps the path valid (replanning when an obstacle
 // appears or the car strays), and the PathTracker drives it. It is the paper's "Lattice" baseline with
-// a plain path tracker in place of the corridor MPC.
+// a plain path tracker in place of the corridor MPC. The tracker's speed reference is capped by the
+// stop governor (control/stop_governor.h); every tick with a path reports it as the stop path.
 #pragma once
 
 #include <memory>
@@ -11,6 +12,7 @@
 #include "control/controller.h"
 #include "control/path_supervisor.h"
 #include "control/path_tracker.h"
+#include "control/stop_governor.h"
 #include "map/map_index.h"
 #include "planning/lattice_builder.h"
 #include "planning/lattice_planner.h"
@@ -23,6 +25,7 @@ struct LatticeTrackerConfig {
   planning::LatticePlannerConfig planner;
   collision::CollisionConfig collision;
   PathSupervisorConfig supervisor;
+  StopGovernorConfig governor;
 };
 
 class LatticeTracker final : public Controller {
@@ -46,6 +49,7 @@ class LatticeTracker final : public Controller {
   std::optional<planning::LatticePlanner> planner_;
   std::optional<PathSupervisor> supervisor_;
   std::optional<PathTracker> tracker_;
+  std::optional<StopGovernor> governor_;
   std::string destination_error_;
 };
 

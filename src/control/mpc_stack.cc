@@ -23,7 +23,7 @@ MpcStack::MpcStack(std::string name, const MpcStackConfig& config, double period
   const bool planner_valid = config.planner == MpcStackConfig::Planner::kLattice ? config.lattice_planner.IsValid(&error)
                                                                                 : config.hybrid_planner.IsValid(&error);
   if (!config.lattice.IsValid(&error) || !planner_valid || !config.collision.IsValid(&error) ||
-      !config.mpc.IsValid(&error) || !config.corridor.IsValid(&error)) {
+      !config.mpc.IsValid(&error) || !config.corridor.IsValid(&error) || !config.governor.IsValid(&error)) {
     throw std::invalid_argument("MpcStack: " + error);
   }
 }
@@ -61,6 +61,8 @@ void MpcStack::DoReset(const ControllerContext& context) {
   speed.arrival_mps = goal.max_speed_mps;
   mpc_ = std::make_unique<mpc::CorridorMpcTracker>(*context.map, config_.mpc, config_.corridor, speed);
   fallback_.emplace(config_.fallback_tracker, context.vehicle, period_s_);
+  governor_.emplace(config_.governor, context.vehicle, config_.collision, context.scenario->sensor, context.sensor_mount);
+  path_poses_.clear();
   last_command_ = {};
   last_good_mpc_t_s_ = -1.0;
   last_good_trajectory_.clear();
@@ -93,6 +95,7 @@ TickOutput MpcStack::Fallback(const TickInput& input, const std::string& why) {
 
 TickOutput MpcStack::DoTick(const TickInput& input) {
   TickOutput out = Step(input);
+  if (!supervisor_->path().empty()) out.stop_path = path_poses_;
   if (out.status.ok()) {
     // Whichever produced it (the MPC or the fallback), the command sent holds the limits in time.
     out.command = LimitCommand(out.command, last_command_, input.measurement.speed_mps, vehicle_, period_s_,
@@ -110,11 +113,17 @@ TickOutput MpcStack::Step(const TickInput& input) {
     out.status = {ControllerStatus::Code::kFailed, u.message};
     return out;
   }
+  if (u.path_changed) {
+    path_poses_.clear();
+    for (const planning::PathPoint& p : supervisor_->path()) path_poses_.push_back(p.pose);
+  }
   std::string message;
   if (!mpc_->SetPlan(supervisor_->path(), supervisor_->known_obstacles(), &message)) {
     return Fallback(input, "the corridor refused the path: " + message);
   }
-  const mpc::TrackerOutput t = mpc_->Tick({m.pose, m.speed_mps, m.steer_rad}, last_command_.accel_mps2);
+  const StopPoint stop = governor_->Limit(supervisor_->known_obstacles(), path_poses_,
+                                          mpc_->corridor().ProjectS(m.pose.position()), m.pose, last_command_.accel_mps2);
+  const mpc::TrackerOutput t = mpc_->Tick({m.pose, m.speed_mps, m.steer_rad}, last_command_.accel_mps2, stop);
   // A failed solve took its time too; a tick that stops outside the MPC ran none.
   const std::optional<double> solve_time_s = t.mpc.iterations.empty() ? std::nullopt : std::optional(t.mpc.solve_time_s);
   if (!t.ok()) {

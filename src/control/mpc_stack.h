@@ -8,7 +8,8 @@
 // Fallbacks, as the brief asks: when the MPC fails on a tick, the car follows the last good MPC
 // trajectory with the path tracker while that trajectory lasts and at most `mpc_failure_grace_s`; when
 // the planner has no path (or the grace runs out), the stack reports kFailed with the reason and the
-// runner brings the car to a controlled stop.
+// runner brings the car to a controlled stop. The speed reference is capped by the stop governor
+// (control/stop_governor.h) along the path; every tick with a path reports it as the stop path.
 #pragma once
 
 #include <memory>
@@ -19,6 +20,7 @@
 #include "control/controller.h"
 #include "control/path_supervisor.h"
 #include "control/path_tracker.h"
+#include "control/stop_governor.h"
 #include "corridor/corridor.h"
 #include "map/map_index.h"
 #include "mpc/corridor_mpc_tracker.h"
@@ -41,6 +43,7 @@ struct MpcStackConfig {
   mpc::MpcConfig mpc;
   corridor::CorridorConfig corridor;
   mpc::SpeedProfile speed;
+  StopGovernorConfig governor;          // caps the speed reference: the car can always stop
   PathTrackerConfig fallback_tracker;   // follows the last good MPC trajectory when the MPC fails
   double mpc_failure_grace_s = 1.0;
 };
@@ -73,6 +76,8 @@ class MpcStack final : public Controller {
   std::unique_ptr<planning::HybridPlanner> hybrid_planner_;
   std::optional<PathSupervisor> supervisor_;
   std::unique_ptr<mpc::CorridorMpcTracker> mpc_;
+  std::optional<StopGovernor> governor_;
+  std::vector<Pose2> path_poses_;      // the supervisor's path, as poses
   std::optional<PathTracker> fallback_;
   plant::Command last_command_;        // the last command sent, for the time-domain limits
   double last_good_mpc_t_s_ = -1.0;

@@ -30,6 +30,7 @@ void PathTracker::SetPath(TrackedPath path) {
     if (ds > 1e-9) curvature_1pm_[i] = WrapAngle(path_.poses[i + 1].yaw_rad - path_.poses[i - 1].yaw_rad) / ds;
   }
   nearest_ = 0;
+  stop_ = {};
 }
 
 int PathTracker::NearestIndex(const Vec2& p) {
@@ -77,30 +78,37 @@ double PathTracker::SpeedReference(double s_now_m, double v_mps) const {
     v_ref = std::min(v_ref, std::sqrt(v_point * v_point + 2.0 * decel * std::max(0.0, ahead)));
   }
   const double to_stop = std::max(0.0, s_m_.back() - s_now_m - config_.stop_offset_m);
-  return std::min(v_ref, std::sqrt(2.0 * decel * to_stop));
+  return std::min({v_ref, std::sqrt(2.0 * decel * to_stop), stop_.SpeedCap(s_now_m)});
 }
 
-plant::Command PathTracker::Track(const plant::Measurement& m) {
-  const Vec2 p = m.pose.position();
+double PathTracker::Locate(const Vec2& p) {
   const int i = NearestIndex(p);
   const Pose2& near = path_.poses[i];
   const Vec2 rel = p - near.position();
   // Arc length of the car's projection onto the path near point i.
-  const double s_now = s_m_[i] + rel.dot(near.heading());
+  s_now_m_ = s_m_[i] + rel.dot(near.heading());
   cross_track_m_ = near.heading().x() * rel.y() - near.heading().y() * rel.x();
-  remaining_m_ = std::max(0.0, s_m_.back() - s_now);
+  remaining_m_ = std::max(0.0, s_m_.back() - s_now_m_);
+  return s_now_m_;
+}
 
-  // Steering: pure pursuit about the rear axle.
-  const double v = std::max(0.0, m.speed_mps);
-  const double lookahead = std::max(config_.lookahead_min_m, config_.lookahead_time_s * v);
-  const Vec2 target = PointAt(s_now + lookahead);
-  const Vec2 d = target - p;
+double PathTracker::PursuitSteer(const plant::Measurement& m) const {
+  // Pure pursuit about the rear axle.
+  const Vec2 p = m.pose.position();
+  const double lookahead = std::max(config_.lookahead_min_m, config_.lookahead_time_s * std::max(0.0, m.speed_mps));
+  const Vec2 d = PointAt(s_now_m_ + lookahead) - p;
   const double alpha = WrapAngle(std::atan2(d.y(), d.x()) - m.pose.yaw_rad);
   const double ld = std::max(1e-3, d.norm());
-  const double steer = std::atan2(2.0 * vehicle_.wheelbase_m * std::sin(alpha), ld);
+  return std::atan2(2.0 * vehicle_.wheelbase_m * std::sin(alpha), ld);
+}
+
+plant::Command PathTracker::Track(const plant::Measurement& m) {
+  const double s_now = Locate(m.pose.position());
+  const double steer = PursuitSteer(m);
 
   // Speed: the reference's own rate of change along the path at the current speed (feedforward, so the
   // car keeps to a braking profile without lagging it) plus a proportional loop; jerk-limited.
+  const double v = std::max(0.0, m.speed_mps);
   const double v_ref = SpeedReference(s_now, v);
   const double feedforward = (SpeedReference(s_now + v * period_s_, v) - v_ref) / period_s_;
   double accel = feedforward + config_.speed_gain_1ps * (v_ref - v);

@@ -9,10 +9,12 @@
 // deceleration, and the stopping profile to the path's end; the reference's rate of change along the
 // path as feedforward plus a proportional speed loop, rate-limited by the jerk limit. The stopping
 // profile uses a deceleration below the comfort limit so that the jerk-limited command can follow it.
+// A stop point (SetStop; the stop governor, control/stop_governor.h) caps the speed reference too.
 #pragma once
 
 #include <vector>
 
+#include "common/braking.h"
 #include "common/geometry.h"
 #include "common/vehicle_params.h"
 #include "plant/plant.h"
@@ -44,8 +46,23 @@ class PathTracker {
   void SetPath(TrackedPath path);
   const TrackedPath& path() const { return path_; }
 
+  // Caps the speed reference with `stop` (its arc length along this path) until the next SetStop or
+  // SetPath.
+  void SetStop(const StopPoint& stop) { stop_ = stop; }
+
   // The command for this tick. Keeps the last command to limit jerk and steering rate.
   plant::Command Track(const plant::Measurement& m);
+
+  // The parts of Track for a caller that wants them alone (the minimum-risk stop steers with them):
+  // Locate finds the car's projection on the path and returns its arc length (also s_m()); after it,
+  // PursuitSteer is the pure-pursuit road-wheel angle, unlimited.
+  double Locate(const Vec2& p);
+  double PursuitSteer(const plant::Measurement& m) const;
+
+  // The last command Track returned.
+  const plant::Command& last_command() const { return last_; }
+  // Arc length of the car's projection on the path (after the last Locate or Track).
+  double s_m() const { return s_now_m_; }
 
   // Distance along the path from the car's nearest point to the path's end (after the last Track).
   double remaining_m() const { return remaining_m_; }
@@ -65,6 +82,8 @@ class PathTracker {
   std::vector<double> curvature_1pm_;  // per pose
   int nearest_ = 0;
   plant::Command last_;                // the last command, for the jerk and steering-rate limits
+  StopPoint stop_;
+  double s_now_m_ = 0.0;
   double remaining_m_ = 0.0;
   double cross_track_m_ = 0.0;
 };

@@ -50,7 +50,7 @@ bool CorridorMpcTracker::SetPlan(const std::vector<planning::PathPoint>& path, c
   return true;
 }
 
-TrackerOutput CorridorMpcTracker::Tick(const MpcState& measured, double previous_accel_mps2) {
+TrackerOutput CorridorMpcTracker::Tick(const MpcState& measured, double previous_accel_mps2, const StopPoint& stop) {
   TrackerOutput out;
   out.steer_rad = measured.steer_rad;
   if (!has_plan()) {
@@ -70,7 +70,7 @@ TrackerOutput CorridorMpcTracker::Tick(const MpcState& measured, double previous
     mpc_->ResetWarmStart();
     return out;
   }
-  const std::vector<ReferencePoint> ref = BuildReference(*corridor_, measured.pose.position(), speed_, config);
+  const std::vector<ReferencePoint> ref = BuildReference(*corridor_, measured.pose.position(), speed_, config, stop);
   out.mpc = mpc_->Solve(measured, previous_accel_mps2, ref, *corridor_);
   if (!out.mpc.IsSolutionUsable()) {
     out.code = TrackerOutput::Code::kMpcFailed;

@@ -61,8 +61,9 @@ class CorridorMpcTracker {
   bool has_plan() const { return corridor_->has_path(); }
 
   // One control tick from the measured state; `previous_accel_mps2` is the acceleration commanded
-  // last tick. Without a plan it brakes at SpeedProfile::stop_decel_mps2 (code kNoPlan).
-  TrackerOutput Tick(const MpcState& measured, double previous_accel_mps2);
+  // last tick; `stop` caps the speed reference (BuildReference), its arc length along the plan's path.
+  // Without a plan it brakes at SpeedProfile::stop_decel_mps2 (code kNoPlan).
+  TrackerOutput Tick(const MpcState& measured, double previous_accel_mps2, const StopPoint& stop = {});
 
   const CorridorMpc& mpc() const { return *mpc_; }
   const corridor::Corridor& corridor() const { return *corridor_; }

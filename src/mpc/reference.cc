@@ -6,7 +6,8 @@
 namespace autopath::mpc {
 
 std::vector<ReferencePoint> BuildReference(const corridor::Corridor& corridor, const Vec2& position,
-                                           const SpeedProfile& speed, const MpcConfig& config) {
+                                           const SpeedProfile& speed, const MpcConfig& config,
+                                           const StopPoint& stop) {
   const std::vector<planning::PathPoint>& path = corridor.path();
   std::vector<double> s(path.size(), 0.0);
   for (std::size_t i = 1; i < path.size(); ++i) {
@@ -56,6 +57,7 @@ std::vector<ReferencePoint> BuildReference(const corridor::Corridor& corridor, c
     }
     const double to_arrival = std::max(0.0, length - speed.arrival_distance_m - sk);
     v = std::min(v, std::sqrt(speed.arrival_mps * speed.arrival_mps + 2.0 * speed.stop_decel_mps2 * to_arrival));
+    v = std::min(v, stop.SpeedCap(sk));
     r.speed_mps = std::max(v, config.min_speed_mps);
   }
   return ref;

@@ -16,10 +16,14 @@
 // steering rate, which must stay within steer_rate_fraction * max_steer_rate. A park manoeuvre's
 // clothoid into a full-lock turn (lattice_builder.h) so runs at about 1.5 m/s, where the servo can
 // follow it; measured over a window, a kink between two free-space curves does not stop the car.
+// The stop governor (issue 12, item 2; control/stop_governor.h): every point's speed is also at most
+// `stop.SpeedCap(s)`, the speed from which the car still stops before `stop.s_m` braking within
+// `stop.brake` (a jerk-limited braking distance, common/braking.h); the default StopPoint caps nothing.
 #pragma once
 
 #include <vector>
 
+#include "common/braking.h"
 #include "corridor/corridor.h"
 #include "mpc/corridor_mpc.h"
 #include "mpc/mpc_config.h"
@@ -36,8 +40,9 @@ struct SpeedProfile {
   double arrival_distance_m = 8.0;   // before the path's end, driven at arrival_mps at most
 };
 
-// `corridor` must have a path. Returns config.horizon points.
+// `corridor` must have a path; `stop.s_m` is an arc length along it. Returns config.horizon points.
 std::vector<ReferencePoint> BuildReference(const corridor::Corridor& corridor, const Vec2& position,
-                                           const SpeedProfile& speed, const MpcConfig& config);
+                                           const SpeedProfile& speed, const MpcConfig& config,
+                                           const StopPoint& stop = {});
 
 }  // namespace autopath::mpc

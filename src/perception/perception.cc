@@ -79,25 +79,32 @@ std::vector<Vec2> OutlinePoints(const Obstacle& o, const Vec2& from) {
   return pts;
 }
 
+bool InCone(const Pose2& sensor, const scenario::SensorCone& cone, const Vec2& p) {
+  const Vec2 d = p - sensor.position();
+  return d.norm() <= cone.range_m && std::abs(WrapAngle(std::atan2(d.y(), d.x()) - sensor.yaw_rad)) <= 0.5 * cone.fov_rad;
+}
+
+bool LineOfSight(const Vec2& from, const Vec2& to, const std::vector<Obstacle>& occluders, std::size_t skip) {
+  for (std::size_t j = 0; j < occluders.size(); ++j) {
+    if (j != skip && SegmentHits(occluders[j], from, to)) return false;
+  }
+  return true;
+}
+
+bool Visible(const Pose2& sensor, const scenario::SensorCone& cone, const std::vector<Obstacle>& occluders, const Vec2& p) {
+  return InCone(sensor, cone, p) && LineOfSight(sensor.position(), p, occluders);
+}
+
 std::vector<Obstacle> Perceive(const Pose2& sensor, const scenario::SensorCone& cone, const std::vector<Obstacle>& world) {
   std::vector<Obstacle> seen;
   const Vec2 origin = sensor.position();
   for (std::size_t i = 0; i < world.size(); ++i) {
-    bool visible = false;
     for (const Vec2& p : OutlinePoints(world[i], origin)) {
-      const Vec2 d = p - origin;
-      if (d.norm() > cone.range_m) continue;
-      if (std::abs(WrapAngle(std::atan2(d.y(), d.x()) - sensor.yaw_rad)) > 0.5 * cone.fov_rad) continue;
-      bool blocked = false;
-      for (std::size_t j = 0; j < world.size() && !blocked; ++j) {
-        if (j != i && SegmentHits(world[j], origin, p)) blocked = true;
-      }
-      if (!blocked) {
-        visible = true;
+      if (InCone(sensor, cone, p) && LineOfSight(origin, p, world, i)) {
+        seen.push_back(world[i]);
         break;
       }
     }
-    if (visible) seen.push_back(world[i]);
   }
   return seen;
 }

@@ -4,6 +4,7 @@
 // cyan cone). Pure geometry in the plane; no noise, no false detections.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "common/geometry.h"
@@ -21,6 +22,17 @@ Pose2 SensorPose(const Pose2& rear_axle, const SensorMount& mount);
 
 // The obstacles of `world` the sensor at `sensor` sees, in `world`'s order.
 std::vector<Obstacle> Perceive(const Pose2& sensor, const scenario::SensorCone& cone, const std::vector<Obstacle>& world);
+
+// Whether point `p` lies inside the sensor cone at `sensor` (range and field of view, edges included).
+bool InCone(const Pose2& sensor, const scenario::SensorCone& cone, const Vec2& p);
+
+// Whether the segment from `from` to `to` misses every one of `occluders` but the one at index `skip`.
+bool LineOfSight(const Vec2& from, const Vec2& to, const std::vector<Obstacle>& occluders,
+                 std::size_t skip = static_cast<std::size_t>(-1));
+
+// Whether the sensor at `sensor` sees the ground point `p`: inside the cone and hidden by none of
+// `occluders` (issue 12, item 2: a path point the sensor does not see is unknown, not free).
+bool Visible(const Pose2& sensor, const scenario::SensorCone& cone, const std::vector<Obstacle>& occluders, const Vec2& p);
 
 // Whether the segment from `a` to `b` passes through `o`'s footprint.
 bool SegmentHits(const Obstacle& o, const Vec2& a, const Vec2& b);

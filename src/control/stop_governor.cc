@@ -1,0 +1,43 @@
+#include "control/stop_governor.h"
+
+#include <stdexcept>
+
+namespace autopath::control {
+
+bool StopGovernorConfig::IsValid(std::string* error) const {
+  if (!brake.IsValid(error)) return false;
+  if (!(margin_m >= 0.0)) {
+    *error = "Invalid configuration. StopGovernorConfig::margin_m = " + std::to_string(margin_m) +
+             ". Violated constraint: x >= 0";
+    return false;
+  }
+  return true;
+}
+
+namespace {
+
+const StopGovernorConfig& Checked(const StopGovernorConfig& config) {
+  std::string error;
+  if (!config.IsValid(&error)) throw std::invalid_argument("StopGovernor: " + error);
+  return config;
+}
+
+}  // namespace
+
+StopGovernor::StopGovernor(const StopGovernorConfig& config, const VehicleParams& vehicle,
+                           const collision::CollisionConfig& collision, const scenario::SensorCone& cone,
+                           const perception::SensorMount& mount)
+    : config_(Checked(config)), clearance_(vehicle, collision, cone, mount) {}
+
+StopPoint StopGovernor::Limit(const std::vector<Obstacle>& known, const std::vector<Pose2>& path, double s_car_m,
+                              const Pose2& car, double accel_mps2) {
+  clearance_.SetObstacles(known);
+  const Clearance c = clearance_.Along(path, s_car_m, car);
+  StopPoint stop;
+  stop.accel_mps2 = accel_mps2;
+  stop.brake = config_.brake;
+  if (c.limit != Clearance::Limit::kEnd) stop.s_m = c.s_m - config_.margin_m;
+  return stop;
+}
+
+}  // namespace autopath::control
