@@ -9,6 +9,7 @@
 #pragma once
 
 #include <limits>
+#include <optional>
 #include <string>
 
 namespace autopath::sim {
@@ -22,6 +23,12 @@ struct RunMetrics {
   std::string end_reason;              // "goal reached", "time limit", or what stopped the car
   int collisions = 0;                  // times the footprint went from clear to touching an obstacle
   double min_obstacle_distance_m = std::numeric_limits<double>::infinity();
+  // Minimum-risk stops (sim/runner.h) that needed more than the comfort limits.
+  int emergency_stops = 0;
+  // A run that ended stopped: the rear-axle travel left along the stop path, at standstill, to the
+  // first pose whose footprint (grown by the stop's collision margin) meets a known obstacle or is
+  // unseen, or to the path's end. None otherwise.
+  std::optional<double> stop_margin_m;
   double max_long_accel_mps2 = 0.0;
   double max_long_jerk_mps3 = 0.0;
   double max_measured_long_jerk_mps3 = 0.0;

@@ -22,6 +22,8 @@ nlohmann::json MetricsToJson(const RunMetrics& m) {
           {"end_reason", m.end_reason},
           {"collisions", m.collisions},
           {"min_obstacle_distance_m", min_distance},
+          {"emergency_stops", m.emergency_stops},
+          {"stop_margin_m", m.stop_margin_m ? nlohmann::json(*m.stop_margin_m) : nlohmann::json(nullptr)},
           {"max_long_accel_mps2", m.max_long_accel_mps2},
           {"max_long_jerk_mps3", m.max_long_jerk_mps3},
           {"max_measured_long_jerk_mps3", m.max_measured_long_jerk_mps3},

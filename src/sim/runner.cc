@@ -2,10 +2,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <stdexcept>
 
-#include "control/stopping.h"
+#include "control/command_limits.h"
 
 namespace autopath::sim {
 namespace {
@@ -68,9 +69,15 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
   metrics.seed = sc.seed;
 
   plant.Reset({sc.start, sc.start_speed_mps, 0.0});
-  controller.Reset({&sc, setup.map, setup.vehicle});
-  control::ControlledStop stop(setup.vehicle, dt, setup.stop_decel_mps2);
+  controller.Reset({&sc, setup.map, setup.vehicle, setup.sensor_mount});
+  control::ControlledStop stop(setup.stop, setup.vehicle, dt, sc.sensor, setup.sensor_mount);
   std::optional<std::string> stop_reason;
+  std::vector<Pose2> stop_path;                 // the last path the controller followed
+  std::map<std::string, Obstacle> remembered;   // every obstacle perceived so far, by id
+  std::vector<Obstacle> known;
+  double standstill_since_s = -1.0;             // under the stop
+  bool emergency_counted = false;               // this stop's emergency is in the metrics
+  bool handing_back = false;                    // the controller's commands are still rate-limited
   plant::Command last_command{0.0, 0.0, 0.0};
   // The speed the stop is judged by: measured while measurements are fresh, else dead-reckoned from the
   // commands sent, so a stop with a silent sensor still ends.
@@ -93,6 +100,11 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
     rec.touching = rec.clearance_m <= 0.0 || contacts > contact_steps;
     contact_steps = contacts;
     rec.perceived = perception::Perceive(perception::SensorPose(m.pose, setup.sensor_mount), sc.sensor, sc.obstacles);
+    for (const Obstacle& o : rec.perceived) remembered[o.id] = o;
+    if (!rec.perceived.empty()) {
+      known.clear();
+      for (const auto& [id, o] : remembered) known.push_back(o);
+    }
 
     const bool reached = GoalReached(sc.goal, m);
     const bool out_of_time = t >= sc.time_limit_s;
@@ -100,21 +112,37 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
     const bool stale = t - m.stamp_s > setup.stale_after_s;
     speed_estimate = stale ? std::max(0.0, speed_estimate + last_command.accel_mps2 * dt) : m.speed_mps;
     control::TickOutput out;
-    if (!stop_reason && stale) {
-      stop_reason = "measurement stale by " + std::to_string(t - m.stamp_s) + " s";
-      stop.Begin(last_command);
-    }
-    if (!stop_reason) {
+    if (!stale) {
       out = controller.Tick({t, m, rec.perceived});
-      if (!out.status.ok()) {
-        stop_reason = "controller failed: " + out.status.message;
-        stop.Begin(last_command);
-      }
+      if (!out.stop_path.empty()) stop_path = out.stop_path;
+    }
+    if (stop_reason && !stale && out.status.ok()) {  // resume
+      stop_reason.reset();
+      handing_back = true;
+    }
+    if (!stop_reason && (stale || !out.status.ok())) {
+      stop_reason = stale ? "measurement stale by " + std::to_string(t - m.stamp_s) + " s"
+                          : "controller failed: " + out.status.message;
+      stop.Begin(stop_path, last_command, m);
+      emergency_counted = false;
     }
     if (stop_reason) {
-      out.command = stop.Next(m);
+      plant::Measurement judged = m;
+      judged.speed_mps = speed_estimate;
+      out.command = stop.Next(judged, known);
       out.status.message = "controlled stop: " + *stop_reason;
       rec.stopping = true;
+      if (stop.emergency() && !emergency_counted) {
+        ++metrics.emergency_stops;
+        emergency_counted = true;
+      }
+      if (!control::ControlledStop::Stopped(judged)) standstill_since_s = -1.0;
+      else if (standstill_since_s < 0.0) standstill_since_s = t;
+    } else if (handing_back) {
+      const plant::Command limited = control::LimitCommand(out.command, last_command, m.speed_mps, setup.vehicle, dt,
+                                                           {-setup.vehicle.max_long_accel_mps2, setup.vehicle.max_long_accel_mps2});
+      handing_back = limited.accel_mps2 != out.command.accel_mps2 || limited.steer_rad != out.command.steer_rad;
+      out.command = limited;
     }
     out.command.stamp_s = t;
     rec.command = out.command;
@@ -135,8 +163,9 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
       metrics.end_reason = "time limit of " + std::to_string(sc.time_limit_s) + " s reached";
       break;
     }
-    if (stop_reason && speed_estimate < control::ControlledStop::kStoppedSpeed_mps) {
+    if (stop_reason && standstill_since_s >= 0.0 && t - standstill_since_s >= setup.stop_hold_s) {
       metrics.end_reason = "stopped: " + *stop_reason;
+      metrics.stop_margin_m = stop.room_m();
       break;
     }
     plant.Apply(out.command);

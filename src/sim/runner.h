@@ -1,9 +1,13 @@
 // The closed loop: scenario -> perception -> controller -> command -> plant -> measurement -> back,
 // stepped at the controller's fixed rate, every tick recorded for metrics, plots and video.
 //
-// The runner owns the fallbacks: a controller that reports kFailed, or a measurement older than
-// `stale_after_s`, hands the car to a ControlledStop, and the run ends, stopped, with that reason. A plant
-// fault ends the run at once (the plant has stopped commanding). The run also ends when the goal is
+// The runner owns the fallbacks (issue 12, item 3): a controller that reports kFailed, or a measurement
+// older than `stale_after_s`, hands the car to the minimum-risk stop (control/stopping.h) along the last
+// path the controller reported (TickOutput::stop_path), against every obstacle perception has reported
+// so far. The controller keeps being ticked (while the measurements are fresh); when it reports ok
+// again it gets the car back, its commands rate-limited from the stop's last one (LimitCommand) until
+// they agree. The run ends, stopped, with the stop's first reason once the car has stood still under
+// the stop for `stop_hold_s`. A plant fault ends the run at once (the plant has stopped commanding). The run also ends when the goal is
 // reached (position, heading and speed within the scenario's tolerances) or the time limit passes.
 // Obstacle clearance is measured every tick by the supplied function (a collision model); a tick with
 // clearance <= 0, or with a contact the plant reports, is touching; each start of touching is a
@@ -18,6 +22,7 @@
 
 #include "common/vehicle_params.h"
 #include "control/controller.h"
+#include "control/stopping.h"
 #include "map/road_map.h"
 #include "perception/perception.h"
 #include "plant/plant.h"
@@ -57,7 +62,8 @@ struct RunSetup {
   VehicleParams vehicle;
   double control_period_s = 0.05;
   double stale_after_s = 0.2;          // a measurement older than this triggers the controlled stop
-  double stop_decel_mps2 = 2.5;        // the controlled stop's deceleration, below the 3.0 Table II limit for the plants' overshoot
+  control::StopConfig stop;            // the minimum-risk stop: comfort and emergency limits, margin
+  double stop_hold_s = 3.0;            // standing still this long under the stop ends the run
   perception::SensorMount sensor_mount;
   // Footprint clearance at a rear-axle pose; required.
   std::function<double(const Pose2&)> clearance_m;

@@ -30,6 +30,35 @@ scenario::Scenario StraightRoad(double length_m) {
   return sc;
 }
 
+// A lane follower whose status is scripted: kFailed from the first tick it perceives an obstacle on
+// (when `fail_on_sight`), or from `fail_from_s` until `fail_until_s` (the stack's last path is reported
+// either way, as a stack that lost its plan reports the one it had).
+class ScriptedController final : public control::Controller {
+ public:
+  ScriptedController(bool fail_on_sight, double fail_from_s = 1e9, double fail_until_s = 1e9)
+      : follower_({}, 0.05), fail_on_sight_(fail_on_sight), fail_from_s_(fail_from_s), fail_until_s_(fail_until_s) {}
+
+ private:
+  void DoReset(const control::ControllerContext& context) override {
+    follower_.Reset(context);
+    seen_ = false;
+  }
+  control::TickOutput DoTick(const control::TickInput& input) override {
+    control::TickOutput out = follower_.Tick(input);
+    seen_ = seen_ || (fail_on_sight_ && !input.perceived.empty());
+    if (seen_ || (input.t_s >= fail_from_s_ && input.t_s < fail_until_s_)) {
+      out.status = {control::ControllerStatus::Code::kFailed, "scripted failure"};
+    }
+    return out;
+  }
+  std::string DoName() const override { return "scripted"; }
+
+  control::LaneFollower follower_;
+  bool fail_on_sight_;
+  double fail_from_s_, fail_until_s_;
+  bool seen_ = false;
+};
+
 struct Fixture {
   explicit Fixture(scenario::Scenario s) : world(std::move(s)) {}
   RunResult Run(plant::Plant& plant, control::Controller& controller, double period = 0.05) {
@@ -124,6 +153,75 @@ TEST(RunClosedLoop, AControllerFailureEndsInAControlledStopWithTheReason) {
   EXPECT_LE(r.metrics.max_long_jerk_mps3, VehicleParams{}.max_long_jerk_mps3 + 1e-9);
   EXPECT_LE(r.metrics.max_long_accel_mps2, 3.0 + 1e-6);
   EXPECT_TRUE(r.log.back().stopping);
+}
+
+// Issue 12's first case on the kinematic plant: the stack gives up when it sees what blocks its lane;
+// the stop follows the lane it had, stands still a margin before the barrel, holds, and ends the run.
+TEST(RunClosedLoop, AFailedStackStopsAMarginBeforeTheObstacleOnItsLastPathAndHolds) {
+  scenario::Scenario sc = StraightRoad(300.0);
+  sc.obstacles.push_back(testing::MakeBarrel(120.0, 1.75));
+  Fixture f(sc);
+  testing::KinematicPlant plant;
+  ScriptedController stack(true);
+  const RunSetup setup = f.world.Setup(0.05);
+  const RunResult r = RunClosedLoop(setup, plant, stack);
+  const RunMetrics& m = r.metrics;
+  EXPECT_EQ(m.end_reason, "stopped: controller failed: scripted failure");
+  EXPECT_EQ(m.collisions, 0);
+  EXPECT_EQ(m.emergency_stops, 0);
+  ASSERT_TRUE(m.stop_margin_m.has_value());
+  EXPECT_GE(*m.stop_margin_m, setup.stop.margin_m - 0.05);
+  EXPECT_LT(*m.stop_margin_m, setup.stop.margin_m + 1.0);
+  EXPECT_GT(r.log.back().clearance_m, setup.stop.margin_m);
+  EXPECT_LE(m.max_long_accel_mps2, setup.stop.comfort.decel_mps2 + 1e-6);
+  // Held at standstill for stop_hold_s before the run ended.
+  int still = 0;
+  for (auto it = r.log.rbegin(); it != r.log.rend() && it->measurement.speed_mps < 0.05; ++it) ++still;
+  EXPECT_GE(still * 0.05, setup.stop_hold_s - 1e-9);
+  for (const TickRecord& t : r.log) {
+    if (t.stopping) EXPECT_LE(t.command.accel_mps2, 0.0) << t.t_s;
+  }
+}
+
+TEST(RunClosedLoop, AnObstacleSeenTooLateForAComfortStopIsAnEmergencyStop) {
+  scenario::Scenario sc = StraightRoad(300.0);
+  sc.sensor = {15.0, 2.0};
+  sc.obstacles.push_back(testing::MakeBarrel(120.0, 1.75));
+  Fixture f(sc);
+  testing::KinematicPlant plant;
+  ScriptedController stack(true);
+  const RunResult r = f.Run(plant, stack);
+  const RunMetrics& m = r.metrics;
+  EXPECT_EQ(m.emergency_stops, 1);
+  EXPECT_EQ(m.collisions, 0);
+  EXPECT_GT(m.max_long_accel_mps2, 2.5);
+  EXPECT_LE(m.max_long_accel_mps2, RunSetup{}.stop.emergency.decel_mps2 + 1e-6);
+  ASSERT_TRUE(m.stop_margin_m.has_value());
+  EXPECT_GT(*m.stop_margin_m, 0.0);
+}
+
+// The stack fails for two seconds and recovers: the stop hands the car back, the stack's commands
+// ramp from the stop's within the jerk limit, and the run goes on to the goal.
+TEST(RunClosedLoop, AStackThatRecoversGetsTheCarBack) {
+  Fixture f(StraightRoad(200.0));
+  testing::KinematicPlant plant;
+  ScriptedController stack(false, 6.0, 8.0);
+  const RunResult r = f.Run(plant, stack);
+  EXPECT_EQ(r.metrics.end_reason, "goal reached");
+  EXPECT_FALSE(r.metrics.stop_margin_m.has_value());
+  std::size_t first_stop = 0, resumed = 0;
+  for (std::size_t i = 0; i < r.log.size(); ++i) {
+    if (r.log[i].stopping && first_stop == 0) first_stop = i;
+    if (first_stop > 0 && resumed == 0 && !r.log[i].stopping) resumed = i;
+  }
+  ASSERT_GT(first_stop, 0u);
+  ASSERT_GT(resumed, first_stop);
+  EXPECT_NEAR(r.log[first_stop].t_s, 6.0, 1e-9);
+  EXPECT_NEAR(r.log[resumed].t_s, 8.0, 1e-9);
+  EXPECT_LT(r.log[resumed].measurement.speed_mps, r.log[first_stop].measurement.speed_mps);
+  for (std::size_t i = resumed; i < r.log.size(); ++i) {
+    EXPECT_LE(std::abs(r.log[i].command.accel_mps2 - r.log[i - 1].command.accel_mps2), 0.9 * 0.05 + 1e-9) << r.log[i].t_s;
+  }
 }
 
 TEST(RunClosedLoop, AStaleMeasurementStopsTheCar) {
