@@ -122,5 +122,21 @@ TEST(ClosedLoop, LatticeTrackerStopsInFrontOfScenarioBsBlockedRoad) {
   ExpectWithinTableII(m);
 }
 
+TEST(ClosedLoop, AutopathStackStandsStillBeforeAGapNarrowerThanTheCarOnMujoco) {
+  // Issue 12's first case: a 1.57 m passage for a 1.77 m car. The planner finds no path; the
+  // minimum-risk stop follows the lane it had and stands still a margin before the parked car, within
+  // the comfort limits, touching nothing.
+  const RunMetrics m = RunScenario("narrow_gap", "autopath", true);
+  const RunSetup setup;
+  EXPECT_FALSE(m.reached_goal);
+  EXPECT_EQ(m.collisions, 0);
+  EXPECT_EQ(m.end_reason.rfind("stopped: controller failed:", 0), 0u) << m.end_reason;
+  EXPECT_EQ(m.emergency_stops, 0);
+  ASSERT_TRUE(m.stop_margin_m.has_value());
+  EXPECT_GE(*m.stop_margin_m, setup.stop.margin_m);
+  EXPECT_GT(m.min_obstacle_distance_m, setup.stop.margin_m);
+  EXPECT_LE(m.max_long_accel_mps2, setup.stop.comfort.decel_mps2);
+}
+
 }  // namespace
 }  // namespace autopath::sim
