@@ -72,8 +72,7 @@ void ControlledStop::Begin(std::vector<Pose2> path, const plant::Command& last, 
 }
 
 double ControlledStop::Decel(double v, double a, const BrakeLimits& brake, double room_m) const {
-  const double release = config_.emergency.jerk_mps3;
-  const auto stops = [&](double decel) { return BrakingDistance(v, a, {decel, brake.jerk_mps3}, release) <= room_m; };
+  const auto stops = [&](double decel) { return BrakingDistance(v, a, {decel, brake.jerk_mps3}) <= room_m; };
   double lo = std::min(config_.min_decel_mps2, brake.decel_mps2), hi = brake.decel_mps2;
   if (stops(lo)) return lo;
   if (!stops(hi)) return hi;
@@ -98,16 +97,15 @@ plant::Command ControlledStop::Next(const plant::Measurement& m, const std::vect
 
   const double a = last_.accel_mps2;
   double accel = a;   // held at standstill
-  if (!Stopped(m)) {
-    const bool comfort = BrakingDistance(v, a, config_.comfort, config_.emergency.jerk_mps3) <= to_stop;
+  if (!Stopped(m) || a > 0.0) {
+    const bool comfort = BrakingDistance(v, a, config_.comfort) <= to_stop;
     emergency_ = emergency_ || !comfort;
-    if (a <= 0.0) {
-      const BrakeLimits& brake = comfort ? config_.comfort : config_.emergency;
-      const double da = brake.jerk_mps3 * period_s_;
-      accel = std::clamp(-Decel(v, a, brake, to_stop - kPlanAhead_m), a - da, std::min(0.0, a + da));
-    }
+    const BrakeLimits& brake = comfort ? config_.comfort : config_.emergency;
+    const double da = brake.jerk_mps3 * period_s_;
+    const double decel = Decel(v, a, brake, to_stop - kPlanAhead_m);
+    // A throttle ramps straight down (no jerk back up); a brake ramps to the deceleration either way.
+    accel = a > 0.0 ? std::max(-decel, a - da) : std::clamp(-decel, a - da, std::min(0.0, a + da));
   }
-  if (a > 0.0) accel = std::max(0.0, a - config_.emergency.jerk_mps3 * period_s_);  // release the throttle
 
   plant::Command wanted{m.stamp_s, last_.accel_mps2, tracker_.PursuitSteer(m)};
   const double unbounded = std::numeric_limits<double>::infinity();

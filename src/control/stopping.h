@@ -1,7 +1,7 @@
 // The minimum-risk manoeuvre (issue 12, item 3): how the runner stops the car when the stack has no
 // path, its MPC failed past its grace period, or the measurements went stale. The car follows the
 // geometry of the last path the stack followed (straight ahead from the car if it never had one),
-// steering along it with pure pursuit (control/path_tracker.h), never with a throttle, and brakes to
+// steering along it with pure pursuit (control/path_tracker.h), never adding a throttle, and brakes to
 // standstill `margin_m` before the first point of that path that is blocked by a known obstacle, not
 // seen, or its end (control/path_clearance.h, the function the speed governor uses).
 //
@@ -20,10 +20,11 @@
 //   the plants' low-level controller accepts requests down to -8 m/s^2). A stop that needed them
 //   counts as an emergency stop. When even they are too late the car brakes at the emergency limit
 //   and the runner reports the contact.
-// - A throttle when the stop begins is released at the emergency jerk (3 m/s^2 in 0.2 s): holding a
-//   throttle for 1.2 s at the comfort jerk is what drove the car of issue 12 into a parked car. It is
-//   the one jerk above Table II's 0.9 m/s^3 a comfort stop commands, and only when the stack was
-//   accelerating.
+// - A throttle when the stop begins is ramped down, never up, at the jerk of the limits in use: at
+//   the comfort jerk while that still stops in time (a comfort stop holds all of Table II), else at
+//   the emergency jerk (3 m/s^2 gone in 0.2 s). Cutting it in one tick would be a jerk of up to 60
+//   m/s^3; issue 12's car hit the parked car because its stop aimed at nothing and held the steering,
+//   and a stop that aims, with the throttle's ramp in its braking distance, stops short either way.
 // - Steering: pure pursuit on the stop path, held to the steering angle, rate and lateral-acceleration
 //   limits (LimitCommand) from the last command sent; never the last angle held.
 // - At standstill the command holds (no jerk; the plants' brakes hold a car with a request <= 0).

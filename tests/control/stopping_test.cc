@@ -24,11 +24,12 @@ struct StopRun {
   Pose2 pose;
 };
 
-// Stops the kinematic plant from `speed` at the origin along `path`, the last command `last`.
+// Stops the kinematic plant from `speed` at the origin along `path`, the last command `last`, the
+// sensor seeing `sensor_range_m` ahead.
 StopRun Stop(const std::vector<Pose2>& path, const std::vector<Obstacle>& known, double speed, plant::Command last,
-             const StopConfig& config = {}) {
+             double sensor_range_m = 40.0) {
   const VehicleParams v;
-  ControlledStop stop(config, v, kPeriod, {40.0, 1.75}, {});
+  ControlledStop stop(StopConfig{}, v, kPeriod, {sensor_range_m, 1.75}, {});
   testing::KinematicPlant plant(v);
   plant.Reset({{0.0, 0.0, 0.0}, speed, last.steer_rad});
   stop.Begin(path, last, plant.Measure());
@@ -61,13 +62,24 @@ TEST(ControlledStop, StopsAMarginBeforeAKnownObstacleWithinTheComfortLimits) {
   EXPECT_NEAR(r.pose.y_m, 0.0, 1e-6);
 }
 
-TEST(ControlledStop, ReleasesAThrottleAtOnceAndNeverAddsOne) {
-  // Issue 12's first case: +1.1 m/s^2 commanded at 8.9 m/s, 37 m from the obstruction.
-  const StopRun r = Stop(Straight(100.0), {testing::MakeBox(45.0, 0.0, 0.0, 0.4, 2.4)}, 8.9, {0.0, 1.1, 0.0});
-  EXPECT_LE(r.max_accel, 1.1 - 15.0 * kPeriod + 1e-9);  // the first command already released most of it
-  EXPECT_LE(r.max_jerk, 15.0 + 1e-9);
+TEST(ControlledStop, RampsAThrottleDownWithinTheComfortJerkWhenThereIsRoom) {
+  // +1.1 m/s^2 commanded at 8.9 m/s, as in issue 12's first case, but 46 m from the obstruction: the
+  // comfort stop with the throttle's ramp needs 42 m (a 60 m sensor sees them all). Issue 12's 37 m
+  // would be an emergency stop; the stop governor keeps the car from getting there.
+  const StopRun r = Stop(Straight(100.0), {testing::MakeBox(50.0, 0.0, 0.0, 0.4, 2.4)}, 8.9, {0.0, 1.1, 0.0}, 60.0);
+  EXPECT_LE(r.max_accel, 1.1 - 0.9 * kPeriod + 1e-9);  // down from the first command on
+  EXPECT_LE(r.max_jerk, 0.9 + 1e-9);
+  EXPECT_GE(r.min_accel, -2.5 - 1e-9);
   EXPECT_FALSE(r.emergency);
   EXPECT_GE(r.room_m, 0.95);
+}
+
+TEST(ControlledStop, RampsAThrottleDownAtTheEmergencyJerkWhenThereIsNoRoom) {
+  const StopRun r = Stop(Straight(100.0), {testing::MakeBarrel(18.0, 0.0)}, 8.9, {0.0, 1.1, 0.0});
+  EXPECT_TRUE(r.emergency);
+  EXPECT_LE(r.max_accel, 1.1 - 15.0 * kPeriod + 1e-9);
+  EXPECT_LE(r.max_jerk, 15.0 + 1e-9);
+  EXPECT_GT(r.room_m, 0.0);
 }
 
 TEST(ControlledStop, BrakesAsAnEmergencyWhenTheComfortLimitsStopTooLate) {
