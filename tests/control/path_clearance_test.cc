@@ -1,4 +1,5 @@
 #include "control/path_clearance.h"
+#include "control/stop_governor.h"
 
 #include <gtest/gtest.h>
 
@@ -55,6 +56,17 @@ TEST(PathClearance, AClearPathEndsAtItsEnd) {
   EXPECT_EQ(c.limit, Clearance::Limit::kEnd);
   EXPECT_NEAR(c.s_m, 20.0, 1e-9);
   EXPECT_EQ(clearance.Along({{0.0, 0.0, 0.0}}, 0.0, {}).limit, Clearance::Limit::kEnd);
+}
+
+TEST(StopGovernor, StopsAMarginBeforeTheLimitAndNotForThePathsEnd) {
+  StopGovernor governor({}, VehicleParams{}, collision::CollisionConfig{}, {40.0, 1.75}, {});
+  const StopPoint blocked = governor.Limit({testing::MakeBarrel(25.0, 0.0)}, Straight(100.0), 2.0, {2.0, 0.0, 0.0}, 0.3);
+  PathClearance clearance = Clearance40m();
+  clearance.SetObstacles({testing::MakeBarrel(25.0, 0.0)});
+  EXPECT_NEAR(blocked.s_m, clearance.Along(Straight(100.0), 2.0, {2.0, 0.0, 0.0}).s_m - StopGovernorConfig{}.margin_m, 1e-12);
+  EXPECT_EQ(blocked.accel_mps2, 0.3);
+  const StopPoint open = governor.Limit({}, Straight(20.0), 2.0, {2.0, 0.0, 0.0}, 0.0);
+  EXPECT_TRUE(std::isinf(open.s_m));
 }
 
 }  // namespace

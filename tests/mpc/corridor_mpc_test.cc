@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "mpc/reference.h"
@@ -220,6 +221,25 @@ TEST_F(CorridorMpcTest, RefusesBadInputWithAStatus) {
   EXPECT_FALSE(bad.IsValid(&error));
   EXPECT_EQ(error, "Invalid configuration. MpcConfig::horizon = 1. Violated constraint: in [2, 200]");
   EXPECT_THROW(CorridorMpc{bad}, std::invalid_argument);
+}
+
+// The stop governor's cap (issue 12, item 2): no reference point is faster than the speed from which
+// the car stops before the stop point with jerk-limited braking; past it, the MPC's least speed.
+TEST_F(CorridorMpcTest, ReferenceNeverExceedsTheSpeedTheCarStopsFromBeforeTheStopPoint) {
+  SetPath(testing_road::CentrelinePath(0, 120));
+  MpcConfig config;
+  const StopPoint stop{40.0, 0.5, {2.5, 0.9}};
+  const std::vector<ReferencePoint> capped = BuildReference(corridor_, {5.0, 1.75}, SpeedProfile{}, config, stop);
+  const std::vector<ReferencePoint> free = BuildReference(corridor_, {5.0, 1.75}, SpeedProfile{}, config);
+  EXPECT_GT(free[5].speed_mps, capped[5].speed_mps);   // s = 11: 29 m from the stop point, with a throttle to release
+  for (const ReferencePoint& r : capped) {
+    const double s = r.pose.x_m;
+    if (s >= 40.0) EXPECT_EQ(r.speed_mps, config.min_speed_mps) << s;
+    else {
+      const double cap = StoppableSpeed(40.0 - s, 0.5, stop.brake);
+      EXPECT_NEAR(std::max(std::min(free[std::lround(s - 6.0)].speed_mps, cap), config.min_speed_mps), r.speed_mps, 1e-9) << s;
+    }
+  }
 }
 
 // The speed reference slows where the steering must swing (a ramp of curvature to full lock) and
