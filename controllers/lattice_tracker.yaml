@@ -35,3 +35,7 @@ lattice_tracker:
     improvement_threshold_m: 1.0
     replan_lead_m: 3.0              # a replan starts on the path, this far ahead of the car
     planner_latency: {mode: modelled, base_s: 0.0, per_check_s: 6.0e-6, per_expansion_s: 0.0}   # simulated: about 6 us of CPU a footprint check, fitted to measured plans (README "Latency")
+  stop_governor:                    # the speed reference stays one the car can stop from (jerk-limited)
+    decel_mps2: 2.5                 # the runner's comfort stop: below Table II's 3.0 for the plants' overshoot
+    jerk_mps3: 0.9                  # Table II
+    margin_m: 1.0                   # before the first blocked or unseen point of the path

@@ -4,7 +4,8 @@
 // built by MakeController (controller_factory.h).
 //
 // Ticks never throw: a stack that cannot go on says so in its status (kFailed with a message); the runner
-// then brakes the car to a controlled stop (control/stopping.h) and reports the reason.
+// then brings the car to a minimum-risk stop along the last path the stack followed (control/stopping.h,
+// TickOutput::stop_path), keeps ticking the stack, and hands the car back when it reports ok again.
 #pragma once
 
 #include <memory>
@@ -16,6 +17,7 @@
 #include "common/obstacle.h"
 #include "common/vehicle_params.h"
 #include "map/road_map.h"
+#include "perception/perception.h"
 #include "plant/plant.h"
 #include "scenario/scenario.h"
 
@@ -25,6 +27,7 @@ struct ControllerContext {
   const scenario::Scenario* scenario = nullptr;  // outlives the run
   const map::RoadMap* map = nullptr;             // outlives the run
   VehicleParams vehicle;
+  perception::SensorMount sensor_mount;          // where the sensor perception reports from sits
   // The stack runs on the wall clock (the car): its computation's latency is real, not modelled.
   bool real_time = false;
 };
@@ -61,13 +64,16 @@ struct TickOutput {
   std::optional<double> solve_time_s;
   // The latency of a plan whose result the stack took in this tick (planner_worker.h), if one did.
   std::optional<double> plan_latency_s;
+  // The rear-axle poses of the path the stack is following (its last valid path), whenever it has
+  // one: what the runner's minimum-risk stop steers along if the stack fails (issue 12, item 3).
+  std::vector<Pose2> stop_path;
 };
 
 // When a tick's command reaches the car, in simulated time (issue 12, item 1): a command computed
 // from the measurement at t is applied at t + the latency. On a real-time plant the latency is the
 // real one and this is not used. kZero is the idealised loop of the paper's simulator; kMeasured
 // charges the tick's thread CPU time (realistic, not reproducible); kFixed a constant, the default,
-// set in the shipped controller files from the tick's measured p99 (controllers/README.md).
+// set in the shipped controller files from the MPC tick's p95 on an idle machine (README "Latency").
 struct CommandLatency {
   enum class Mode { kZero, kFixed, kMeasured };
   Mode mode = Mode::kZero;
