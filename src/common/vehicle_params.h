@@ -20,6 +20,16 @@ struct VehicleParams {
   double front_overhang_m = 0.86;          // bumper ahead of the front axle (4.306 - 2.675 split ~ 53/47)
   double wheel_radius_m = 0.3235;          // 215/50R17
   double cg_height_m = 0.55;
+  // The planar footprint is the length_m x width_m rectangle (common/footprint.h); the model has no
+  // mirrors (a real Bolt's reach about 0.1 m further out each side at about 1 m height). The MJCF
+  // collision body fills that rectangle when level; rolled and pitched by up to these angles (what the
+  // MuJoCo car shows at the Table II limits, 3 m/s^2 either way), its outline reaches at most
+  // body_sway_m beyond it. tests/plant/mujoco_model_test.cc measures the angles and proves the bound
+  // from the compiled model; the runner's clearance subtracts body_sway_m, so a MuJoCo contact can
+  // never coincide with a positive clearance.
+  double max_body_roll_rad = 0.045;        // measured 0.042 (2.4 deg) at 3 m/s^2 lateral
+  double max_body_pitch_rad = 0.02;        // measured 0.017 (0.95 deg) in +-3 m/s^2 steps
+  double body_sway_m = 0.03;               // the bound proven: 0.027 m (the body box's top edge, rolled)
 
   // Drive line.
   double motor_torque_max_nm = 360.0;

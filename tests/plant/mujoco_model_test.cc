@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -99,6 +103,96 @@ TEST_F(MujocoModel, RestsLevelOnFourWheelsWithTheStaticLoads) {
   EXPECT_NEAR(loads[kRearLeft], config_.static_rear_wheel_load_n(), 0.02 * config_.static_rear_wheel_load_n());
   EXPECT_NEAR(loads[kRearRight], config_.static_rear_wheel_load_n(), 0.02 * config_.static_rear_wheel_load_n());
   EXPECT_GT(plant_.chassis_up_z(), 0.9999);
+}
+
+// Roll and pitch of the chassis (the ZYX angles of its orientation; the plants' pose is the yaw).
+Eigen::Vector2d RollPitch(const mjData* d, int chassis) {
+  const mjtNum* q = d->xquat + 4 * chassis;
+  const double roll = std::atan2(2.0 * (q[0] * q[1] + q[2] * q[3]), 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]));
+  const double pitch = std::asin(std::clamp(2.0 * (q[0] * q[2] - q[3] * q[1]), -1.0, 1.0));
+  return {roll, pitch};
+}
+
+// The largest |roll| while the steering ramps slowly (quasi steady state) at 10 m/s up to the Table II
+// lateral acceleration, and the largest |pitch| in steps to +-3 m/s^2 (a step overshoots more than the
+// jerk-limited commands the stack sends): VehicleParams::max_body_roll_rad and max_body_pitch_rad hold them.
+TEST_F(MujocoModel, RollAndPitchAtTheTableIILimitsStayWithinTheBodyAngles) {
+  const int chassis = Body("chassis");
+  const VehicleParams& v = config_.vehicle;
+  double roll = 0.0, lat_reached = 0.0;
+  plant_.Reset(VehicleState{Pose2{}, 10.0, 0.0});
+  for (double t = 0.0, steer = 0.0; lat_reached < v.max_lat_accel_mps2 && t < 30.0; t += 0.01, steer += 0.01 * 0.01) {
+    const Measurement m = plant_.Measure();
+    const double lat = std::abs(m.speed_mps * m.yaw_rate_radps);
+    if (lat <= v.max_lat_accel_mps2) roll = std::max(roll, std::abs(RollPitch(d_, chassis).x()));
+    lat_reached = std::max(lat_reached, lat);
+    plant_.Apply(Command{t, 2.0 * (10.0 - m.speed_mps), steer});
+    plant_.AdvanceTo(t + 0.01);
+  }
+  ASSERT_GE(lat_reached, v.max_lat_accel_mps2);
+  double pitch = 0.0;
+  for (double request : {v.max_long_accel_mps2, -v.max_long_accel_mps2}) {
+    plant_.Reset(VehicleState{Pose2{}, 10.0, 0.0});
+    for (double t = 0.0; t < 3.0 && plant_.Measure().speed_mps > 1.0; t += 0.01) {
+      plant_.Apply(Command{t, request, 0.0});
+      plant_.AdvanceTo(t + 0.01);
+      pitch = std::max(pitch, std::abs(RollPitch(d_, chassis).y()));
+    }
+  }
+  std::printf("max roll %.4f rad (%.2f deg) up to %.2f m/s^2 lateral, max pitch %.4f rad (%.2f deg)\n", roll,
+              roll * 180.0 / M_PI, v.max_lat_accel_mps2, pitch, pitch * 180.0 / M_PI);
+  EXPECT_GT(roll, 0.0);
+  EXPECT_LE(roll, v.max_body_roll_rad);
+  EXPECT_LE(pitch, v.max_body_pitch_rad);
+}
+
+// One body: every chassis geom that can touch an obstacle (its contype/conaffinity meet the items'),
+// rolled and pitched by up to the body angles about the chassis origin (the pose the plants report),
+// projects inside the footprint rectangle grown by VehicleParams::body_sway_m; and level, it fills
+// exactly the rectangle (so the footprint is no larger than the body either).
+TEST_F(MujocoModel, TheCollisionBodyLiesInTheFootprintGrownByTheSway) {
+  const VehicleParams& v = config_.vehicle;
+  const int chassis = Body("chassis");
+  const double front = v.length_m - v.rear_overhang_m(), rear = -v.rear_overhang_m(), half = 0.5 * v.width_m;
+  Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);   // level extent
+  double sway = 0.0;
+  int body_geoms = 0;
+  for (int g = 0; g < m_->ngeom; ++g) {
+    if (m_->body_rootid[m_->geom_bodyid[g]] != chassis) continue;
+    if ((m_->geom_contype[g] & 1) == 0 && (m_->geom_conaffinity[g] & 1) == 0) continue;  // the items are contype 1, conaffinity 1
+    ASSERT_EQ(m_->geom_bodyid[g], chassis) << "a collision geom on a sprung part of the body: extend this test";
+    ASSERT_EQ(m_->geom_type[g], mjGEOM_BOX) << "a body collision geom that is not a box: extend this test";
+    ++body_geoms;
+    // In the chassis frame, whose origin is the pose the plants report.
+    mjtNum r[9];
+    mju_quat2Mat(r, m_->geom_quat + 4 * g);
+    for (int corner = 0; corner < 8; ++corner) {
+      Eigen::Vector3d local;
+      for (int k = 0; k < 3; ++k) local[k] = ((corner >> k) & 1 ? 1.0 : -1.0) * m_->geom_size[3 * g + k];
+      Eigen::Vector3d p(m_->geom_pos[3 * g], m_->geom_pos[3 * g + 1], m_->geom_pos[3 * g + 2]);
+      for (int i = 0; i < 3; ++i) {
+        for (int k = 0; k < 3; ++k) p[i] += r[3 * i + k] * local[k];
+      }
+      lo = lo.cwiseMin(p.head<2>());
+      hi = hi.cwiseMax(p.head<2>());
+      constexpr int kSteps = 10;
+      for (int i = -kSteps; i <= kSteps; ++i) {
+        for (int j = -kSteps; j <= kSteps; ++j) {
+          const double roll = v.max_body_roll_rad * i / kSteps, pitch = v.max_body_pitch_rad * j / kSteps;
+          const Eigen::Vector3d q =
+              (Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX())) * p;
+          sway = std::max({sway, q.x() - front, rear - q.x(), std::abs(q.y()) - half});
+        }
+      }
+    }
+  }
+  EXPECT_GE(body_geoms, 1);
+  EXPECT_NEAR(lo.x(), rear, 1e-9);
+  EXPECT_NEAR(hi.x(), front, 1e-9);
+  EXPECT_NEAR(lo.y(), -half, 1e-9);
+  EXPECT_NEAR(hi.y(), half, 1e-9);
+  std::printf("body sway beyond the footprint at the body angles: %.4f m\n", sway);
+  EXPECT_LE(sway, v.body_sway_m);
 }
 
 TEST(MujocoScene, PlacesObstaclesWithTheirSizesAndPoses) {
