@@ -266,9 +266,6 @@ struct CourseArgs {
   std::string png;
 };
 
-// A maximum holds its limit up to floating-point rounding: the limiter puts a command exactly at it.
-bool Holds(double value, double limit) { return value <= limit * (1.0 + 1e-9); }
-
 // One row of Table III: how the metric is read from a run, its Table II limit.
 struct TableRow {
   const char* name;
@@ -385,7 +382,7 @@ int BenchCourse(const CourseArgs& a) {
     nlohmann::json jmax, jheld;
     for (const TableRow& row : table) {
       jmax[row.key] = maxima[c].*row.max;
-      jheld[row.key] = Holds(maxima[c].*row.max, row.limit);
+      jheld[row.key] = sim::HoldsLimit(maxima[c].*row.max, row.limit);
     }
     jcontrollers.push_back({{"controller", cc.name},
                             {"successes", successes[c]},
@@ -404,7 +401,7 @@ int BenchCourse(const CourseArgs& a) {
     std::printf("| %-22s |", row.name);
     for (std::size_t c = 0; c < stacks.size(); ++c) {
       const double v = maxima[c].*row.max;
-      std::printf(" %7.3f %-8s |", v, Holds(v, row.limit) ? "held" : "EXCEEDED");
+      std::printf(" %7.3f %-8s |", v, sim::HoldsLimit(v, row.limit) ? "held" : "EXCEEDED");
     }
     std::printf(" %6.2f |\n", row.limit);
     jlimits[row.key] = row.limit;

@@ -18,8 +18,7 @@
 // (seed, i), the same for every controller; planner seeded seed + i). Per controller: the trials'
 // outcomes, the success rate and the paper's Table III (the largest |value| across the trials of
 // long. accel, long. jerk, lat. accel, steering angle and rate, as sim/metrics.h defines them) against
-// the Table II limits (VehicleParams; held: not above the limit, up to rounding of 1e-9 relative, since
-// the command limiter puts a command exactly at its limit). --out DIR writes each trial's metrics.json and trajectory.csv to
+// the Table II limits (VehicleParams; held as sim::HoldsLimit judges it). --out DIR writes each trial's metrics.json and trajectory.csv to
 // DIR/CONTROLLER_trialI/; --json writes the trials, the table and the plotted trial's series; --png
 // draws the paper's Fig. 10 for the first controller's first successful trial (else its first trial):
 // accel, jerk, lat. accel, steering angle and rate against time with their limits.

@@ -218,6 +218,8 @@ struct MujocoPlant::Impl {
   std::int64_t steps = 0;
   std::vector<char> is_obstacle_body;      // per body: one of the scenario's obstacles
   std::int64_t obstacle_contact_steps = 0;
+  bool touching_obstacle = false;          // the last step had an obstacle contact
+  Pose2 obstacle_contact_pose;
   Vec2 prev_com_velocity = Vec2::Zero();
   double ax = 0.0, ay = 0.0;
 
@@ -251,6 +253,8 @@ struct MujocoPlant::Impl {
     const mjtNum* q = d->qpos + free_qpos + 3;
     return std::atan2(2.0 * (q[0] * q[3] + q[1] * q[2]), 1.0 - 2.0 * (q[2] * q[2] + q[3] * q[3]));
   }
+  // The planar pose the plant reports: the chassis origin (the rear-axle centre) and its yaw.
+  Pose2 Pose() const { return {d->qpos[free_qpos], d->qpos[free_qpos + 1], WrapAngle(Yaw())}; }
   double UpZ() const {
     const mjtNum* q = d->qpos + free_qpos + 3;
     return 1.0 - 2.0 * (q[1] * q[1] + q[2] * q[2]);
@@ -473,14 +477,17 @@ void MujocoPlant::Impl::ReadLoads() {
 }
 
 void MujocoPlant::Impl::CountObstacleContacts() {
-  for (int i = 0; i < d->ncon; ++i) {
+  bool touching = false;
+  for (int i = 0; i < d->ncon && !touching; ++i) {
     const int b1 = m->geom_bodyid[d->contact[i].geom1], b2 = m->geom_bodyid[d->contact[i].geom2];
-    if ((is_obstacle_body[b1] && m->body_rootid[b2] == chassis_body) ||
-        (is_obstacle_body[b2] && m->body_rootid[b1] == chassis_body)) {
-      ++obstacle_contact_steps;
-      return;
-    }
+    touching = (is_obstacle_body[b1] && m->body_rootid[b2] == chassis_body) ||
+               (is_obstacle_body[b2] && m->body_rootid[b1] == chassis_body);
   }
+  if (touching) {
+    ++obstacle_contact_steps;
+    if (!touching_obstacle) obstacle_contact_pose = Pose();
+  }
+  touching_obstacle = touching;
 }
 
 void MujocoPlant::Impl::UpdateAcceleration() {
@@ -539,6 +546,7 @@ const MujocoPlantConfig& MujocoPlant::config() const { return impl_->config; }
 std::array<double, 4> MujocoPlant::wheel_loads_n() const { return impl_->load; }
 double MujocoPlant::chassis_up_z() const { return impl_->UpZ(); }
 std::int64_t MujocoPlant::obstacle_contact_steps() const { return impl_->obstacle_contact_steps; }
+Pose2 MujocoPlant::obstacle_contact_pose() const { return impl_->obstacle_contact_pose; }
 
 double MujocoPlant::road_wheel_steer_rad() const {
   const Impl& s = *impl_;
@@ -612,6 +620,8 @@ void MujocoPlant::DoReset(const VehicleState& state) {
   s.ax = s.ay = 0.0;
   s.steps = 0;
   s.obstacle_contact_steps = 0;
+  s.touching_obstacle = false;
+  s.obstacle_contact_pose = s.Pose();
 }
 
 void MujocoPlant::DoApply(const Command& command) {
@@ -640,7 +650,7 @@ Measurement MujocoPlant::DoMeasure() const {
   Measurement out;
   out.stamp_s = time_s();
   const double yaw = s.Yaw();
-  out.pose = Pose2{d->qpos[s.free_qpos], d->qpos[s.free_qpos + 1], WrapAngle(yaw)};
+  out.pose = s.Pose();
   const Vec2 heading(std::cos(yaw), std::sin(yaw)), left(-std::sin(yaw), std::cos(yaw));
   const Vec2 vr = s.RearVelocity();
   out.yaw_rate_radps = s.YawRate();

@@ -82,6 +82,9 @@ class MujocoPlant final : public Plant {
   // Ground truth for evaluation, not a sensor: physics steps since Reset in which any part of the car
   // touched an obstacle (a contact in MuJoCo's solution).
   std::int64_t obstacle_contact_steps() const;
+  // The chassis pose (as Measure reports it) at the first step of the latest run of contact steps; the
+  // start pose before any.
+  Pose2 obstacle_contact_pose() const;
 
  private:
   struct Impl;

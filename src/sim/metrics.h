@@ -6,12 +6,36 @@
 //    as the paper's Table III reports the controller's commands); the measured jerk is kept beside it;
 //  - lat. accel: speed x yaw rate (the centripetal acceleration);
 //  - steering angle and rate: the measured road-wheel angle and its change per second.
+//
+// A run succeeds when it reaches the goal with no collision, no road departure and every Table II
+// limit held. Limits are judged on the quantities above: the measured ones where the car is measured
+// (on the shipped scenarios with MuJoCo they stay below their limits: long. accel 2.00, lat. accel 2.07,
+// steering 0.43 rad and 0.51 rad/s at most), and the jerk on the commanded acceleration, as the
+// paper's Table III does. The measured jerk (the second difference of the speed at 20 Hz) reads 1.2 to
+// 2.1 m/s^3 on those same runs, whose commanded jerk is 0.9: it is the tyres' and the suspension's
+// ripple, not the car's ride, so it is reported beside, not judged. A value holds its limit up to
+// rounding of 1e-9 relative (HoldsLimit): the command limiter puts a command exactly at it.
+// Road departure: the largest distance of the footprint's outline (VehicleParams' rectangle, its
+// corners and points 0.25 m apart along its sides) outside the map's drivable area (car lanes and
+// parking lots, map/drivable_area.h).
 #pragma once
 
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace autopath::sim {
+
+// Whether `value` holds `limit` (see above).
+inline bool HoldsLimit(double value, double limit) { return value <= limit * (1.0 + 1e-9); }
+
+// A Table II limit the run exceeded.
+struct LimitViolation {
+  std::string name;                    // the metric without "max_": "long_accel_mps2", "long_jerk_mps3", ...
+  double max_value = 0.0;              // its largest magnitude over the run
+  double limit = 0.0;
+  double first_time_s = 0.0;           // the first tick that exceeded it
+};
 
 struct RunMetrics {
   std::string scenario;
@@ -22,6 +46,11 @@ struct RunMetrics {
   std::string end_reason;              // "goal reached", "time limit", or what stopped the car
   int collisions = 0;                  // times the footprint went from clear to touching an obstacle
   double min_obstacle_distance_m = std::numeric_limits<double>::infinity();
+  // Ticks with a plant contact at a pose whose clearance says > kContactClearanceTolerance_m (runner.h):
+  // the footprint does not hold the body, which must never happen.
+  int contact_clearance_disagreements = 0;
+  double max_road_departure_m = 0.0;   // 0 if the footprint never left the drivable area
+  std::vector<LimitViolation> limit_violations;  // in the order first exceeded
   double max_long_accel_mps2 = 0.0;
   double max_long_jerk_mps3 = 0.0;
   double max_measured_long_jerk_mps3 = 0.0;
@@ -34,7 +63,9 @@ struct RunMetrics {
   double wall_time_s = 0.0;
   int ticks = 0;
 
-  bool success() const { return reached_goal && collisions == 0; }
+  bool success() const {
+    return reached_goal && collisions == 0 && max_road_departure_m == 0.0 && limit_violations.empty();
+  }
 };
 
 }  // namespace autopath::sim

@@ -13,6 +13,10 @@ nlohmann::json MetricsToJson(const RunMetrics& m) {
   // JSON has no infinity: a run that never saw an obstacle has no minimum distance.
   const nlohmann::json min_distance =
       std::isfinite(m.min_obstacle_distance_m) ? nlohmann::json(m.min_obstacle_distance_m) : nlohmann::json(nullptr);
+  nlohmann::json violations = nlohmann::json::array();
+  for (const LimitViolation& v : m.limit_violations) {
+    violations.push_back({{"name", v.name}, {"max_value", v.max_value}, {"limit", v.limit}, {"first_time_s", v.first_time_s}});
+  }
   return {{"scenario", m.scenario},
           {"controller", m.controller},
           {"plant", m.plant},
@@ -22,6 +26,9 @@ nlohmann::json MetricsToJson(const RunMetrics& m) {
           {"end_reason", m.end_reason},
           {"collisions", m.collisions},
           {"min_obstacle_distance_m", min_distance},
+          {"contact_clearance_disagreements", m.contact_clearance_disagreements},
+          {"max_road_departure_m", m.max_road_departure_m},
+          {"limit_violations", violations},
           {"max_long_accel_mps2", m.max_long_accel_mps2},
           {"max_long_jerk_mps3", m.max_long_jerk_mps3},
           {"max_measured_long_jerk_mps3", m.max_measured_long_jerk_mps3},
@@ -55,7 +62,7 @@ void WriteRunOutputs(const std::string& dir, const RunResult& result) {
   std::ostringstream csv;
   csv.precision(9);
   csv << "t_s,x_m,y_m,yaw_rad,speed_mps,lateral_speed_mps,yaw_rate_radps,steer_rad,long_accel_mps2,"
-         "lat_accel_mps2,cmd_accel_mps2,cmd_steer_rad,clearance_m,perceived,stopping,status\n";
+         "lat_accel_mps2,cmd_accel_mps2,cmd_steer_rad,clearance_m,road_departure_m,perceived,stopping,status\n";
   for (const TickRecord& r : result.log) {
     const plant::Measurement& m = r.measurement;
     std::string status = r.status;
@@ -65,7 +72,7 @@ void WriteRunOutputs(const std::string& dir, const RunResult& result) {
     csv << r.t_s << ',' << m.pose.x_m << ',' << m.pose.y_m << ',' << m.pose.yaw_rad << ',' << m.speed_mps << ','
         << m.lateral_speed_mps << ',' << m.yaw_rate_radps << ',' << m.steer_rad << ',' << m.long_accel_mps2 << ','
         << m.lat_accel_mps2 << ',' << r.command.accel_mps2 << ',' << r.command.steer_rad << ',' << r.clearance_m << ','
-        << r.perceived.size() << ',' << (r.stopping ? 1 : 0) << ',' << status << '\n';
+        << r.road_departure_m << ',' << r.perceived.size() << ',' << (r.stopping ? 1 : 0) << ',' << status << '\n';
   }
   WriteFileAtomically((std::filesystem::path(dir) / "trajectory.csv").string(), csv.str());
   WriteFileAtomically((std::filesystem::path(dir) / "metrics.json").string(), MetricsToJson(result.metrics).dump(2) + "\n");

@@ -1,5 +1,6 @@
 #include "sim/runner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -16,9 +17,28 @@ bool GoalReached(const scenario::Goal& goal, const plant::Measurement& m) {
          std::abs(m.speed_mps) <= goal.max_speed_mps;
 }
 
+// Records `value` against its Table II `limit` (metrics.h): a violation from the first tick it exceeds it.
+void JudgeLimit(RunMetrics& r, const char* name, double value, double limit, double t) {
+  if (HoldsLimit(std::abs(value), limit)) return;
+  for (LimitViolation& v : r.limit_violations) {
+    if (v.name == name) {
+      v.max_value = std::max(v.max_value, std::abs(value));
+      return;
+    }
+  }
+  r.limit_violations.push_back({name, std::abs(value), limit, t});
+}
+
 // Folds one tick into the metrics; `prev` is the tick before (none on the first).
-void Accumulate(RunMetrics& r, const TickRecord& now, const TickRecord* prev, const TickRecord* prev2, double dt) {
+void Accumulate(RunMetrics& r, const TickRecord& now, const TickRecord* prev, const TickRecord* prev2, double dt,
+                const VehicleParams& limits) {
   const TickDynamics d = DynamicsAt(now, prev, prev2, dt);
+  JudgeLimit(r, "long_accel_mps2", d.long_accel_mps2, limits.max_long_accel_mps2, now.t_s);
+  JudgeLimit(r, "long_jerk_mps3", d.long_jerk_mps3, limits.max_long_jerk_mps3, now.t_s);
+  JudgeLimit(r, "lat_accel_mps2", d.lat_accel_mps2, limits.max_lat_accel_mps2, now.t_s);
+  JudgeLimit(r, "steering_angle_rad", d.steering_angle_rad, limits.max_steer_rad, now.t_s);
+  JudgeLimit(r, "steering_rate_radps", d.steering_rate_radps, limits.max_steer_rate_radps, now.t_s);
+  r.max_road_departure_m = std::max(r.max_road_departure_m, now.road_departure_m);
   r.min_obstacle_distance_m = std::min(r.min_obstacle_distance_m, now.clearance_m);
   if (prev == nullptr && now.touching) ++r.collisions;
   r.max_lat_accel_mps2 = std::max(r.max_lat_accel_mps2, std::abs(d.lat_accel_mps2));
@@ -53,8 +73,10 @@ TickDynamics DynamicsAt(const TickRecord& now, const TickRecord* prev, const Tic
 
 RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Controller& controller,
                         const std::vector<TickObserver*>& observers) {
-  if (setup.scenario == nullptr || setup.map == nullptr || !setup.clearance_m || !(setup.control_period_s > 0.0)) {
-    throw std::invalid_argument("RunClosedLoop: the setup needs a scenario, a map, a clearance function and a period > 0");
+  if (setup.scenario == nullptr || setup.map == nullptr || !setup.clearance_m || !setup.road_departure_m ||
+      !(setup.control_period_s > 0.0)) {
+    throw std::invalid_argument(
+        "RunClosedLoop: the setup needs a scenario, a map, a clearance and a road departure function and a period > 0");
   }
   const scenario::Scenario& sc = *setup.scenario;
   const double dt = setup.control_period_s;
@@ -89,8 +111,15 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
     rec.measurement = plant.Measure();
     const plant::Measurement& m = rec.measurement;
     rec.clearance_m = setup.clearance_m(m.pose);
+    rec.road_departure_m = setup.road_departure_m(m.pose);
     const std::int64_t contacts = setup.plant_contact_steps ? setup.plant_contact_steps() : 0;
-    rec.touching = rec.clearance_m <= 0.0 || contacts > contact_steps;
+    const bool plant_contact = contacts > contact_steps;
+    if (plant_contact && setup.plant_contact_pose) {
+      const double at_contact = setup.clearance_m(setup.plant_contact_pose());
+      rec.clearance_m = std::min(rec.clearance_m, at_contact);
+      if (at_contact > kContactClearanceTolerance_m) ++metrics.contact_clearance_disagreements;
+    }
+    rec.touching = rec.clearance_m <= 0.0 || plant_contact;
     contact_steps = contacts;
     rec.perceived = perception::Perceive(perception::SensorPose(m.pose, setup.sensor_mount), sc.sensor, sc.obstacles);
 
@@ -123,7 +152,8 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
 
     result.log.push_back(rec);
     const std::size_t n = result.log.size();
-    Accumulate(metrics, result.log.back(), n >= 2 ? &result.log[n - 2] : nullptr, n >= 3 ? &result.log[n - 3] : nullptr, dt);
+    Accumulate(metrics, result.log.back(), n >= 2 ? &result.log[n - 2] : nullptr, n >= 3 ? &result.log[n - 3] : nullptr, dt,
+               setup.vehicle);
     for (TickObserver* o : observers) o->OnTick(result.log.back(), out);
 
     if (reached) {

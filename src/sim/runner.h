@@ -7,7 +7,10 @@
 // reached (position, heading and speed within the scenario's tolerances) or the time limit passes.
 // Obstacle clearance is measured every tick by the supplied function (a collision model); a tick with
 // clearance <= 0, or with a contact the plant reports, is touching; each start of touching is a
-// collision, and a run with any collision fails even if it reaches the goal.
+// collision, and a run with any collision fails even if it reaches the goal. Where the plant reports
+// the pose of a contact, the clearance there is measured too: it must be <= kContactClearanceTolerance_m
+// (else RunMetrics::contact_clearance_disagreements counts it) and it joins the tick's clearance. Road
+// departure and the Table II limits are judged every tick as sim/metrics.h defines them.
 #pragma once
 
 #include <cstdint>
@@ -31,7 +34,8 @@ struct TickRecord {
   plant::Measurement measurement;
   plant::Command command;
   std::vector<Obstacle> perceived;
-  double clearance_m = 0.0;            // footprint to the nearest obstacle; <= 0 in collision
+  double clearance_m = 0.0;            // footprint to the nearest obstacle (or at the plant's contact since the last tick, if less); <= 0 in collision
+  double road_departure_m = 0.0;       // how far the footprint is outside the drivable area; 0 on the road
   bool touching = false;               // clearance <= 0, or the plant saw a contact since the last tick
   bool stopping = false;               // the controlled stop has the car
   std::string status;                  // the controller's message, or the stop's reason
@@ -61,11 +65,20 @@ struct RunSetup {
   perception::SensorMount sensor_mount;
   // Footprint clearance at a rear-axle pose; required.
   std::function<double(const Pose2&)> clearance_m;
+  // How far the footprint at a rear-axle pose is outside the drivable area (0 on the road); required.
+  std::function<double(const Pose2&)> road_departure_m;
   // Optional ground truth from a simulated plant: a counter of physics steps with the car touching an
   // obstacle (MujocoPlant::obstacle_contact_steps). A tick in which it grew counts as touching too, so
   // a graze the planar footprint misses (a rolled body, a mirror) is still a collision.
   std::function<std::int64_t()> plant_contact_steps;
+  // Optional, with plant_contact_steps: the car's rear-axle pose when its latest contact began
+  // (MujocoPlant::obstacle_contact_pose).
+  std::function<Pose2()> plant_contact_pose;
 };
+
+// The clearance at a pose where the plant saw a contact is at most this: the footprint's distance is a
+// lower bound of the body's (VehicleParams::body_sway_m), up to the distance computation's rounding.
+constexpr double kContactClearanceTolerance_m = 1e-3;
 
 // Sees every tick as it happens (a video recorder, a live plot). Must not change the run.
 class TickObserver {

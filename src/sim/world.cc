@@ -1,5 +1,8 @@
 #include "sim/world.h"
 
+#include <algorithm>
+
+#include "common/footprint.h"
 #include "config/yaml_reader.h"
 #include "map/lanelet2_loader.h"
 #include "map/procedural_map.h"
@@ -28,7 +31,8 @@ World::World(scenario::Scenario scenario, const VehicleParams& vehicle)
     : scenario_(std::move(scenario)),
       vehicle_(vehicle),
       map_(BuildMap(scenario_)),
-      truth_(GroundTruthCollision(scenario_, vehicle)) {}
+      truth_(GroundTruthCollision(scenario_, vehicle)),
+      drivable_(map_) {}
 
 RunSetup World::Setup(double control_period_s, const plant::Plant* plant) const {
   RunSetup setup;
@@ -36,10 +40,16 @@ RunSetup World::Setup(double control_period_s, const plant::Plant* plant) const 
   setup.map = &map_;
   setup.vehicle = vehicle_;
   setup.control_period_s = control_period_s;
-  setup.clearance_m = [this](const Pose2& pose) { return truth_.Distance(pose).distance_m; };
+  setup.clearance_m = [this](const Pose2& pose) { return truth_.Distance(pose).distance_m - vehicle_.body_sway_m; };
+  setup.road_departure_m = [this](const Pose2& pose) {
+    double worst = 0.0;
+    for (const Vec2& p : FootprintOutline(vehicle_, pose, kOutlineSpacingM)) worst = std::max(worst, drivable_.DistanceOutside(p));
+    return worst;
+  };
   // Only the simulator knows what really touched: evaluation ground truth, not something a controller sees.
   if (const auto* mujoco = dynamic_cast<const plant::MujocoPlant*>(plant)) {
     setup.plant_contact_steps = [mujoco] { return mujoco->obstacle_contact_steps(); };
+    setup.plant_contact_pose = [mujoco] { return mujoco->obstacle_contact_pose(); };
   }
   return setup;
 }

@@ -1,9 +1,16 @@
 // The static world of a scenario as the stack and the runner use it: the road map (built from the
 // procedural road, or read from the Lanelet2 file) and the collision model holding every obstacle
-// (the ground truth the runner measures clearance against; perception decides what the stack sees).
+// (the ground truth the runner measures clearance against; perception decides what the stack sees),
+// and the map's drivable area (road departure).
+//
+// The runner's clearance is the footprint's distance less VehicleParams::body_sway_m: a lower bound of
+// the MJCF body's distance as it rolls and pitches (proven in tests/plant/mujoco_model_test.cc), so a
+// contact MuJoCo sees always has a clearance <= 0 (the runner checks it at the contact's pose). Road
+// departure is measured on the footprint's outline, corners and points kOutlineSpacingM apart.
 #pragma once
 
 #include "collision/collision_checker.h"
+#include "map/drivable_area.h"
 #include "map/road_map.h"
 #include "scenario/scenario.h"
 #include "sim/runner.h"
@@ -29,10 +36,13 @@ class World {
   const scenario::Scenario& scenario() const { return scenario_; }
   const map::RoadMap& map() const { return map_; }
   const collision::CollisionChecker& truth() const { return truth_; }
+  const map::DrivableArea& drivable() const { return drivable_; }
+
+  static constexpr double kOutlineSpacingM = 0.25;
 
   // A run setup over this world at `control_period_s`; it refers to the world, which must outlive it.
-  // With a MuJoCo plant, the plant's obstacle contacts count as touching too (RunSetup::plant_contact_steps);
-  // `plant` must then outlive the setup.
+  // With a MuJoCo plant, the plant's obstacle contacts count as touching too (RunSetup::plant_contact_steps,
+  // plant_contact_pose); `plant` must then outlive the setup.
   RunSetup Setup(double control_period_s, const plant::Plant* plant = nullptr) const;
 
  private:
@@ -40,6 +50,7 @@ class World {
   VehicleParams vehicle_;
   map::RoadMap map_;
   collision::CollisionChecker truth_;
+  map::DrivableArea drivable_;
 };
 
 }  // namespace autopath::sim

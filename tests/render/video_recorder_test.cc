@@ -63,6 +63,7 @@ struct DemoRun {
     setup.map = &map;
     setup.control_period_s = 1.0 / controller_config.rate_hz;
     setup.clearance_m = [this](const Pose2& p) { return truth.Distance(p).distance_m; };
+    setup.road_departure_m = [](const Pose2&) { return 0.0; };  // the video does not depend on it
     std::unique_ptr<VideoRecorder> recorder;
     std::vector<sim::TickObserver*> observers;
     if (recording != nullptr) {

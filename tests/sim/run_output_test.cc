@@ -17,6 +17,8 @@ TEST(RunOutput, WritesMetricsAndTrajectoryWithNoTemporaryLeft) {
   r.metrics.scenario = "s";
   r.metrics.reached_goal = true;
   r.metrics.min_obstacle_distance_m = 1.25;
+  r.metrics.max_road_departure_m = 0.2;
+  r.metrics.limit_violations = {{"long_jerk_mps3", 20.0, 0.9, 1.0}};
   r.metrics.sim_time_s = 2.0;
   r.metrics.wall_time_s = 0.1;
   TickRecord t;
@@ -29,10 +31,18 @@ TEST(RunOutput, WritesMetricsAndTrajectoryWithNoTemporaryLeft) {
   const nlohmann::json j = nlohmann::json::parse(config::ReadTextFile((dir / "metrics.json").string()));
   for (const char* key : {"reached_goal", "collisions", "min_obstacle_distance_m", "max_long_accel_mps2",
                           "max_long_jerk_mps3", "max_lat_accel_mps2", "max_steering_angle_rad",
-                          "max_steering_rate_radps", "sim_time_s", "wall_time_s"}) {
+                          "max_steering_rate_radps", "max_road_departure_m", "limit_violations",
+                          "contact_clearance_disagreements", "sim_time_s", "wall_time_s"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_EQ(j["min_obstacle_distance_m"], 1.25);
+  EXPECT_EQ(j["max_road_departure_m"], 0.2);
+  EXPECT_FALSE(j["success"].get<bool>());
+  ASSERT_EQ(j["limit_violations"].size(), 1u);
+  EXPECT_EQ(j["limit_violations"][0]["name"], "long_jerk_mps3");
+  EXPECT_EQ(j["limit_violations"][0]["max_value"], 20.0);
+  EXPECT_EQ(j["limit_violations"][0]["limit"], 0.9);
+  EXPECT_EQ(j["limit_violations"][0]["first_time_s"], 1.0);
   EXPECT_DOUBLE_EQ(j["real_time_factor"].get<double>(), 20.0);
 
   std::ifstream csv(dir / "trajectory.csv");
@@ -40,6 +50,7 @@ TEST(RunOutput, WritesMetricsAndTrajectoryWithNoTemporaryLeft) {
   std::getline(csv, header);
   std::getline(csv, row);
   EXPECT_EQ(header.substr(0, 12), "t_s,x_m,y_m,");
+  EXPECT_NE(header.find(",clearance_m,road_departure_m,"), std::string::npos);
   EXPECT_EQ(row.substr(0, 8), "0.5,1,2,");
   EXPECT_EQ(row.substr(row.size() - 9), "a  status");  // commas in the status cannot break the CSV
   int files = 0;

@@ -3,6 +3,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <functional>
+
 #include "../support/kinematic_plant.h"
 #include "../support/obstacles.h"
 #include "control/lane_follower.h"
@@ -157,6 +160,75 @@ TEST(RunClosedLoop, CountsACollisionAndFailsTheRun) {
   EXPECT_LT(r.metrics.min_obstacle_distance_m, 0.0);
   EXPECT_TRUE(r.metrics.reached_goal);
   EXPECT_FALSE(r.metrics.success());
+}
+
+// Sends `command(t)` every tick, whatever it sees.
+class ScriptedController final : public control::Controller {
+ public:
+  explicit ScriptedController(std::function<plant::Command(double)> command) : command_(std::move(command)) {}
+
+ private:
+  void DoReset(const control::ControllerContext&) override {}
+  control::TickOutput DoTick(const control::TickInput& in) override { return {command_(in.t_s), {}, {}, {}}; }
+  std::string DoName() const override { return "scripted"; }
+  std::function<plant::Command(double)> command_;
+};
+
+// Straight down the road at 5 m/s with the rear axle `y_m` left of the right road edge (y = 0), to a
+// goal that accepts that speed.
+scenario::Scenario CruiseAt(double y_m) {
+  scenario::Scenario sc = StraightRoad(120.0);
+  sc.start = {5.0, y_m, 0.0};
+  sc.start_speed_mps = 5.0;
+  sc.goal.pose = {60.0, y_m, 0.0};
+  sc.goal.max_speed_mps = 10.0;
+  return sc;
+}
+
+TEST(RunClosedLoop, ARunThatLeavesTheRoadFailsWithHowFar) {
+  const VehicleParams v;
+  // The right side 0.4 m past the road edge all the way: the goal is reached, the run fails.
+  Fixture f(CruiseAt(0.5 * v.width_m - 0.4));
+  testing::KinematicPlant plant;
+  ScriptedController straight([](double t) { return plant::Command{t, 0.0, 0.0}; });
+  const RunResult r = f.Run(plant, straight);
+  EXPECT_TRUE(r.metrics.reached_goal) << r.metrics.end_reason;
+  EXPECT_EQ(r.metrics.collisions, 0);
+  EXPECT_TRUE(r.metrics.limit_violations.empty());
+  EXPECT_NEAR(r.metrics.max_road_departure_m, 0.4, 1e-9);
+  EXPECT_NEAR(r.log.back().road_departure_m, 0.4, 1e-9);
+  EXPECT_FALSE(r.metrics.success());
+  // On the lane, the same run succeeds.
+  Fixture on_road(CruiseAt(1.75));
+  testing::KinematicPlant plant2;
+  const RunResult ok = on_road.Run(plant2, straight);
+  EXPECT_EQ(ok.metrics.max_road_departure_m, 0.0);
+  EXPECT_TRUE(ok.metrics.success()) << ok.metrics.end_reason;
+}
+
+TEST(RunClosedLoop, AnExceededTableIILimitIsListedAndFailsTheRun) {
+  // 1 m/s^2 commanded from t = 1 s to 2 s: a commanded jerk of 1 / 0.05 = 20 m/s^3 at both steps.
+  Fixture f(CruiseAt(1.75));
+  testing::KinematicPlant plant;
+  ScriptedController step([](double t) { return plant::Command{t, t >= 1.0 - 1e-9 && t < 2.0 - 1e-9 ? 1.0 : 0.0, 0.0}; });
+  const RunResult r = f.Run(plant, step);
+  EXPECT_TRUE(r.metrics.reached_goal) << r.metrics.end_reason;
+  EXPECT_EQ(r.metrics.max_road_departure_m, 0.0);
+  ASSERT_EQ(r.metrics.limit_violations.size(), 1u);
+  const LimitViolation& jerk = r.metrics.limit_violations[0];
+  EXPECT_EQ(jerk.name, "long_jerk_mps3");
+  EXPECT_NEAR(jerk.max_value, 20.0, 1e-9);
+  EXPECT_EQ(jerk.limit, VehicleParams{}.max_long_jerk_mps3);
+  EXPECT_NEAR(jerk.first_time_s, 1.0, 1e-9);
+  EXPECT_FALSE(r.metrics.success());
+  // A command at the limit exactly holds it (rounding of 1e-9 relative): 0.9 m/s^3 up from t = 1 s, then down.
+  Fixture f2(CruiseAt(1.75));
+  testing::KinematicPlant plant2;
+  ScriptedController ramp([](double t) { return plant::Command{t, std::max(0.0, 0.9 * std::min(t - 1.0, 2.0 - t)), 0.0}; });
+  const RunResult held = f2.Run(plant2, ramp);
+  EXPECT_GT(held.metrics.max_long_jerk_mps3, 0.0);
+  EXPECT_TRUE(held.metrics.limit_violations.empty()) << held.metrics.max_long_jerk_mps3;
+  EXPECT_TRUE(held.metrics.success()) << held.metrics.end_reason;
 }
 
 TEST(RunClosedLoop, EndsAtTheTimeLimit) {
