@@ -9,6 +9,7 @@
 #include "../support/kinematic_plant.h"
 #include "../support/obstacles.h"
 #include "control/lane_follower.h"
+#include "plant/mujoco_plant.h"
 #include "sim/world.h"
 
 namespace autopath::sim {
@@ -229,6 +230,35 @@ TEST(RunClosedLoop, AnExceededTableIILimitIsListedAndFailsTheRun) {
   EXPECT_GT(held.metrics.max_long_jerk_mps3, 0.0);
   EXPECT_TRUE(held.metrics.limit_violations.empty()) << held.metrics.max_long_jerk_mps3;
   EXPECT_TRUE(held.metrics.success()) << held.metrics.end_reason;
+}
+
+// Straight at 4 m/s on the MuJoCo car into a barrel whose centre is `offset_m` left of the car's line.
+RunResult HitABarrelOnMujoco(double offset_m, const VehicleParams& footprint) {
+  scenario::Scenario sc = CruiseAt(1.75);
+  sc.start_speed_mps = 4.0;
+  sc.time_limit_s = 8.0;
+  sc.obstacles.push_back(testing::MakeBarrel(25.0, 1.75 + offset_m));
+  const World world(sc, footprint);
+  plant::MujocoPlant plant(plant::MujocoPlantConfig{}, sc.obstacles);
+  ScriptedController straight([](double t) { return plant::Command{t, 0.0, 0.0}; });
+  return RunClosedLoop(world.Setup(0.05, &plant), plant, straight);
+}
+
+TEST(RunClosedLoop, AMujocoContactIsACollisionAtAClearanceOfAtMostZero) {
+  const RunResult r = HitABarrelOnMujoco(0.8, VehicleParams{});  // the body's side meets the barrel
+  EXPECT_GE(r.metrics.collisions, 1);
+  EXPECT_LE(r.metrics.min_obstacle_distance_m, 0.0);
+  EXPECT_EQ(r.metrics.contact_clearance_disagreements, 0);
+  EXPECT_FALSE(r.metrics.success());
+}
+
+TEST(RunClosedLoop, AFootprintNarrowerThanTheBodyIsReportedAtTheContact) {
+  // Judged with a 1.0 m wide footprint, the 1.77 m body's contact comes at a clearance of about 0.25 m.
+  VehicleParams narrow;
+  narrow.width_m = 1.0;
+  const RunResult r = HitABarrelOnMujoco(0.8 + 0.3 - 0.2, narrow);
+  EXPECT_GE(r.metrics.collisions, 1);
+  EXPECT_GE(r.metrics.contact_clearance_disagreements, 1);
 }
 
 TEST(RunClosedLoop, EndsAtTheTimeLimit) {
