@@ -7,3 +7,5 @@ target_link_libraries(autopath_bench_closed_loop PRIVATE autopath::sim autopath:
 target_compile_definitions(autopath_bench_closed_loop PRIVATE AUTOPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 autopath_test(closed_loop_test SOURCES closed_loop_test.cc DEPS autopath::sim autopath::controller_config LABELS closed_loop)
+
+autopath_test(tracking_error_test SOURCES tracking_error_test.cc DEPS autopath::sim autopath::controller_config LABELS closed_loop)
