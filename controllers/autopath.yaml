@@ -34,7 +34,16 @@ corridor_mpc:
       retract_clearance_m: 0.5
       retract_min_step_m: 0.002
   collision:
-    safety_margin_m: 0.1            # scenario B's gap is 2.0 m for a 1.77 m car
+    # The margins, from a measurement (tests/sim/tracking_error_test.cc, this stack on the MuJoCo car):
+    # the tracked body leaves the planner's footprint by a median of 0 to 0.21 m and at most 0.47 to
+    # 0.79 m on paper_a, paper_b, root_four_barrels and in_car_course, since the corridor MPC takes its
+    # own line in the corridor; within 1 m of an obstacle by at most 0.09 m in scenario B's gap and 0.37
+    # to 0.75 m elsewhere. A planner margin covering that plus the body's sway (VehicleParams::
+    # body_sway_m, 0.03 m) would close scenario B's gap (2.0 m for a 1.77 m car: 0.115 m a side), so
+    # 0.1 stays: it keeps the path off the obstacles, and the MPC's rectangle constraint (mpc.margin_m)
+    # keeps the body off them (the runner's clearance, the sway subtracted, is at least 0.055 m on those
+    # runs, 0.37 m outside scenario B).
+    safety_margin_m: 0.1
     edge_resolution_m: 0.25
   supervisor:
     stray_threshold_m: 1.5
@@ -58,7 +67,7 @@ corridor_mpc:
     stop_when_converged: false
     converged_tol_m: 0.001
     buffer_m: 0.3
-    margin_m: 0.05                  # between the Bolt's rectangle and a boundary point
+    margin_m: 0.05                  # between the Bolt's rectangle and a boundary point; above the body's 0.03 m sway (see collision)
     min_speed_mps: 0.1
     max_speed_mps: 15.0
     max_steer_rad: 0.52
