@@ -46,8 +46,9 @@ struct RunMetrics {
   std::string end_reason;              // "goal reached", "time limit", or what stopped the car
   int collisions = 0;                  // times the footprint went from clear to touching an obstacle
   double min_obstacle_distance_m = std::numeric_limits<double>::infinity();
-  // Ticks with a plant contact at a pose whose clearance says > kContactClearanceTolerance_m (runner.h):
-  // the footprint does not hold the body, which must never happen.
+  // Ticks with a plant contact whose onset pose has a clearance > kContactClearanceTolerance_m (runner.h):
+  // the footprint did not hold the body. None on the shipped scenarios and in the tests; a crash that
+  // rolls or pitches the body past VehicleParams' body angles could show one.
   int contact_clearance_disagreements = 0;
   double max_road_departure_m = 0.0;   // 0 if the footprint never left the drivable area
   std::vector<LimitViolation> limit_violations;  // in the order first exceeded
