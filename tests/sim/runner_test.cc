@@ -262,9 +262,9 @@ TEST(RunClosedLoop, CountsACollisionAndFailsTheRun) {
 }
 
 // Sends `command(t)` every tick, whatever it sees.
-class ScriptedController final : public control::Controller {
+class CommandScript final : public control::Controller {
  public:
-  explicit ScriptedController(std::function<plant::Command(double)> command) : command_(std::move(command)) {}
+  explicit CommandScript(std::function<plant::Command(double)> command) : command_(std::move(command)) {}
 
  private:
   void DoReset(const control::ControllerContext&) override {}
@@ -289,7 +289,7 @@ TEST(RunClosedLoop, ARunThatLeavesTheRoadFailsWithHowFar) {
   // The right side 0.4 m past the road edge all the way: the goal is reached, the run fails.
   Fixture f(CruiseAt(0.5 * v.width_m - 0.4));
   testing::KinematicPlant plant;
-  ScriptedController straight([](double t) { return plant::Command{t, 0.0, 0.0}; });
+  CommandScript straight([](double t) { return plant::Command{t, 0.0, 0.0}; });
   const RunResult r = f.Run(plant, straight);
   EXPECT_TRUE(r.metrics.reached_goal) << r.metrics.end_reason;
   EXPECT_EQ(r.metrics.collisions, 0);
@@ -309,7 +309,7 @@ TEST(RunClosedLoop, AnExceededTableIILimitIsListedAndFailsTheRun) {
   // 1 m/s^2 commanded from t = 1 s to 2 s: a commanded jerk of 1 / 0.05 = 20 m/s^3 at both steps.
   Fixture f(CruiseAt(1.75));
   testing::KinematicPlant plant;
-  ScriptedController step([](double t) { return plant::Command{t, t >= 1.0 - 1e-9 && t < 2.0 - 1e-9 ? 1.0 : 0.0, 0.0}; });
+  CommandScript step([](double t) { return plant::Command{t, t >= 1.0 - 1e-9 && t < 2.0 - 1e-9 ? 1.0 : 0.0, 0.0}; });
   const RunResult r = f.Run(plant, step);
   EXPECT_TRUE(r.metrics.reached_goal) << r.metrics.end_reason;
   EXPECT_EQ(r.metrics.max_road_departure_m, 0.0);
@@ -323,7 +323,7 @@ TEST(RunClosedLoop, AnExceededTableIILimitIsListedAndFailsTheRun) {
   // A command at the limit exactly holds it (rounding of 1e-9 relative): 0.9 m/s^3 up from t = 1 s, then down.
   Fixture f2(CruiseAt(1.75));
   testing::KinematicPlant plant2;
-  ScriptedController ramp([](double t) { return plant::Command{t, std::max(0.0, 0.9 * std::min(t - 1.0, 2.0 - t)), 0.0}; });
+  CommandScript ramp([](double t) { return plant::Command{t, std::max(0.0, 0.9 * std::min(t - 1.0, 2.0 - t)), 0.0}; });
   const RunResult held = f2.Run(plant2, ramp);
   EXPECT_GT(held.metrics.max_long_jerk_mps3, 0.0);
   EXPECT_TRUE(held.metrics.limit_violations.empty()) << held.metrics.max_long_jerk_mps3;
@@ -338,7 +338,7 @@ RunResult HitABarrelOnMujoco(double offset_m, const VehicleParams& footprint) {
   sc.obstacles.push_back(testing::MakeBarrel(25.0, 1.75 + offset_m));
   const World world(sc, footprint);
   plant::MujocoPlant plant(plant::MujocoPlantConfig{}, sc.obstacles);
-  ScriptedController straight([](double t) { return plant::Command{t, 0.0, 0.0}; });
+  CommandScript straight([](double t) { return plant::Command{t, 0.0, 0.0}; });
   return RunClosedLoop(world.Setup(0.05, &plant), plant, straight);
 }
 
