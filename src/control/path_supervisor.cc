@@ -7,11 +7,6 @@
 #include "control/stopping.h"
 
 namespace autopath::control {
-namespace {
-
-constexpr double kHoldDecel_mps2 = 1.0;   // a brake request that holds the car at standstill
-
-}  // namespace
 
 PathSupervisor::PathSupervisor(const PathSupervisorConfig& config, collision::CollisionChecker* checker,
                                PlannerWorker::PlanFn plan, bool real_time)
@@ -152,7 +147,9 @@ PathSupervisor::Update PathSupervisor::Step(double t_s, const plant::Measurement
 TickOutput NoPathOutput(const PathSupervisor::Update& u, const plant::Measurement& m) {
   TickOutput out;
   if (u.planning && ControlledStop::Stopped(m)) {
-    out.command = {m.stamp_s, -kHoldDecel_mps2, m.steer_rad};
+    // A request of 0 at standstill holds the car (the plants' low-level controllers and the
+    // drive-by-wire adapter brake-hold it), and it leaves no step for the jerk limit when driving starts.
+    out.command = {m.stamp_s, 0.0, m.steer_rad};
     out.status.message = u.message;
   } else {
     out.status = {ControllerStatus::Code::kFailed, u.message};

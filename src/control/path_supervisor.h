@@ -124,7 +124,7 @@ class PathSupervisor {
 };
 
 // What a stack answers on a tick its supervisor has no path: at standstill with the first plan (or a
-// replan) in flight, brakes held and the steering where it is, status ok; otherwise kFailed with the
+// replan) in flight, held (a zero request) with the steering where it is, status ok; otherwise kFailed with the
 // supervisor's reason, and the runner's stop takes the car.
 TickOutput NoPathOutput(const PathSupervisor::Update& u, const plant::Measurement& m);
 

@@ -161,7 +161,7 @@ TEST(PathSupervisorWithLatency, KeepsItsPathUntilTheReplanArrivesAndReplansForWh
   EXPECT_EQ(u.message, "waiting for the planner (first plan)");
   const TickOutput hold = NoPathOutput(u, At(0));
   EXPECT_TRUE(hold.status.ok());
-  EXPECT_LT(hold.command.accel_mps2, 0.0);
+  EXPECT_EQ(hold.command.accel_mps2, 0.0);   // at standstill: held
   EXPECT_EQ(NoPathOutput(u, At(0, 5.0)).status.code, ControllerStatus::Code::kFailed);   // moving: the stop takes it
   u = sup.Step(0.3, At(0), {});
   ASSERT_TRUE(u.has_path);
