@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 DEMO_SCENARIO ?= scenarios/paper_a.yaml
 DEMO_CONTROLLER ?= autopath
 
-.PHONY: all setup configure build test test-fast demo bench clean
+.PHONY: all setup configure build test test-fast demo bench check-fresh clean
 
 all: build
 
@@ -35,6 +35,10 @@ bench: build
 	$(BUILD_DIR)/tests/sim/autopath_bench_closed_loop
 	$(BUILD_DIR)/tests/mpc/autopath_bench_mpc
 	$(BUILD_DIR)/tests/render/autopath_bench_render
+
+# `make demo` and `make test` from a clone of HEAD in a minimal Debian 12 root (root; scripts/check-fresh.sh).
+check-fresh:
+	@bash scripts/check-fresh.sh
 
 clean:
 	rm -rf build

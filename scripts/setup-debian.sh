@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages autopath builds and runs with; does nothing when they are all there.
-# Idempotent: `dpkg-query` decides what is missing, and only that is installed.
+# Installs the Debian 12 packages autopath builds, runs and tests with; does nothing when they are all
+# there. Idempotent: `dpkg-query` decides what is missing, and only that is installed.
+# Assumes only Debian 12 with apt and a reachable package archive; `make check-fresh` proves it on a
+# minimal root. This list is the project's one list of packages: `--list` prints it, one a line, and the
+# ctest test package_list fails when CMake finds a library that the list does not install.
 set -euo pipefail
 
 packages=(
@@ -8,7 +11,7 @@ packages=(
   libmujoco-dev libqhull-dev            # libqhull-dev: mujoco's CMake target needs it (DEPENDENCIES trap 1)
   libeigen3-dev
   libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev libboost-dev
-  coinor-libipopt-dev
+  coinor-libipopt-dev liblapack-dev libblas-dev   # ipopt.pc links -llapack -lblas; its -dev does not pull them
   libfcl-dev
   libosmesa6-dev
   ffmpeg libavcodec-dev libavformat-dev libavutil-dev libswscale-dev
@@ -16,8 +19,13 @@ packages=(
   libcairo2-dev libpng-dev libnanoflann-dev
   libplplot-dev plplot-driver-cairo     # the bench charts; the driver gives PLplot its pngcairo device
   libgtest-dev libgmock-dev libbenchmark-dev
-  iproute2
+  iproute2                              # `ip netns` for the DBW link test over a veth pair
 )
+
+if [ "${1:-}" = --list ]; then
+  printf '%s\n' "${packages[@]}"
+  exit 0
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,146 @@
+#!/usr/bin/env bash
+# `make check-fresh`: the README's `make demo` and `make test` on a minimal Debian 12, as a new user
+# would run them. Needs root and the Debian package archive (the host's mirror).
+#
+# A minimal root (debootstrap --variant=minbase bookworm with build-essential, cmake and git: what the
+# README assumes) is built once and cached in $FRESH_CACHE (default /var/cache/autopath). Each run copies
+# it to a throwaway folder, clones the committed HEAD of this repository into /root/autopath there, puts
+# ../shared beside it read-only, and runs `make demo` then `make test` in a chroot with a clean
+# environment (no ccache: the root has none and no host variable gets in). It prints each command's exit
+# status and wall time; the full logs are in build/check-fresh/. Exit status 0 when both exit 0.
+#
+# The chroot's mounts live in a mount namespace of their own and its processes in a PID namespace of
+# their own, so both end with the run; on exit, even when interrupted, whatever still runs in the root is
+# killed and the throwaway folder removed. Downloaded .deb files are kept in $FRESH_CACHE/apt-archives
+# between runs (the install itself still runs in full).
+set -euo pipefail
+
+repo=$(cd "$(dirname "$0")/.." && pwd)
+cache=${FRESH_CACHE:-/var/cache/autopath}
+shared=${FRESH_SHARED:-$repo/../shared}
+logs=$repo/build/check-fresh
+suite=bookworm
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "check-fresh: needs root (debootstrap, chroot, mounts)" >&2
+  exit 2
+fi
+if [ ! -d "$shared" ]; then
+  echo "check-fresh: no shared folder at $shared (the tests read ../shared); set FRESH_SHARED" >&2
+  exit 2
+fi
+head=$(git -C "$repo" rev-parse HEAD)
+if [ -n "$(git -C "$repo" status --porcelain --untracked-files=no)" ]; then
+  echo "check-fresh: note: uncommitted changes are not tested, only the committed HEAD $head"
+fi
+
+# The host's Debian archive: its URIs and suites as apt sees them (sources.list or deb822 files alike).
+sources=$(apt-get indextargets --format '$(REPO_URI) $(RELEASE) $(COMPONENT)' 'Identifier: Packages' |
+  awk -v s="$suite" '$2 ~ "^" s "(-updates|-security)?$"' | sort -u |
+  awk '{ c[$1 " " $2] = c[$1 " " $2] " " $3 } END { for (k in c) print "deb " k c[k] }' | sort)
+mirror=$(awk -v s="$suite" '$3 == s { print $2; exit }' <<<"$sources")
+if [ -z "$mirror" ]; then
+  echo "check-fresh: the host's apt sources name no $suite archive" >&2
+  exit 2
+fi
+
+if ! command -v debootstrap >/dev/null; then
+  echo "check-fresh: installing debootstrap"
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends debootstrap
+fi
+
+# The cached root, built once; a lock keeps two runs from building it at the same time.
+mkdir -p "$cache/apt-archives/partial"
+exec 9>"$cache/lock"
+flock 9
+if [ ! -d "$cache/root" ]; then
+  echo "check-fresh: building the minimal $suite root in $cache/root (once) from $mirror"
+  rm -rf --one-file-system "$cache/root.partial"
+  t0=$SECONDS
+  debootstrap --variant=minbase --include=build-essential,cmake,git "$suite" "$cache/root.partial" "$mirror" \
+    >"$cache/debootstrap.log" 2>&1 || { echo "check-fresh: debootstrap failed, see $cache/debootstrap.log" >&2; exit 1; }
+  mv "$cache/root.partial" "$cache/root"
+  echo "check-fresh: root built in $((SECONDS - t0)) s"
+fi
+flock -u 9
+
+work=$(mktemp -d /var/tmp/autopath-fresh.XXXXXX)
+root=$work/root
+ns_pid=
+
+# Kills what still runs with its root in the throwaway copy, then removes the copy. The namespaces took
+# the mounts with them; --one-file-system keeps rm out of any mount all the same.
+cleanup() {
+  trap - EXIT INT TERM
+  if [ -n "$ns_pid" ]; then kill -TERM "$ns_pid" 2>/dev/null || true; fi
+  local sig pid
+  for sig in TERM KILL; do
+    for pid in $(ls /proc | grep -E '^[0-9]+$'); do
+      if [ "$(readlink "/proc/$pid/root" 2>/dev/null)" = "$root" ]; then kill -"$sig" "$pid" 2>/dev/null || true; fi
+    done
+    sleep 1
+  done
+  if [ -n "$ns_pid" ]; then wait "$ns_pid" 2>/dev/null || true; fi
+  rm -rf --one-file-system "$work"
+}
+trap cleanup EXIT
+trap 'exit 130' INT
+trap 'exit 143' TERM
+
+echo "check-fresh: copying the root to $root"
+cp -a "$cache/root" "$root"
+printf '%s\n' "$sources" >"$root/etc/apt/sources.list"
+cp /etc/resolv.conf "$root/etc/resolv.conf"
+# The chroot shares the host's clock, so it takes the host's apt settings about dates.
+eval "$(apt-config shell valid_until Acquire::Check-Valid-Until check_date Acquire::Check-Date)"
+for kv in "Check-Valid-Until=${valid_until:-}" "Check-Date=${check_date:-}"; do
+  if [ -n "${kv#*=}" ]; then echo "Acquire::${kv%%=*} \"${kv#*=}\";" >>"$root/etc/apt/apt.conf.d/99host-clock"; fi
+done
+git clone --quiet "$repo" "$root/root/autopath"
+if [ "$(git -C "$root/root/autopath" rev-parse HEAD)" != "$head" ]; then
+  echo "check-fresh: the clone's HEAD is not $head" >&2
+  exit 1
+fi
+mkdir -p "$root/root/shared"
+echo "check-fresh: cloned $head"
+
+rm -rf "$logs"
+mkdir -p "$logs"
+
+# Runs in the new mount and PID namespaces: mounts, then each command in the chroot, timed.
+inside() {
+  set -euo pipefail
+  local root=$1 shared=$2 archives=$3 logs=$4
+  mount -t proc proc "$root/proc"
+  mount --rbind /sys "$root/sys"
+  mount --rbind /dev "$root/dev"
+  mount --bind "$archives" "$root/var/cache/apt/archives"
+  mount --bind "$shared" "$root/root/shared"
+  mount -o remount,bind,ro "$root/root/shared"
+  local name rc t0 status=0
+  for name in demo test; do
+    echo "check-fresh: make $name ..."
+    t0=$SECONDS
+    rc=0
+    chroot "$root" /usr/bin/env -i HOME=/root USER=root LOGNAME=root LANG=C.UTF-8 TERM=dumb \
+      PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
+      bash -c "cd /root/autopath && make $name" >"$logs/make-$name.log" 2>&1 || rc=$?
+    echo "make $name: exit $rc, $((SECONDS - t0)) s" | tee -a "$logs/summary.txt"
+    if [ "$rc" -ne 0 ]; then
+      status=1
+      tail -n 30 "$logs/make-$name.log" | sed 's/^/    /'
+    fi
+  done
+  exit "$status"
+}
+export -f inside
+
+rc=0
+unshare --mount --propagation private --pid --fork --kill-child \
+  bash -c 'inside "$@"' inside "$root" "$shared" "$cache/apt-archives" "$logs" &
+ns_pid=$!
+wait "$ns_pid" || rc=$?
+ns_pid=
+echo "check-fresh: $([ "$rc" -eq 0 ] && echo passed || echo FAILED) (logs in $logs)"
+exit "$rc"
