@@ -21,6 +21,10 @@ function(autopath_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" RUN_SERIAL ${serial} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# scripts/setup-debian.sh's package list against the packages CMake found in this build.
+add_test(NAME package_list COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-package-list.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(package_list PROPERTIES LABELS unit)
+
 add_subdirectory(common)
 add_subdirectory(plant)
 add_subdirectory(config)
