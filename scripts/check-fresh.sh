@@ -11,8 +11,7 @@
 #
 # The chroot's mounts live in a mount namespace of their own and its processes in a PID namespace of
 # their own, so both end with the run; on exit, even when interrupted, whatever still runs in the root is
-# killed and the throwaway folder removed. Downloaded .deb files are kept in $FRESH_CACHE/apt-archives
-# between runs (the install itself still runs in full).
+# killed and the throwaway folder removed.
 set -euo pipefail
 
 repo=$(cd "$(dirname "$0")/.." && pwd)
@@ -51,14 +50,16 @@ if ! command -v debootstrap >/dev/null; then
 fi
 
 # The cached root, built once; a lock keeps two runs from building it at the same time.
-mkdir -p "$cache/apt-archives/partial"
+mkdir -p "$cache"
 exec 9>"$cache/lock"
 flock 9
 if [ ! -d "$cache/root" ]; then
   echo "check-fresh: building the minimal $suite root in $cache/root (once) from $mirror"
   rm -rf --one-file-system "$cache/root.partial"
   t0=$SECONDS
-  debootstrap --variant=minbase --include=build-essential,cmake,git "$suite" "$cache/root.partial" "$mirror" \
+  # Its own mount namespace: the /proc it mounts in the new root goes with it, even when interrupted.
+  unshare --mount --propagation private \
+    debootstrap --variant=minbase --include=build-essential,cmake,git "$suite" "$cache/root.partial" "$mirror" \
     >"$cache/debootstrap.log" 2>&1 || { echo "check-fresh: debootstrap failed, see $cache/debootstrap.log" >&2; exit 1; }
   mv "$cache/root.partial" "$cache/root"
   echo "check-fresh: root built in $((SECONDS - t0)) s"
@@ -111,11 +112,10 @@ mkdir -p "$logs"
 # Runs in the new mount and PID namespaces: mounts, then each command in the chroot, timed.
 inside() {
   set -euo pipefail
-  local root=$1 shared=$2 archives=$3 logs=$4
+  local root=$1 shared=$2 logs=$3
   mount -t proc proc "$root/proc"
   mount --rbind /sys "$root/sys"
   mount --rbind /dev "$root/dev"
-  mount --bind "$archives" "$root/var/cache/apt/archives"
   mount --bind "$shared" "$root/root/shared"
   mount -o remount,bind,ro "$root/root/shared"
   local name rc t0 status=0
@@ -138,7 +138,7 @@ export -f inside
 
 rc=0
 unshare --mount --propagation private --pid --fork --kill-child \
-  bash -c 'inside "$@"' inside "$root" "$shared" "$cache/apt-archives" "$logs" &
+  bash -c 'inside "$@"' inside "$root" "$shared" "$logs" &
 ns_pid=$!
 wait "$ns_pid" || rc=$?
 ns_pid=
