@@ -49,18 +49,57 @@ if ! command -v debootstrap >/dev/null; then
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends debootstrap
 fi
 
+# Each step runs in a mount and a PID namespace of its own: its mounts and processes end with it.
+# Killing the step's `unshare` (cleanup does, with SIGKILL) kills the namespace's first process
+# (--kill-child), and with it every process in the namespace. `env --default-signal` undoes the SIGINT
+# that bash ignores in background commands, so the step's programs see signals as usual.
+step_pid=
+in_namespaces() {
+  env --default-signal unshare --mount --propagation private --pid --fork --kill-child "$@" &
+  step_pid=$!
+  local rc=0
+  wait "$step_pid" || rc=$?
+  step_pid=
+  return "$rc"
+}
+
+# Where this run's processes may have their root (the root it builds, the throwaway copy), and what it
+# removes on exit.
+roots=()
+scratch=()
+# Kills whatever still runs with its root in one of those, then removes the scratch folders.
+# --one-file-system keeps rm out of any mount, though none outlives its namespace.
+cleanup() {
+  trap - EXIT INT TERM
+  if [ -n "$step_pid" ]; then kill -KILL "$step_pid" 2>/dev/null || true; fi
+  local sig pid r
+  for sig in TERM KILL; do
+    for pid in $(ls /proc | grep -E '^[0-9]+$'); do
+      r=$(readlink "/proc/$pid/root" 2>/dev/null) || continue
+      if printf '%s\n' "${roots[@]}" | grep -qxF -- "$r"; then kill -"$sig" "$pid" 2>/dev/null || true; fi
+    done
+    sleep 1
+  done
+  wait 2>/dev/null || true
+  for r in "${scratch[@]}"; do rm -rf --one-file-system "$r"; done
+}
+trap cleanup EXIT
+trap 'exit 130' INT
+trap 'exit 143' TERM
+
 # The cached root, built once; a lock keeps two runs from building it at the same time.
 mkdir -p "$cache"
 exec 9>"$cache/lock"
 flock 9
 if [ ! -d "$cache/root" ]; then
   echo "check-fresh: building the minimal $suite root in $cache/root (once) from $mirror"
+  roots+=("$cache/root.partial")
+  scratch+=("$cache/root.partial")
   rm -rf --one-file-system "$cache/root.partial"
   t0=$SECONDS
-  # Its own mount namespace: the /proc it mounts in the new root goes with it, even when interrupted.
-  unshare --mount --propagation private \
-    debootstrap --variant=minbase --include=build-essential,cmake,git "$suite" "$cache/root.partial" "$mirror" \
-    >"$cache/debootstrap.log" 2>&1 || { echo "check-fresh: debootstrap failed, see $cache/debootstrap.log" >&2; exit 1; }
+  in_namespaces debootstrap --variant=minbase --include=build-essential,cmake,git \
+    "$suite" "$cache/root.partial" "$mirror" >"$cache/debootstrap.log" 2>&1 ||
+    { echo "check-fresh: debootstrap failed, see $cache/debootstrap.log" >&2; exit 1; }
   mv "$cache/root.partial" "$cache/root"
   echo "check-fresh: root built in $((SECONDS - t0)) s"
 fi
@@ -68,26 +107,8 @@ flock -u 9
 
 work=$(mktemp -d /var/tmp/autopath-fresh.XXXXXX)
 root=$work/root
-ns_pid=
-
-# Kills what still runs with its root in the throwaway copy, then removes the copy. The namespaces took
-# the mounts with them; --one-file-system keeps rm out of any mount all the same.
-cleanup() {
-  trap - EXIT INT TERM
-  if [ -n "$ns_pid" ]; then kill -TERM "$ns_pid" 2>/dev/null || true; fi
-  local sig pid
-  for sig in TERM KILL; do
-    for pid in $(ls /proc | grep -E '^[0-9]+$'); do
-      if [ "$(readlink "/proc/$pid/root" 2>/dev/null)" = "$root" ]; then kill -"$sig" "$pid" 2>/dev/null || true; fi
-    done
-    sleep 1
-  done
-  if [ -n "$ns_pid" ]; then wait "$ns_pid" 2>/dev/null || true; fi
-  rm -rf --one-file-system "$work"
-}
-trap cleanup EXIT
-trap 'exit 130' INT
-trap 'exit 143' TERM
+roots+=("$root")
+scratch+=("$work")
 
 echo "check-fresh: copying the root to $root"
 cp -a "$cache/root" "$root"
@@ -109,7 +130,7 @@ echo "check-fresh: cloned $head"
 rm -rf "$logs"
 mkdir -p "$logs"
 
-# Runs in the new mount and PID namespaces: mounts, then each command in the chroot, timed.
+# Runs in the step's namespaces: mounts, then each command in the chroot, timed.
 inside() {
   set -euo pipefail
   local root=$1 shared=$2 logs=$3
@@ -137,10 +158,6 @@ inside() {
 export -f inside
 
 rc=0
-unshare --mount --propagation private --pid --fork --kill-child \
-  bash -c 'inside "$@"' inside "$root" "$shared" "$logs" &
-ns_pid=$!
-wait "$ns_pid" || rc=$?
-ns_pid=
+in_namespaces bash -c 'inside "$@"' inside "$root" "$shared" "$logs" || rc=$?
 echo "check-fresh: $([ "$rc" -eq 0 ] && echo passed || echo FAILED) (logs in $logs)"
 exit "$rc"
