@@ -147,7 +147,9 @@ inside() {
     chroot "$root" /usr/bin/env -i HOME=/root USER=root LOGNAME=root LANG=C.UTF-8 TERM=dumb \
       PATH=/usr/local/sbin:/usr/local/bin:/usr/sbin:/usr/bin:/sbin:/bin \
       bash -c "cd /root/autopath && make $name" >"$logs/make-$name.log" 2>&1 || rc=$?
-    echo "make $name: exit $rc, $((SECONDS - t0)) s" | tee -a "$logs/summary.txt"
+    # With ctest's closing line, for `make test`.
+    echo "make $name: exit $rc, $((SECONDS - t0)) s $(grep -E '^[0-9]+% tests passed' "$logs/make-$name.log" | tail -n 1)" |
+      tee -a "$logs/summary.txt"
     if [ "$rc" -ne 0 ]; then
       status=1
       tail -n 30 "$logs/make-$name.log" | sed 's/^/    /'
