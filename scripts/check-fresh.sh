@@ -134,6 +134,8 @@ mkdir -p "$logs"
 inside() {
   set -euo pipefail
   local root=$1 shared=$2 logs=$3
+  # The root a mount point of its own: `ip netns exec` (the DBW netns test) remounts / as a slave.
+  mount --bind "$root" "$root"
   mount -t proc proc "$root/proc"
   mount --rbind /sys "$root/sys"
   mount --rbind /dev "$root/dev"
