@@ -1,20 +1,11 @@
 #include "control/planner_worker.h"
 
-#include <time.h>
-
-#include <cmath>
+#include <algorithm>
 #include <stdexcept>
 
+#include "common/cpu_time.h"
+
 namespace autopath::control {
-namespace {
-
-double ThreadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-}  // namespace
 
 double PlannerLatency::Of(const planning::PlanResult& plan, double cpu_s) const {
   switch (mode) {

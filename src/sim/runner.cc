@@ -1,7 +1,5 @@
 #include "sim/runner.h"
 
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,6 +7,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "common/cpu_time.h"
 #include "control/command_limits.h"
 
 namespace autopath::sim {
@@ -53,12 +52,6 @@ void Accumulate(RunMetrics& r, const TickRecord& now, const TickRecord* prev, co
   r.max_long_jerk_mps3 = std::max(r.max_long_jerk_mps3, std::abs(d.long_jerk_mps3));
   r.max_steering_rate_radps = std::max(r.max_steering_rate_radps, std::abs(d.steering_rate_radps));
   r.max_measured_long_jerk_mps3 = std::max(r.max_measured_long_jerk_mps3, std::abs(d.measured_long_jerk_mps3));
-}
-
-double ThreadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
 // The value below which a `share` of `values` lie (nearest rank); 0 for none.

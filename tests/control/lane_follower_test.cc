@@ -45,7 +45,7 @@ TEST(LaneFollower, FailsWithAReasonWhenThereIsNoRoute) {
   sc.start = {5.0, 30.0, 0.0};
   sc.goal.pose = {45.0, 1.75, 0.0};
   LaneFollower follower(LaneFollowerConfig{}, 0.05);
-  follower.Reset({&sc, &map, VehicleParams{}});
+  follower.Reset({&sc, &map, VehicleParams{}, {}, false});
   const TickOutput out = follower.Tick({});
   EXPECT_FALSE(out.status.ok());
   EXPECT_EQ(out.status.message, "no lane route from the start to the goal");

@@ -9,26 +9,19 @@
 // Run: build/<dir>/tests/mpc/autopath_bench_mpc
 #include <benchmark/benchmark.h>
 
-#include <time.h>
-
 #include <algorithm>
 #include <chrono>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "common/cpu_time.h"
 #include "mpc/corridor_mpc.h"
 #include "mpc/reference.h"
 #include "tests/corridor/test_road.h"
 
 namespace autopath::mpc {
 namespace {
-
-double ThreadCpuSeconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 double Percentile(std::vector<double> v, double q) {
   std::sort(v.begin(), v.end());

@@ -183,7 +183,9 @@ TEST(RunClosedLoop, AFailedStackStopsAMarginBeforeTheObstacleOnItsLastPathAndHol
   for (auto it = r.log.rbegin(); it != r.log.rend() && it->measurement.speed_mps < 0.05; ++it) ++still;
   EXPECT_GE(still * 0.05, setup.stop_hold_s - 1e-9);
   for (const TickRecord& t : r.log) {
-    if (t.stopping) EXPECT_LE(t.command.accel_mps2, 0.0) << t.t_s;
+    if (t.stopping) {
+      EXPECT_LE(t.command.accel_mps2, 0.0) << t.t_s;
+    }
   }
 }
 
@@ -268,7 +270,11 @@ class CommandScript final : public control::Controller {
 
  private:
   void DoReset(const control::ControllerContext&) override {}
-  control::TickOutput DoTick(const control::TickInput& in) override { return {command_(in.t_s), {}, {}, {}}; }
+  control::TickOutput DoTick(const control::TickInput& in) override {
+    control::TickOutput out;
+    out.command = command_(in.t_s);
+    return out;
+  }
   std::string DoName() const override { return "scripted"; }
   std::function<plant::Command(double)> command_;
 };
