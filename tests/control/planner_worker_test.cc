@@ -95,9 +95,8 @@ TEST(PlannerWorker, OnARealTimeStackPollNeverWaits) {
       },
       {}, true);
   ASSERT_TRUE(w.Submit(10.0, {}, {}));
-  const auto t0 = std::chrono::steady_clock::now();
+  // The plan cannot finish before `release`: a Poll that waited for it would never return.
   for (int i = 0; i < 20; ++i) EXPECT_FALSE(w.Poll(10.0 + 0.05 * i));
-  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));   // the plan is still blocked
   release = true;
   std::optional<PlannerWorker::Result> r;
   for (int i = 0; i < 5000 && !r; ++i) {
@@ -183,15 +182,16 @@ TEST(PathSupervisorWithLatency, KeepsItsPathUntilTheReplanArrivesAndReplansForWh
   // ... so another replan starts at once, with both barrels, and its start lies ahead of the car by
   // the lead plus what the car covers in the worst latency seen (8 m/s x 0.3 s).
   EXPECT_TRUE(u.planning);
+  u = sup.Step(1.6, At(6.8, 8.0), {});
+  EXPECT_TRUE(u.replanned);
+  // Read once the third plan has been taken in (the plan function runs on the worker thread).
   ASSERT_EQ(obstacles_seen.size(), 3u);
   EXPECT_EQ(obstacles_seen[1], 1u);
   EXPECT_EQ(obstacles_seen[2], 2u);
-  // The car's nearest path point is x = 4 (s = 2 on the new path, whose points are 1 m apart in s);
+  // The car's nearest path point was x = 4 (s = 2 on the new path, whose points are 1 m apart in s);
   // s = 2 + 3 + 2.4 = 7.4 is first reached at x = 10 (s = 8).
   EXPECT_DOUBLE_EQ(starts[2].x_m, 10.0);
   EXPECT_DOUBLE_EQ(starts[2].y_m, 3.5);
-  u = sup.Step(1.6, At(6.8, 8.0), {});
-  EXPECT_TRUE(u.replanned);
 }
 
 }  // namespace
