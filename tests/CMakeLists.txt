@@ -1,6 +1,6 @@
 include(GoogleTest)
 
-# autopath_test(NAME SOURCES ... DEPS ... [LABELS unit|closed_loop|render|bench] [SERIAL])
+# autopath_test(NAME SOURCES ... DEPS ... [LABELS unit|closed_loop|safety|render|bench] [SERIAL])
 # SERIAL: the test paces itself on the wall clock and must have the CPU to itself (ctest RUN_SERIAL).
 # Tests find the project's files through AUTOPATH_SOURCE_DIR and shared/ through AUTOPATH_SHARED_DIR
 # (the read-only folder beside the clone).
@@ -38,3 +38,4 @@ add_subdirectory(corridor)
 add_subdirectory(mpc)
 add_subdirectory(plot)
 add_subdirectory(study)
+add_subdirectory(safety)

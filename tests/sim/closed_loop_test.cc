@@ -2,6 +2,7 @@
 // goals with no collision and within the paper's Table II limits.
 #include <gtest/gtest.h>
 
+#include "../support/closed_loop.h"
 #include "common/geometry.h"
 #include "config/controller_loader.h"
 #include "config/scenario_loader.h"
@@ -98,11 +99,8 @@ TEST(ClosedLoop, AutopathStackParksInTheInCarCoursesSlot3OnMujoco) {
   // Section V's course: past the four barrels, round the curve and nose-in into the one free slot
   // (slot 3), the corridor bounded there by the slot lines.
   const scenario::Scenario sc = config::LoadScenario(kRoot + "/scenarios/in_car_course.yaml");
-  const control::ControllerConfig cc = config::LoadControllerConfig(kRoot + "/controllers/autopath.yaml");
   const World world(sc);
-  plant::MujocoPlant plant(plant::MujocoPlantConfig{}, sc.obstacles);
-  auto ctrl = control::MakeController(cc);
-  const RunResult run = RunClosedLoop(world.Setup(cc, &plant), plant, *ctrl);
+  const RunResult run = testing::RunOnMujoco(sc, "autopath");
   const RunMetrics& m = run.metrics;
   EXPECT_TRUE(m.success()) << m.end_reason;
   EXPECT_EQ(m.collisions, 0);

@@ -8,6 +8,7 @@
 
 #include "../support/kinematic_plant.h"
 #include "../support/obstacles.h"
+#include "../support/straight_road.h"
 #include "control/lane_follower.h"
 #include "plant/mujoco_plant.h"
 #include "sim/world.h"
@@ -18,21 +19,7 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 
-scenario::Scenario StraightRoad(double length_m) {
-  scenario::Scenario sc;
-  sc.name = "straight";
-  scenario::RoadSpec r;
-  r.num_lanes = 2;
-  r.lines = {scenario::LineType::kRoadEdge, scenario::LineType::kDashed, scenario::LineType::kRoadEdge};
-  r.lane_reversed = {false, false};
-  r.speed_limit_mps = 10.0;
-  r.segments = {{scenario::RoadSegment::Kind::kStraight, length_m, 0.0}};
-  sc.road = r;
-  sc.start = {5.0, 1.75, 0.0};
-  sc.goal.pose = {length_m - 20.0, 1.75, 0.0};
-  sc.time_limit_s = 60.0;
-  return sc;
-}
+using testing::StraightRoad;
 
 // A lane follower whose status is scripted: kFailed from the first tick it perceives an obstacle on
 // (when `fail_on_sight`), or from `fail_from_s` until `fail_until_s` (the stack's last path is reported

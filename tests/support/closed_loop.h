@@ -1,0 +1,26 @@
+// One closed-loop run of a shipped controller stack (controllers/NAME.yaml) on the MuJoCo Bolt, built as
+// the program builds it: the scenario's world, the plant holding its obstacles (its contacts count as
+// collisions), the stack's rate and command latency.
+#pragma once
+
+#include <string>
+
+#include "config/controller_loader.h"
+#include "control/controller_factory.h"
+#include "plant/mujoco_plant.h"
+#include "scenario/scenario.h"
+#include "sim/runner.h"
+#include "sim/world.h"
+
+namespace autopath::testing {
+
+inline sim::RunResult RunOnMujoco(const scenario::Scenario& scenario, const std::string& controller) {
+  const control::ControllerConfig cc =
+      config::LoadControllerConfig(std::string(AUTOPATH_SOURCE_DIR) + "/controllers/" + controller + ".yaml");
+  const sim::World world(scenario);
+  plant::MujocoPlant plant(plant::MujocoPlantConfig{}, scenario.obstacles);
+  auto ctrl = control::MakeController(cc);
+  return sim::RunClosedLoop(world.Setup(cc, &plant), plant, *ctrl);
+}
+
+}  // namespace autopath::testing
