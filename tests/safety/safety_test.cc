@@ -7,10 +7,16 @@
 //    grown footprint that just touches as a collision) ends in a comfort standstill before the
 //    obstruction; a wider one is driven through.
 //  - A wall of barrels across both lanes: a comfort standstill before it.
+//  - A wall of barrels appearing from behind parked vans on a curve (OccludedWall below), driven up to
+//    as the governor lets the car: a comfort stop with no contact (the run prints where the wall
+//    appeared and what a comfort stop needed then); entered faster than the governor allows, closer
+//    than a comfort stop needs: an emergency stop (it may exceed Table II's deceleration, so only this
+//    run's limits are not judged) whose contact speed (none, ideally) is below the one a comfort stop
+//    would have hit with (SpeedAfter).
 //  - 50 seeded random barrel fields (tests/support/barrel_field.h): the goal reached in every group of
 //    ten (at least 95 % of all 50 asks for no more than two misses; a group of ten can only be judged
 //    by its own count, so each must reach all ten, which is stricter).
-// Each test prints its table; the gap test records a property per gap.
+// Each test prints its table; the gap tests record a property per gap (gap_1.47 ...).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -139,12 +145,13 @@ void ExpectStandstillBefore(const RunResult& r, double near_x_m, const std::stri
   EXPECT_LT(r.log.back().measurement.pose.x_m + kCar.length_m - kCar.rear_overhang_m(), near_x_m) << what;
 }
 
-TEST(Safety, ObstructionsStopTheCarBeforeAGapTooNarrowAndLetItThroughAWideOne) {
+// The gaps width + 0.1 k for k in [first_k, last_k], a table row and a property each.
+void ExpectGapsHandled(int first_k, int last_k) {
   const double accepted = kCar.width_m + 2.0 * PlannerMargin();
   std::printf("gap across the road (car %.2f m wide; the planner accepts %.2f m)\n", kCar.width_m, accepted);
   std::printf("%8s %8s %-9s %13s %14s %13s\n", "gap_m", "vs_car_m", "outcome", "clearance_m", "stop_margin_m",
               "max_speed_mps");
-  for (int k = -3; k <= 10; ++k) {
+  for (int k = first_k; k <= last_k; ++k) {
     const double gap = kCar.width_m + 0.1 * k;
     // Not wider than the grown footprint: the collision checker counts a separation of 0 as a collision.
     const bool too_narrow = gap < accepted + 1e-9;
@@ -168,6 +175,11 @@ TEST(Safety, ObstructionsStopTheCarBeforeAGapTooNarrowAndLetItThroughAWideOne) {
     }
   }
 }
+
+// In two tests, so that ctest -j runs them side by side: - 0.3 to + 0.2 m (up to the planner's 1.97 m)
+// and + 0.3 to + 1.0 m.
+TEST(Safety, ObstructionsLeavingNoMoreThanTheCarAndItsMarginsStopTheCarBeforeThem) { ExpectGapsHandled(-3, 2); }
+TEST(Safety, ObstructionsLeavingMoreThanTheCarAndItsMarginsAreDrivenThrough) { ExpectGapsHandled(3, 10); }
 
 TEST(Safety, AWallOfBarrelsAcrossEveryLaneStopsTheCarBeforeIt) {
   const RunResult r = RunOnMujoco(BarrelWall(), kStack);
