@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 DEMO_SCENARIO ?= scenarios/paper_a.yaml
 DEMO_CONTROLLER ?= autopath
 
-.PHONY: all setup configure build test test-fast demo bench check-fresh clean
+.PHONY: all setup configure build test test-fast safety demo bench check-fresh clean
 
 all: build
 
