@@ -9,6 +9,7 @@
 
 #include "common/cpu_time.h"
 #include "control/command_limits.h"
+#include "study/statistics.h"
 
 namespace autopath::sim {
 namespace {
@@ -54,14 +55,6 @@ void Accumulate(RunMetrics& r, const TickRecord& now, const TickRecord* prev, co
   r.max_measured_long_jerk_mps3 = std::max(r.max_measured_long_jerk_mps3, std::abs(d.measured_long_jerk_mps3));
 }
 
-// The value below which a `share` of `values` lie (nearest rank); 0 for none.
-double Quantile(std::vector<double> values, double share) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const auto rank = static_cast<std::size_t>(std::ceil(share * static_cast<double>(values.size())));
-  return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
-}
-
 // The stack's timing over the run: its tick's CPU time, the latencies charged.
 void SummariseTiming(const std::vector<TickRecord>& log, RunMetrics& r) {
   std::vector<double> cpu;
@@ -74,9 +67,11 @@ void SummariseTiming(const std::vector<TickRecord>& log, RunMetrics& r) {
       r.max_plan_latency_s = std::max(r.max_plan_latency_s, *t.plan_latency_s);
     }
   }
-  r.tick_cpu_median_s = Quantile(cpu, 0.5);
-  r.tick_cpu_p99_s = Quantile(cpu, 0.99);
-  r.tick_cpu_max_s = Quantile(cpu, 1.0);
+  if (cpu.empty()) return;
+  std::sort(cpu.begin(), cpu.end());
+  r.tick_cpu_median_s = study::Quantile(cpu, 0.5);
+  r.tick_cpu_p99_s = study::Quantile(cpu, 0.99);
+  r.tick_cpu_max_s = cpu.back();
 }
 
 }  // namespace
