@@ -36,16 +36,20 @@ corridor_mpc:
       retract_min_step_m: 0.002
   collision:
     # The margins, from a measurement (tests/sim/tracking_error_test.cc, this stack on the MuJoCo car):
-    # the tracked body leaves the planner's footprint by a median of 0 to 0.21 m and at most 0.47 to
-    # 0.79 m on paper_a, paper_b, root_four_barrels and in_car_course, since the corridor MPC takes its
-    # own line in the corridor; within 1 m of an obstacle by at most 0.09 m in scenario B's gap and 0.37
-    # to 0.75 m elsewhere. A planner margin covering that plus the body's sway (VehicleParams::
+    # the tracked body leaves the planner's footprint by a median of 0 to 0.29 m and at most 0.42 to
+    # 1.03 m on paper_a, paper_b, root_four_barrels and in_car_course, since the corridor MPC takes its
+    # own line in the corridor (the path keeps preferred_margin_m, the MPC's line cuts closer); within
+    # 1 m of an obstacle by at most 0.23 m in scenario B's gap and 0.46 to 0.74 m elsewhere. A planner margin covering that plus the body's sway (VehicleParams::
     # body_sway_m, 0.03 m) would close scenario B's gap (2.0 m for a 1.77 m car: 0.115 m a side), so
     # 0.1 stays: it keeps the path off the obstacles, and the MPC's rectangle constraint (mpc.margin_m)
-    # keeps the body off them (the runner's clearance, the sway subtracted, is at least 0.055 m on those
+    # keeps the body off them (the runner's clearance, the sway subtracted, is at least 0.046 m on those
     # runs, 0.37 m outside scenario B).
     safety_margin_m: 0.1
     edge_resolution_m: 0.25
+  # Planned with 0.4 m first, with safety_margin_m only where that finds no path (src/control/
+  # tiered_planner.h): the random barrel fields of the safety suite squeezed 2.0-2.1 m gaps beside an
+  # empty lane with one margin. 0.4 m covers most of the tracked body's departure measured above.
+  preferred_margin_m: 0.4
   supervisor:
     stray_threshold_m: 1.5
     moved_threshold_m: 0.2

@@ -163,6 +163,9 @@ mpc::SpeedProfile ReadSpeedProfile(YamlMap m) {
   c.steer_rate_fraction = m.GetDoubleOr("steer_rate_fraction", c.steer_rate_fraction, Range{0.0, 1.0, true, false});
   c.steer_window_m = m.GetDoubleOr("steer_window_m", c.steer_window_m, Range{0.0, 20.0, true, false});
   c.arrival_distance_m = m.GetDoubleOr("arrival_distance_m", c.arrival_distance_m, Range::Closed(0.0, 50.0));
+  c.narrow_mps = m.GetDoubleOr("narrow_mps", c.narrow_mps, Range{0.0, 40.0, true, false});
+  c.narrow_room_m = m.GetDoubleOr("narrow_room_m", c.narrow_room_m, Range::Closed(0.0, 2.0));
+  c.open_room_m = m.GetDoubleOr("open_room_m", c.open_room_m, Range{c.narrow_room_m, 5.0, true, false});
   m.Finish();
   return c;
 }
@@ -197,6 +200,7 @@ control::ControllerConfig LoadControllerConfigFromString(const std::string& text
       t.lattice = ReadLattice(lt.Child("lattice"));
       t.planner = ReadPlanner(lt.Child("planner"));
       t.collision = ReadCollision(lt.Child("collision"));
+      t.preferred_margin_m = lt.GetDoubleOr("preferred_margin_m", 0.0, Range::Closed(0.0, 2.0));
       t.supervisor = ReadSupervisor(lt.Child("supervisor"));
       t.governor = ReadGovernor(lt.Child("stop_governor"));
       lt.Finish();
@@ -215,6 +219,7 @@ control::ControllerConfig LoadControllerConfigFromString(const std::string& text
         t.hybrid_planner = ReadHybridPlanner(cm.Child("hybrid_planner"));
       }
       t.collision = ReadCollision(cm.Child("collision"));
+      t.preferred_margin_m = cm.GetDoubleOr("preferred_margin_m", 0.0, Range::Closed(0.0, 2.0));
       t.supervisor = ReadSupervisor(cm.Child("supervisor"));
       t.corridor = ReadCorridorConfig(cm.Child("corridor"));
       t.mpc = ReadMpcConfig(cm.Child("mpc"), VehicleParams{});

@@ -48,10 +48,11 @@ mpc::MpcConfig ReadMpcConfig(YamlMap m, const VehicleParams& vehicle) {
     c.weights.tracking = w.GetDouble("tracking", Range::NonNegative());
     c.weights.slack_left = w.GetDouble("slack_left", Range::NonNegative());
     c.weights.slack_right = w.GetDouble("slack_right", Range::NonNegative());
+    c.weights.elastic = w.GetDoubleOr("elastic", c.weights.elastic, Range::Positive());
     w.Finish();
   }
   std::string error;
-  if (!c.IsValid(&error)) m.Fail("", error);  // a guard: the ranges above are at least as strict
+  if (!c.IsValid(&error)) m.Fail("", error);  // the ranges above, and the weights' relations
   m.Finish();
   return c;
 }

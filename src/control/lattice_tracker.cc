@@ -20,23 +20,23 @@ void LatticeTracker::DoReset(const ControllerContext& context) {
   map_ = context.map;
   supervisor_.reset();
   planner_.reset();
-  plan_checker_.reset();
   checker_.reset();
   index_.reset();
   graph_.emplace(planning::BuildLattice(*context.map, context.vehicle, config_.lattice));
   index_.emplace(*context.map);
   checker_.emplace(context.vehicle, config_.collision);
-  plan_checker_.emplace(context.vehicle, config_.collision);
-  planner_.emplace(*graph_, *index_, *plan_checker_, context.vehicle, config_.lattice, config_.planner);
   const scenario::Goal& goal = context.scenario->goal;
   destination_error_.clear();
-  planner_->SetDestination(planning::DestinationOf(goal), &destination_error_);
+  planner_.emplace(context.vehicle, config_.collision, config_.preferred_margin_m,
+                   [this, &context, &goal](const collision::CollisionChecker& checker) -> TieredPlanner::PlanFromStart {
+                     auto planner = std::make_shared<planning::LatticePlanner>(*graph_, *index_, checker, context.vehicle,
+                                                                               config_.lattice, config_.planner);
+                     planner->SetDestination(planning::DestinationOf(goal), &destination_error_);
+                     return [planner](const Pose2& start) { return planner->Plan(start); };
+                   });
   supervisor_.emplace(
       config_.supervisor, &*checker_,
-      [this](const Pose2& start, const std::vector<Obstacle>& obstacles) {
-        plan_checker_->SetObstacles(obstacles);
-        return planner_->Plan(start);
-      },
+      [this](const Pose2& start, const std::vector<Obstacle>& obstacles) { return planner_->Plan(start, obstacles); },
       context.real_time);
   tracker_.emplace(config_.tracker, context.vehicle, period_s_);
   governor_.emplace(config_.governor, context.vehicle, config_.collision, context.scenario->sensor, context.sensor_mount);

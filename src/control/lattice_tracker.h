@@ -13,6 +13,7 @@
 #include "control/path_supervisor.h"
 #include "control/path_tracker.h"
 #include "control/stop_governor.h"
+#include "control/tiered_planner.h"
 #include "map/map_index.h"
 #include "planning/lattice_builder.h"
 #include "planning/lattice_planner.h"
@@ -26,6 +27,7 @@ struct LatticeTrackerConfig {
   collision::CollisionConfig collision;
   PathSupervisorConfig supervisor;
   StopGovernorConfig governor;
+  double preferred_margin_m = 0.0;      // the planner tries this margin first (tiered_planner.h)
 };
 
 class LatticeTracker final : public Controller {
@@ -47,8 +49,7 @@ class LatticeTracker final : public Controller {
   std::optional<planning::LatticeGraph> graph_;
   std::optional<map::MapIndex> index_;
   std::optional<collision::CollisionChecker> checker_;        // the supervisor's (control thread)
-  std::optional<collision::CollisionChecker> plan_checker_;   // the planner's (planner thread)
-  std::optional<planning::LatticePlanner> planner_;
+  std::optional<TieredPlanner> planner_;                      // the planner thread's
   std::optional<PathSupervisor> supervisor_;
   std::optional<PathTracker> tracker_;
   std::optional<StopGovernor> governor_;

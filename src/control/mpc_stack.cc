@@ -36,36 +36,36 @@ void MpcStack::DoReset(const ControllerContext& context) {
   vehicle_ = context.vehicle;
   mpc_.reset();
   supervisor_.reset();
-  lattice_planner_.reset();
-  hybrid_planner_.reset();
-  plan_checker_.reset();
+  planner_.reset();
   checker_.reset();
   index_.reset();
   graph_.emplace(planning::BuildLattice(*context.map, context.vehicle, config_.lattice));
   index_.emplace(*context.map);
   checker_.emplace(context.vehicle, config_.collision);
-  plan_checker_.emplace(context.vehicle, config_.collision);
   const scenario::Goal& goal = context.scenario->goal;
   const planning::Destination destination = planning::DestinationOf(goal);
-  PlannerWorker::PlanFn plan;
+  TieredPlanner::Build build;
   if (config_.planner == MpcStackConfig::Planner::kLattice) {
-    lattice_planner_.emplace(*graph_, *index_, *plan_checker_, context.vehicle, config_.lattice, config_.lattice_planner);
-    lattice_planner_->SetDestination(destination);
-    plan = [this](const Pose2& start, const std::vector<Obstacle>& obstacles) {
-      plan_checker_->SetObstacles(obstacles);
-      return lattice_planner_->Plan(start);
+    build = [this, &context, destination](const collision::CollisionChecker& checker) -> TieredPlanner::PlanFromStart {
+      auto planner = std::make_shared<planning::LatticePlanner>(*graph_, *index_, checker, context.vehicle, config_.lattice,
+                                                                config_.lattice_planner);
+      planner->SetDestination(destination);
+      return [planner](const Pose2& start) { return planner->Plan(start); };
     };
   } else {
     planning::HybridPlannerConfig hybrid = config_.hybrid_planner;
     hybrid.seed = context.scenario->seed;
-    hybrid_planner_ = std::make_unique<planning::HybridPlanner>(*graph_, *index_, *plan_checker_, context.vehicle,
-                                                                config_.lattice, hybrid);
-    hybrid_planner_->SetDestination(destination);
-    plan = [this](const Pose2& start, const std::vector<Obstacle>& obstacles) -> planning::PlanResult {
-      plan_checker_->SetObstacles(obstacles);
-      return hybrid_planner_->Plan(start);
+    build = [this, &context, destination, hybrid](const collision::CollisionChecker& checker) -> TieredPlanner::PlanFromStart {
+      auto planner = std::make_shared<planning::HybridPlanner>(*graph_, *index_, checker, context.vehicle, config_.lattice,
+                                                               hybrid);
+      planner->SetDestination(destination);
+      return [planner](const Pose2& start) { return planner->Plan(start); };
     };
   }
+  planner_.emplace(context.vehicle, config_.collision, config_.preferred_margin_m, build);
+  PlannerWorker::PlanFn plan = [this](const Pose2& start, const std::vector<Obstacle>& obstacles) {
+    return planner_->Plan(start, obstacles);
+  };
   supervisor_.emplace(config_.supervisor, &*checker_, std::move(plan), context.real_time);
   mpc::SpeedProfile speed = config_.speed;
   speed.arrival_mps = goal.max_speed_mps;

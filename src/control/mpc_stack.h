@@ -27,6 +27,7 @@
 #include "control/path_supervisor.h"
 #include "control/path_tracker.h"
 #include "control/stop_governor.h"
+#include "control/tiered_planner.h"
 #include "corridor/corridor.h"
 #include "map/map_index.h"
 #include "mpc/corridor_mpc_tracker.h"
@@ -52,6 +53,7 @@ struct MpcStackConfig {
   StopGovernorConfig governor;          // caps the speed reference: the car can always stop
   PathTrackerConfig fallback_tracker;   // follows the last good MPC trajectory when the MPC fails
   double mpc_failure_grace_s = 1.0;
+  double preferred_margin_m = 0.0;      // the planner tries this margin first (tiered_planner.h)
 };
 
 class MpcStack final : public Controller {
@@ -78,9 +80,7 @@ class MpcStack final : public Controller {
   std::optional<planning::LatticeGraph> graph_;
   std::optional<map::MapIndex> index_;
   std::optional<collision::CollisionChecker> checker_;        // the supervisor's (control thread)
-  std::optional<collision::CollisionChecker> plan_checker_;   // the planner's (planner thread)
-  std::optional<planning::LatticePlanner> lattice_planner_;
-  std::unique_ptr<planning::HybridPlanner> hybrid_planner_;
+  std::optional<TieredPlanner> planner_;                      // the planner thread's
   std::optional<PathSupervisor> supervisor_;
   std::unique_ptr<mpc::CorridorMpcTracker> mpc_;
   std::optional<StopGovernor> governor_;

@@ -135,6 +135,12 @@ std::vector<Pose2> CorridorMpc::Centres(const std::vector<double>& z) const {
   return c;
 }
 
+std::vector<Pose2> CorridorMpc::Centres(const MpcState& s) const {
+  const Pose2& p = s.pose;
+  return {{p.x_m + config_.centre_offset_m * std::cos(p.yaw_rad), p.y_m + config_.centre_offset_m * std::sin(p.yaw_rad),
+           p.yaw_rad}};
+}
+
 corridor::Footprint CorridorMpc::footprint() const { return {config_.half_length_m, config_.half_width_m}; }
 
 double CorridorMpc::Violation(const std::vector<Pose2>& centres, const std::vector<corridor::CorridorStep>& steps) const {
@@ -190,6 +196,8 @@ void CorridorMpc::ColdGuess(const MpcState& start, const std::vector<ReferencePo
     s[V::kPsi] = psi_next;
     s[V::kSigmaL] = 0.0;
     s[V::kSigmaR] = 0.0;
+    s[V::kElasticL] = 0.0;
+    s[V::kElasticR] = 0.0;
     x = x_next;
     y = y_next;
     th = th_next;
@@ -266,6 +274,34 @@ void CorridorMpc::Fill(const std::vector<double>& z, const MpcState& start, MpcR
     result->inputs[k] = {s[V::kA], s[V::kDpsi]};
     result->trajectory[k + 1] = {Pose2{s[V::kX], s[V::kY], WrapAngle(s[V::kTheta])}, s[V::kV], s[V::kPsi]};
   }
+}
+
+CorridorMpc::Excess CorridorMpc::CommittedExcess(const std::vector<double>& z, double start_speed_mps,
+                                                 double start_excess_m) const {
+  // The stages within a stop at the MPC's deceleration bound from the start speed, two more for the
+  // tick's motion and the stop's ramp.
+  const double stop_m = start_speed_mps * start_speed_mps / (2.0 * config_.max_accel_mps2);
+  const int committed = std::min(config_.horizon, static_cast<int>(std::ceil(stop_m / config_.step_m)) + 2);
+  const std::vector<Pose2> centres = Centres(z);
+  const corridor::Footprint fp = footprint();
+  Excess e;
+  for (int k = 0; k < config_.horizon; ++k) {
+    const double* s = z.data() + V::kStageVars * k;
+    e.elastic_m = std::max({e.elastic_m, s[V::kElasticL], s[V::kElasticR]});
+    if (k >= committed || e.committed_stage >= 0) continue;
+    // Against the half-planes as solved (a side moved out for recovery counts where it was moved to).
+    const CorridorNlp::Stage& st = solver_->nlp->stages[k];
+    const auto excess = [&](double alpha, double beta, double gamma) {
+      return corridor::FootprintExcess({std::isfinite(gamma), alpha, beta, gamma}, centres[k], fp);
+    };
+    const double beyond = std::max(excess(st.alpha_l, st.beta_l, st.gamma_l), excess(st.alpha_r, st.beta_r, st.gamma_r)) -
+                          config_.buffer_m;
+    if (beyond > start_excess_m + kExcessTolerance_m) {
+      e.committed_stage = k;
+      e.beyond_m = beyond;
+    }
+  }
+  return e;
 }
 
 bool CorridorMpc::BudgetSpent(Clock::time_point t_tick) const {
@@ -348,6 +384,9 @@ MpcResult CorridorMpc::SolveOnce(const MpcState& start_in, double previous_accel
     std::vector<Pose2> centres = Centres(accepted);
     std::vector<corridor::CorridorStep> steps = corridor.Linearize(centres, fp, inset);
     result.initial_violation_m = Violation(centres, steps);
+    // How far the car itself is beyond the corridor's hard edge now: a plan may take that long to leave.
+    const std::vector<Pose2> start_centre = Centres(start);
+    const double start_excess_m = std::max(0.0, Violation(start_centre, corridor.Linearize(start_centre, fp, inset)));
     bool solved_any = false;
     Ipopt::OptionsList& o = *solver_->app->Options();
     for (int it = 0; it < config_.scp_iterations; ++it) {
@@ -392,7 +431,17 @@ MpcResult CorridorMpc::SolveOnce(const MpcState& start_in, double previous_accel
       record.solver_status = IpoptStatusName(status);
       const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = solver_->app->Statistics();
       if (Ipopt::IsValid(stats)) record.solver_iterations = stats->IterationCount();
-      const MpcStatus code = StatusOf(status);
+      MpcStatus code = StatusOf(status);
+      if (code == MpcStatus::kSolved) {
+        const Excess e = CommittedExcess(nlp.x, start.speed_mps, start_excess_m);
+        record.elastic_m = e.elastic_m;
+        if (e.committed_stage >= 0) {
+          code = MpcStatus::kInfeasible;
+          record.solver_status = "the corridor is infeasible " + std::to_string(e.committed_stage + 1) +
+                                 " m ahead (the car's rectangle " + std::to_string(e.beyond_m).substr(0, 5) +
+                                 " m beyond its hard edge)";
+        }
+      }
       if (code != MpcStatus::kSolved) {
         result.iterations.push_back(record);
         if (!solved_any) {

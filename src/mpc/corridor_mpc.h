@@ -20,6 +20,15 @@
 //   (counted in MpcIteration::relaxed_sides), so the NLP stays feasible and the slack cost pulls the
 //   plan back in by up to the buffer per iteration. The reported violation is always measured against
 //   the unrelaxed corridor.
+// - The elastic slack (corridor_nlp.h) keeps every NLP solvable. A solution whose exact rectangle
+//   (not the NLP's smoothed support, which overstates it by up to 0.04 m when the car is parallel to
+//   a side) reaches beyond the hard edge (gamma + buffer; a side moved out for recovery, below, where
+//   it was moved to) by more than kExcessTolerance_m plus the
+//   car's own excess now, in a stage the car is committed to (those within a stop from the start
+//   speed at max_accel_mps2, plus two steps), is a failed iteration (kInfeasible on the first, else the
+//   previous iterate is kept), so the car never drives a plan that leaves the corridor where it
+//   cannot stop first. Beyond, it is accepted: the pinch lies further than the car can go before
+//   later ticks (or the stop governor, which stops before whatever blocks the path) see it again.
 // - Violation of an iteration: the largest distance by which a footprint of its solution (the exact
 //   rectangle) reaches beyond the hard edge (gamma + buffer) of the half-planes re-linearised about
 //   that solution.
@@ -95,6 +104,7 @@ struct MpcIteration {
   double violation_m = 0.0;      // see the header comment
   double moved_m = 0.0;          // largest move of a trajectory point against the previous iterate
   int relaxed_sides = 0;         // half-planes moved out for recovery in this iteration
+  double elastic_m = 0.0;        // the solution's largest elastic slack (corridor_nlp.h)
 };
 
 struct MpcResult {
@@ -149,6 +159,8 @@ class CorridorMpc {
   int horizon() const { return config_.horizon; }
 
   static constexpr double kWarmStartMaxOffsetM = 2.0;
+  // A committed stage may reach this much further beyond the hard edge than the car is now.
+  static constexpr double kExcessTolerance_m = 1e-3;
 
  private:
   struct Solver;
@@ -156,9 +168,20 @@ class CorridorMpc {
   MpcResult SolveOnce(const MpcState& start, double previous_accel_mps2, const std::vector<ReferencePoint>& reference,
                       const corridor::Corridor& corridor, std::chrono::steady_clock::time_point t_tick);
   bool BudgetSpent(std::chrono::steady_clock::time_point t_tick) const;
+  // Where a solution `z` takes the car's exact rectangle beyond the hard edge (gamma + buffer) of the
+  // half-planes it was solved with (a side moved out for recovery where it was moved to) by more than the car's own excess `start_excess_m` now, in
+  // a stage the car is committed to (see the header): the first such stage (-1: none) and by how much;
+  // and the solution's largest elastic slack.
+  struct Excess {
+    double elastic_m = 0.0;
+    int committed_stage = -1;
+    double beyond_m = 0.0;
+  };
+  Excess CommittedExcess(const std::vector<double>& z, double start_speed_mps, double start_excess_m) const;
   void ColdGuess(const MpcState& start, const std::vector<ReferencePoint>& reference);
   bool ShiftWarmStart(const MpcState& start);
   std::vector<Pose2> Centres(const std::vector<double>& z) const;
+  std::vector<Pose2> Centres(const MpcState& s) const;   // the start's, one pose
   corridor::Footprint footprint() const;
   double Violation(const std::vector<Pose2>& centres, const std::vector<corridor::CorridorStep>& steps) const;
   double Moved(const std::vector<double>& a, const std::vector<double>& b) const;

@@ -114,10 +114,12 @@ void CorridorNlp::EmitJacobian(const double* z, Emit&& emit) const {
     emit(r + 5, b + kY, s.beta_l);
     emit(r + 5, b + kTheta, FootprintSupport(config_, s.alpha_l, s.beta_l, xk, yk, th).d_theta);
     emit(r + 5, b + kSigmaL, -1.0);
+    emit(r + 5, b + kElasticL, -1.0);
     emit(r + 6, b + kX, s.alpha_r);
     emit(r + 6, b + kY, s.beta_r);
     emit(r + 6, b + kTheta, FootprintSupport(config_, s.alpha_r, s.beta_r, xk, yk, th).d_theta);
     emit(r + 6, b + kSigmaR, -1.0);
+    emit(r + 6, b + kElasticR, -1.0);
     emit(r + 7, b + kV, 2.0 * v * std::tan(psi) / L);
     emit(r + 7, b + kPsi, v * v * Sec2(psi) / L);
     emit(r + 8, b + kDpsi, v);
@@ -193,8 +195,8 @@ void CorridorNlp::Constraints(const double* z, double* g) const {
     g[r + 3] = v * v - v_prev * v_prev - 2.0 * z[b + kA] * d;
     g[r + 4] = psi - psi_prev - z[b + kDpsi];
     const Stage& s = stages[k];
-    g[r + 5] = FootprintSupport(config_, s.alpha_l, s.beta_l, xk, yk, th).value - z[b + kSigmaL];
-    g[r + 6] = FootprintSupport(config_, s.alpha_r, s.beta_r, xk, yk, th).value - z[b + kSigmaR];
+    g[r + 5] = FootprintSupport(config_, s.alpha_l, s.beta_l, xk, yk, th).value - z[b + kSigmaL] - z[b + kElasticL];
+    g[r + 6] = FootprintSupport(config_, s.alpha_r, s.beta_r, xk, yk, th).value - z[b + kSigmaR] - z[b + kElasticR];
     g[r + 7] = v * v * std::tan(psi) / L;
     g[r + 8] = z[b + kDpsi] * v;
     g[r + 9] = (z[b + kA] - a_prev) * v;
@@ -250,6 +252,10 @@ bool CorridorNlp::get_bounds_info(Ipopt::Index, Ipopt::Number* x_l, Ipopt::Numbe
       x_l[b + v] = 0.0;
       x_u[b + v] = config_.buffer_m;
     }
+    for (int v : {kElasticL, kElasticR}) {
+      x_l[b + v] = 0.0;
+      x_u[b + v] = kInf;
+    }
   }
   ConstraintBounds(g_l, g_u);
   return true;
@@ -275,7 +281,8 @@ bool CorridorNlp::eval_f(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Numb
     const Stage& s = stages[k];
     const double dv = z[b + kV] - s.v_ref;
     f += w.speed * dv * dv + w.steer * z[b + kPsi] * z[b + kPsi] + w.accel * z[b + kA] * z[b + kA] +
-         w.steer_step * z[b + kDpsi] * z[b + kDpsi] + w.slack_left * z[b + kSigmaL] + w.slack_right * z[b + kSigmaR];
+         w.steer_step * z[b + kDpsi] * z[b + kDpsi] + w.slack_left * z[b + kSigmaL] + w.slack_right * z[b + kSigmaR] +
+         w.elastic * (z[b + kElasticL] + z[b + kElasticR]);
     if (s.track) {
       const double ex = z[b + kX] - s.x_ref, ey = z[b + kY] - s.y_ref;
       f += w.tracking * (ex * ex + ey * ey);
@@ -299,6 +306,8 @@ bool CorridorNlp::eval_grad_f(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt:
     grad_f[b + kPsi] = 2.0 * w.steer * z[b + kPsi];
     grad_f[b + kSigmaL] = w.slack_left;
     grad_f[b + kSigmaR] = w.slack_right;
+    grad_f[b + kElasticL] = w.elastic;
+    grad_f[b + kElasticR] = w.elastic;
   }
   return true;
 }

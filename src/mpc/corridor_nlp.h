@@ -3,8 +3,8 @@
 // starting point that the SCP loop fills (shared/MPC-IPOPT.md).
 //
 // Variables, stage by stage (stage k = 0..N-1 holds the input u_k and the state x_(k+1) it leads to,
-// so the KKT matrix is banded): [a, dpsi, x, y, theta, v, psi, sigma_l, sigma_r]. The start state x_0
-// and the previous acceleration are parameters.
+// so the KKT matrix is banded): [a, dpsi, x, y, theta, v, psi, sigma_l, sigma_r, e_l, e_r]. The start
+// state x_0 and the previous acceleration are parameters.
 // Constraints per stage: the five model equations, the left and right corridor half-planes (6)-(7),
 // lateral acceleration, steering rate and longitudinal jerk.
 //
@@ -19,11 +19,19 @@
 // c_k = (x, y) + c (cos theta, sin theta), c = centre_offset_m, heading h = (cos theta, sin theta) and
 // left normal n = (-sin theta, cos theta), must satisfy, for each half-plane,
 //   alpha c_k,x + beta c_k,y + l |(alpha, beta) . h| + w |(alpha, beta) . n| - sigma <= gamma,
-// 0 <= sigma <= buffer: the left side of eq. (6)-(7) is the rectangle's support in the direction of the
+// 0 <= sigma <= buffer (the paper's slack), less an elastic slack e >= 0 (below): the left side of eq. (6)-(7) is the rectangle's support in the direction of the
 // half-plane's normal, so its corners, not only its centre line, stay inside (a 4.3 m car yawed 5 deg
 // against a line reaches 0.19 m further than its half width). |u| is smoothed as sqrt(u^2 + e^2),
 // e = kCornerSmoothing, which is >= |u|, so the NLP's constraint is never looser than the rectangle's;
 // it costs at most e l = 0.04 m when the car is parallel to the line.
+// Elastic slack (not in the paper): each corridor constraint also subtracts e >= 0, unbounded, costed
+// linearly at weights.elastic (an exact penalty: when the corridor is satisfiable and the weight
+// exceeds the constraint's multiplier, the solution is the hard-constrained one, e = 0). Without it a
+// corridor that cannot be met anywhere in the horizon, typically its far end (a pinch the car will
+// stop before, or half-planes linearised about a poor iterate), made the whole NLP infeasible: Ipopt
+// stalled at a constraint violation of 1e-4 until max_iter (the safety suite's barrel fields, 2 to 37
+// ticks a run), and the near stages, the ones the car drives, were thrown away with it. What a
+// solution's e means is the SCP loop's decision (corridor_mpc.h).
 // Limits the paper's bounds stand for, with the time of a step taken as d / v_(k+1):
 //   |v^2 tan(psi) / L| <= a_lat,max     |dpsi_k| v_(k+1) <= rate_max d     |a_k - a_(k-1)| v_(k+1) <= jerk_max d
 #pragma once
@@ -38,10 +46,10 @@ namespace autopath::mpc {
 
 class CorridorNlp : public Ipopt::TNLP {
  public:
-  static constexpr int kStageVars = 9;
+  static constexpr int kStageVars = 11;
   static constexpr double kCornerSmoothing = 0.02;
   static constexpr int kStageCons = 10;
-  enum Var { kA = 0, kDpsi, kX, kY, kTheta, kV, kPsi, kSigmaL, kSigmaR };
+  enum Var { kA = 0, kDpsi, kX, kY, kTheta, kV, kPsi, kSigmaL, kSigmaR, kElasticL, kElasticR };
 
   struct Stage {
     // Corridor half-planes (alpha x + beta y <= gamma); gamma = +inf: no constraint.

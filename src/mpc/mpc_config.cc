@@ -1,5 +1,6 @@
 #include "mpc/mpc_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -50,13 +51,16 @@ bool MpcConfig::IsValid(std::string* error) const {
       {"weights.speed", weights.speed},           {"weights.steer", weights.steer},
       {"weights.accel", weights.accel},           {"weights.steer_step", weights.steer_step},
       {"weights.tracking", weights.tracking},     {"weights.slack_left", weights.slack_left},
-      {"weights.slack_right", weights.slack_right}};
+      {"weights.slack_right", weights.slack_right}, {"weights.elastic", weights.elastic}};
   for (const auto& [name, w] : weights_list) {
     if (!NonNegative(w)) return Fail(error, name, w, ">= 0");
   }
   // Without a positive steering-step weight the Hessian of the inputs is singular.
   if (weights.steer_step <= 0.0) return Fail(error, "weights.steer_step", weights.steer_step, "> 0");
   if (weights.accel <= 0.0) return Fail(error, "weights.accel", weights.accel, "> 0");
+  if (weights.elastic <= std::max(weights.slack_left, weights.slack_right)) {
+    return Fail(error, "weights.elastic", weights.elastic, "> weights.slack_left and weights.slack_right");
+  }
   return true;
 }
 

@@ -20,6 +20,7 @@ struct MpcWeights {
   double tracking = 0.5;       // w~5 ((x - x_ref)^2 + (y - y_ref)^2) where a centreline is the reference
   double slack_left = 50.0;    // w6 sigma_l
   double slack_right = 50.0;   // w7 sigma_r
+  double elastic = 1e4;        // e_l + e_r, the corridor's elastic slack beyond the buffer (corridor_nlp.h)
 };
 
 // The sparse symmetric-indefinite solver under Ipopt: Eigen's simplicial LDL^T through Ipopt's

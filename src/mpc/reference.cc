@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace autopath::mpc {
 
@@ -58,7 +59,35 @@ std::vector<ReferencePoint> BuildReference(const corridor::Corridor& corridor, c
     const double to_arrival = std::max(0.0, length - speed.arrival_distance_m - sk);
     v = std::min(v, std::sqrt(speed.arrival_mps * speed.arrival_mps + 2.0 * speed.stop_decel_mps2 * to_arrival));
     v = std::min(v, stop.SpeedCap(sk));
-    r.speed_mps = std::max(v, config.min_speed_mps);
+    r.speed_mps = v;
+  }
+  // The lateral room about the reference poses (the rectangle the MPC constrains, centred as it is).
+  std::vector<Pose2> centres(ref.size());
+  for (std::size_t k = 0; k < ref.size(); ++k) {
+    const Pose2& p = ref[k].pose;
+    centres[k] = {p.x_m + config.centre_offset_m * std::cos(p.yaw_rad), p.y_m + config.centre_offset_m * std::sin(p.yaw_rad),
+                  p.yaw_rad};
+  }
+  const corridor::Footprint fp{config.half_length_m, config.half_width_m};
+  const std::vector<corridor::CorridorStep> steps = corridor.Linearize(centres, fp, 0.0);
+  const double span = speed.open_room_m - speed.narrow_room_m;
+  std::vector<double> room_cap(ref.size(), std::numeric_limits<double>::infinity());
+  for (std::size_t k = 0; k < ref.size(); ++k) {
+    double room = std::numeric_limits<double>::infinity();
+    for (const corridor::HalfPlane* h : {&steps[k].left, &steps[k].right}) {
+      if (h->active) room = std::min(room, -corridor::FootprintExcess(*h, centres[k], fp));
+    }
+    if (room < speed.open_room_m) {
+      const double f = std::clamp((room - speed.narrow_room_m) / span, 0.0, 1.0);
+      room_cap[k] = speed.narrow_mps + f * (speed.cruise_mps - speed.narrow_mps);
+    }
+  }
+  // Reached at stop_decel_mps2 from the points before it.
+  for (std::size_t k = ref.size() - 1; k-- > 0;) {
+    room_cap[k] = std::min(room_cap[k], std::sqrt(room_cap[k + 1] * room_cap[k + 1] + 2.0 * speed.stop_decel_mps2 * config.step_m));
+  }
+  for (std::size_t k = 0; k < ref.size(); ++k) {
+    ref[k].speed_mps = std::max(std::min(ref[k].speed_mps, room_cap[k]), config.min_speed_mps);
   }
   return ref;
 }

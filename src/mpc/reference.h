@@ -19,6 +19,17 @@
 // The stop governor (issue 12, item 2; control/stop_governor.h): every point's speed is also at most
 // `stop.SpeedCap(s)`, the speed from which the car still stops before `stop.s_m` braking within
 // `stop.brake` (a jerk-limited braking distance, common/braking.h); the default StopPoint caps nothing.
+// Lateral room (issue 12): where the car's rectangle at a reference pose has less than `open_room_m`
+// to the corridor's nearer side (Corridor::Linearize about the reference, no inset), the speed is at
+// most narrow_mps + (cruise - narrow_mps) (room - narrow_room_m) / (open_room_m - narrow_room_m),
+// and narrow_mps at `narrow_room_m` or less. A pass beside a barrel or through a gap a few decimetres
+// wider than the car is driven slowly, as a driver does and as automated stacks' lateral-clearance
+// speed limits do: the SCP's linearisation of a tight corridor and the tyres' tracking error both grow
+// with speed (the safety suite's barrel fields, 2.1 m wide passes at 8 m/s, ran the Ipopt solves out of
+// iterations and the body 0.1 m past the road edge while the fallback tracked). A lane driven on its
+// centreline (0.87 m either side of the Bolt in a 3.5 m lane) is not slowed by the defaults.
+// The lateral-room cap is reached: each point's is at most sqrt(v_next^2 + 2 stop_decel d) of the
+// point after it, so the reference slows before a narrow stretch at stop_decel_mps2, not in it.
 #pragma once
 
 #include <vector>
@@ -38,6 +49,9 @@ struct SpeedProfile {
   double steer_window_m = 2.0;       // over which the change of steering is measured
   double arrival_mps = 1.0;          // the stack sets it from the scenario's goal
   double arrival_distance_m = 8.0;   // before the path's end, driven at arrival_mps at most
+  double narrow_mps = 3.0;           // the speed where the lateral room is narrow_room_m or less
+  double narrow_room_m = 0.15;       // between the car's rectangle and the corridor's nearer side
+  double open_room_m = 0.6;          // from this much room on, the lateral room caps nothing
 };
 
 // `corridor` must have a path; `stop.s_m` is an arc length along it. Returns config.horizon points.

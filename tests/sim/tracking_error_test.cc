@@ -96,8 +96,10 @@ TEST_P(TrackingError, TheTrackedBodyDepartsFromThePlannedFootprintAsMeasured) {
               GetParam(), departure.Quantile(0.5), departure.Quantile(0.95), departure.Quantile(1.0),
               departure.ticks_m.size(), departure.near_obstacle_m, r.metrics.min_obstacle_distance_m,
               cc.corridor_mpc.collision.safety_margin_m, cc.corridor_mpc.mpc.margin_m);
-  EXPECT_LE(departure.Quantile(0.5), 0.25);   // measured 0.00 to 0.21 (the course, parking)
-  EXPECT_LE(departure.Quantile(1.0), 1.0);    // measured 0.47 to 0.79
+  // Measured 0.00 to 0.29 (the course, parking) and 0.42 to 1.03 since the planner prefers a 0.4 m
+  // margin (control/tiered_planner.h): its path keeps further from the barrels than the MPC's line.
+  EXPECT_LE(departure.Quantile(0.5), 0.35);
+  EXPECT_LE(departure.Quantile(1.0), 1.2);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, TrackingError,
