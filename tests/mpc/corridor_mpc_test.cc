@@ -268,5 +268,30 @@ TEST_F(CorridorMpcTest, ReferenceSlowsForSteeringSwingsAndArrivesAtTheGoalSpeed)
   EXPECT_NEAR(near[15].speed_mps, 0.5, 1e-9);   // s = 116
 }
 
+// The lateral-room cap (reference.h): a barrel leaving the car's rectangle 0.1 m of room beside the
+// centreline (less than narrow_room_m) caps the reference there at narrow_mps, with the cap reached at
+// stop_decel_mps2 from the points before it; in the open lane (0.87 m either side) nothing is capped.
+TEST_F(CorridorMpcTest, ReferenceSlowsWhereTheLateralRoomIsSmall) {
+  MpcConfig config;
+  const double edge = 1.75 - config.half_width_m;   // the rectangle's right side on the centreline
+  const Obstacle barrel = testing::MakeBarrel(40.0, edge - 0.1 - 0.3);
+  SetPath(testing_road::CentrelinePath(0, 120), {barrel});
+  const SpeedProfile speed;
+  const std::vector<ReferencePoint> ref = BuildReference(corridor_, {5.0, 1.75}, speed, config);
+  SetPath(testing_road::CentrelinePath(0, 120));
+  const std::vector<ReferencePoint> open = BuildReference(corridor_, {5.0, 1.75}, speed, config);
+  for (std::size_t k = 0; k < ref.size(); ++k) {
+    const double centre_x = ref[k].pose.x_m + config.centre_offset_m;
+    EXPECT_EQ(open[k].speed_mps, speed.cruise_mps) << k;
+    if (std::abs(centre_x - 40.0) < 0.2) EXPECT_NEAR(ref[k].speed_mps, speed.narrow_mps, 1e-9) << k;
+    if (k + 1 < ref.size()) {
+      EXPECT_LE(ref[k].speed_mps, std::sqrt(ref[k + 1].speed_mps * ref[k + 1].speed_mps +
+                                            2.0 * speed.stop_decel_mps2 * config.step_m) + 1e-9) << k;
+    }
+  }
+  // 33 m before the barrel, already slowing: from cruise to narrow_mps at 1 m/s^2 takes 45.5 m.
+  EXPECT_LT(ref[0].speed_mps, speed.cruise_mps - 1.0);
+}
+
 }  // namespace
 }  // namespace autopath::mpc

@@ -2,6 +2,7 @@
 // cost functions, at a random point (fixed seed) with random multipliers and active corridor planes.
 #include "mpc/corridor_nlp.h"
 
+#include <IpIpoptApplication.hpp>
 #include <gtest/gtest.h>
 
 #include <random>
@@ -29,6 +30,8 @@ class CorridorNlpTest : public ::testing::Test {
       s[CorridorNlp::kPsi] = 0.3 * u(rng);
       s[CorridorNlp::kSigmaL] = 0.1 + 0.05 * u(rng);
       s[CorridorNlp::kSigmaR] = 0.1 + 0.05 * u(rng);
+      s[CorridorNlp::kElasticL] = 0.05 + 0.02 * u(rng);
+      s[CorridorNlp::kElasticR] = 0.05 + 0.02 * u(rng);
       CorridorNlp::Stage& st = nlp_->stages[k];
       const double al = 0.3 * u(rng), ar = 0.3 * u(rng);
       st = {std::sin(al), std::cos(al), 2.0, std::sin(ar), -std::cos(ar), 2.0, k + 1.0, 0.2, 6.0, k % 2 == 0};
@@ -136,6 +139,45 @@ TEST_F(CorridorNlpTest, HessianMatchesFiniteDifferencesOfTheLagrangianGradient) 
     for (int j = 0; j < n_; ++j) {
       EXPECT_NEAR(dense[static_cast<std::size_t>(j) * n_ + i], (gp[j] - gm[j]) / 2e-6, 1e-4) << j << "," << i;
     }
+  }
+}
+
+// The elastic slack: a corridor narrower than the car at every stage (the left and right half-planes
+// 1 m apart leave no room for a 1.77 m rectangle even with the buffer's slack) is no longer an
+// infeasible NLP: Ipopt solves it, every constraint holds, and the elastic slacks take up exactly
+// what the buffer cannot.
+TEST(CorridorNlpElastic, ACorridorNarrowerThanTheCarSolvesWithTheElasticSlack) {
+  MpcConfig config;
+  config.horizon = 8;
+  Ipopt::SmartPtr<CorridorNlp> nlp = new CorridorNlp(config);
+  const double start[5] = {0.0, 0.0, 0.0, 5.0, 0.0};
+  std::copy(start, start + 5, nlp->start);
+  for (int k = 0; k < config.horizon; ++k) {
+    // y + support <= -0.5 + slacks and -y + support <= -0.5 + slacks.
+    nlp->stages[k] = {0.0, 1.0, -0.5, 0.0, -1.0, -0.5, k + 1.0, 0.0, 5.0, false};
+    double* s = nlp->x0.data() + CorridorNlp::kStageVars * k;
+    s[CorridorNlp::kX] = k + 1.0;
+    s[CorridorNlp::kV] = 5.0;
+  }
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetStringValue("sb", "yes");
+  app->Options()->SetIntegerValue("print_level", 0);
+  ASSERT_EQ(app->Initialize(""), Ipopt::Solve_Succeeded);
+  ASSERT_EQ(app->OptimizeTNLP(Ipopt::GetRawPtr(nlp)), Ipopt::Solve_Succeeded);
+  std::vector<double> g(nlp->num_cons()), gl(g.size()), gu(g.size());
+  nlp->Constraints(nlp->x.data(), g.data());
+  nlp->ConstraintBounds(gl.data(), gu.data());
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    EXPECT_GE(g[i], gl[i] - 1e-6) << i;
+    EXPECT_LE(g[i], gu[i] + 1e-6) << i;
+  }
+  for (int k = 0; k < config.horizon; ++k) {
+    const double* s = nlp->x.data() + CorridorNlp::kStageVars * k;
+    // Centred, the rectangle reaches half_width_m (+ the corner smoothing's 0.02 l) to either side.
+    const double support = config.half_width_m + CorridorNlp::kCornerSmoothing * config.half_length_m;
+    EXPECT_NEAR(s[CorridorNlp::kSigmaL], config.buffer_m, 1e-4) << k;
+    EXPECT_NEAR(s[CorridorNlp::kElasticL] + s[CorridorNlp::kElasticR],
+                2.0 * (support + 0.5 - config.buffer_m), 0.02) << k;
   }
 }
 
