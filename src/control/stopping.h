@@ -1,6 +1,7 @@
 // The minimum-risk manoeuvre (issue 12, item 3): how the runner stops the car when the stack has no
 // path, its MPC failed past its grace period, or the measurements went stale. The car follows the
-// geometry of the last path the stack followed (straight ahead from the car if it never had one),
+// geometry of the last path the stack followed (the runner gives the car's lane before the stack has
+// one; straight ahead from the car when even that is missing),
 // steering along it with pure pursuit (control/path_tracker.h), never adding a throttle, and brakes to
 // standstill `margin_m` before the first point of that path that is blocked by a known obstacle, not
 // seen, or its end (control/path_clearance.h, the function the speed governor uses).

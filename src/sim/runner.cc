@@ -9,10 +9,21 @@
 
 #include "common/cpu_time.h"
 #include "control/command_limits.h"
+#include "control/lane_follower.h"
 #include "study/statistics.h"
 
 namespace autopath::sim {
 namespace {
+
+// The stop's path before the controller has reported one (a car moving while its first plan is in
+// flight): the lane it is in, towards the goal (control::LaneRoute), so that a car on a curve stops
+// along the curve, not straight off the road; empty off the map (the stop then goes straight ahead).
+std::vector<Pose2> LaneStopPath(const map::RoadMap& map, const Pose2& pose, const Vec2& goal) {
+  constexpr double kMaxOffset_m = 3.0;   // from the lane's centreline
+  std::vector<Pose2> path;
+  for (int p : control::LaneRoute(map, pose, goal, kMaxOffset_m)) path.push_back(map.points[p].pose);
+  return path;
+}
 
 bool GoalReached(const scenario::Goal& goal, const plant::Measurement& m) {
   return (m.pose.position() - goal.pose.position()).norm() <= goal.tolerance_m &&
@@ -176,7 +187,7 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
     if (!stop_reason && (stale || !out.status.ok())) {
       stop_reason = stale ? "measurement stale by " + std::to_string(t - m.stamp_s) + " s"
                           : "controller failed: " + out.status.message;
-      stop.Begin(stop_path, last_command, m);
+      stop.Begin(stop_path.empty() ? LaneStopPath(*setup.map, m.pose, sc.goal.pose.position()) : stop_path, last_command, m);
       emergency_counted = false;
     }
     if (stop_reason) {

@@ -3,7 +3,8 @@
 //
 // The runner owns the fallbacks (issue 12, item 3): a controller that reports kFailed, or a measurement
 // older than `stale_after_s`, hands the car to the minimum-risk stop (control/stopping.h) along the last
-// path the controller reported (TickOutput::stop_path), against every obstacle perception has reported
+// path the controller reported (TickOutput::stop_path; before it has reported one, the lane the car is
+// in towards the goal), against every obstacle perception has reported
 // so far. The controller keeps being ticked (while the measurements are fresh); when it reports ok
 // again it gets the car back, its commands rate-limited from the stop's last one (LimitCommand) until
 // they agree. The run ends, stopped, with the stop's first reason once the car has stood still under

@@ -313,11 +313,11 @@ TEST(Safety, AWallAppearingFromBehindVansInTheInnerLaneAtTheGovernedDistanceIsAC
 }
 
 TEST(Safety, AWallAppearingCloserThanAComfortStopIsAnEmergencyStopBelowTheComfortStopsContactSpeed) {
-  // The car enters the curve in lane 1 at 9 m/s 26 m (at the sensor) before the wall: faster than the
+  // The car enters the curve in lane 1 at 9 m/s 22 m (at the sensor) before the wall: faster than the
   // governor would have let it come (it brakes at once), the wall closer than a comfort stop needs.
   scenario::Scenario sc = OccludedWall(true);
   const double r1 = kCurveR - 1.5 * kLaneWidth;
-  sc.start = OnCurve(kWallAngle - (26.0 + perception::SensorMount{}.forward_m) / r1, 1.5 * kLaneWidth);
+  sc.start = OnCurve(kWallAngle - (22.0 + perception::SensorMount{}.forward_m) / r1, 1.5 * kLaneWidth);
   sc.start_speed_mps = 9.0;
   const RunResult r = RunOnMujoco(sc, kStack);
   const RunMetrics& m = r.metrics;
