@@ -18,11 +18,11 @@ configure: setup
 build: configure
 	@cmake --build $(BUILD_DIR) -j $(JOBS)
 
-# Every test but the safety suite (`make safety`: red today, and 8+ min of CPU; see the README).
+# Every test, the safety suite included.
 test: build
-	@ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS) -LE safety
+	@ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS)
 
-# Issue 12's safety suite on MuJoCo (ctest label `safety`).
+# Issue 12's safety suite on MuJoCo alone (ctest label `safety`).
 safety: build
 	@ctest --test-dir $(BUILD_DIR) --output-on-failure -j $(JOBS) -L safety
 
