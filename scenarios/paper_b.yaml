@@ -18,5 +18,7 @@ obstacles:
   - {id: parked_car_1, kind: parked_car, x_m: 80.0, y_m: 1.45, length_m: 4.6, width_m: 2.1}
   - {id: barricade_1, kind: barricade, x_m: 80.0, y_m: 5.75, length_m: 4.6, width_m: 2.5}
 sensor: {range_m: 40.0, fov_rad: 1.75}
-time_limit_s: 40.0
+# A guard against a run that never ends, not a figure of the paper: the default stack takes 39 s (it
+# threads the 2.0 m gap at the lateral-room speed limit, controllers/README.md), so 60 s.
+time_limit_s: 60.0
 seed: 1
