@@ -9,6 +9,7 @@
 
 #include "cli/data_paths.h"
 #include "common/input_error.h"
+#include "common/realtime.h"
 #include "config/dbw_vehicle_loader.h"
 #include "config/scenario_loader.h"
 #include "dbw/clock.h"
@@ -106,8 +107,11 @@ int Emulate(const EmulateArgs& args) {
   dbw::WallClock clock;
   std::signal(SIGINT, OnSignal);
   std::signal(SIGTERM, OnSignal);
-  std::printf("emulate-vehicle: %s car '%s' on %s, pose to %s; waiting for the first frame\n", args.plant.c_str(),
-              options.vehicle.name.c_str(), bus->name().c_str(), args.pose.c_str());
+  // The car's ECUs keep their own time: this loop asks for a real-time priority (common/realtime.h).
+  const bool realtime = RequestRealtimePriority();
+  std::printf("emulate-vehicle: %s car '%s' on %s, pose to %s (%s); waiting for the first frame\n", args.plant.c_str(),
+              options.vehicle.name.c_str(), bus->name().c_str(), args.pose.c_str(),
+              realtime ? "real-time priority" : "no real-time priority: not permitted");
   std::fflush(stdout);
 
   dbw::CanFrame frame;

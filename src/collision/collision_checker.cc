@@ -46,21 +46,24 @@ Rectangle CollisionChecker::Footprint(const Pose2& pose, double margin_m) const 
   return Rectangle::At({c.x(), c.y(), pose.yaw_rad}, vehicle_.length_m + 2 * margin_m, vehicle_.width_m + 2 * margin_m);
 }
 
-bool CollisionChecker::IsPoseFree(const Pose2& pose) const {
+int CollisionChecker::PoseBlocker(const Pose2& pose) const {
   ++pose_checks_;
   const Rectangle grown = Footprint(pose, config_.safety_margin_m);
   const double reach = grown.circumradius_m();
-  for (const Placed& p : placed_) {
+  for (std::size_t i = 0; i < placed_.size(); ++i) {
+    const Placed& p = placed_[i];
     const double apart = reach + p.reach_m;
     if ((p.centre - grown.centre).squaredNorm() > apart * apart) continue;
-    if (std::visit([&](const auto& shape) { return Separation(grown, shape); }, p.shape) <= 0.0) return false;
+    if (std::visit([&](const auto& shape) { return Separation(grown, shape); }, p.shape) <= 0.0) return static_cast<int>(i);
   }
-  return true;
+  return -1;
 }
 
-bool CollisionChecker::IsPathFree(const std::vector<Pose2>& poses) const {
-  if (poses.empty()) return true;
-  if (!IsPoseFree(poses.front())) return false;
+bool CollisionChecker::IsPoseFree(const Pose2& pose) const { return PoseBlocker(pose) < 0; }
+
+int CollisionChecker::PathBlocker(const std::vector<Pose2>& poses) const {
+  if (poses.empty()) return -1;
+  if (const int hit = PoseBlocker(poses.front()); hit >= 0) return hit;
   const double step = config_.edge_resolution_m;
   double carry = 0.0;   // path length since the last checked pose
   for (std::size_t i = 1; i < poses.size(); ++i) {
@@ -71,14 +74,15 @@ bool CollisionChecker::IsPathFree(const std::vector<Pose2>& poses) const {
     double s = step - carry;
     for (; s < len; s += step) {
       const double t = s / len;
-      if (!IsPoseFree({a.x_m + t * (b.x_m - a.x_m), a.y_m + t * (b.y_m - a.y_m), WrapAngle(a.yaw_rad + t * dyaw)})) {
-        return false;
-      }
+      const int hit = PoseBlocker({a.x_m + t * (b.x_m - a.x_m), a.y_m + t * (b.y_m - a.y_m), WrapAngle(a.yaw_rad + t * dyaw)});
+      if (hit >= 0) return hit;
     }
     carry = len - (s - step);
   }
-  return carry < 1e-9 || IsPoseFree(poses.back());
+  return carry < 1e-9 ? -1 : PoseBlocker(poses.back());
 }
+
+bool CollisionChecker::IsPathFree(const std::vector<Pose2>& poses) const { return PathBlocker(poses) < 0; }
 
 ObstacleDistance CollisionChecker::Distance(const Pose2& pose) const {
   const Rectangle real = Footprint(pose, 0.0);

@@ -67,6 +67,10 @@ class CollisionChecker {
   // edge_resolution_m of path length and at both ends; position is interpolated linearly and yaw along
   // the shorter way. Stops at the first pose in collision. A single pose is checked as a pose.
   bool IsPathFree(const std::vector<Pose2>& poses) const;
+  // The same walks, saying which obstacle blocks: the index (into obstacles()) of one the grown
+  // footprint meets at the pose, or at the path's first pose in collision; -1 when free.
+  int PoseBlocker(const Pose2& pose) const;
+  int PathBlocker(const std::vector<Pose2>& poses) const;
 
   // Signed distance of the real footprint at `pose` to the nearest obstacle (see ObstacleDistance):
   // exact to rounding, the penetration depth included. Never throws.

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "common/realtime.h"
+
 namespace autopath::dbw {
 namespace {
 
@@ -153,6 +155,7 @@ void DbwPlant::DoApply(const plant::Command& command) {
 }
 
 void DbwPlant::LinkLoop() {
+  link_realtime_ = RequestRealtimePriority();
   std::unique_lock<std::mutex> lock(mutex_);
   while (!link_stop_) {
     const double now_s = clock_.Now() - t0_;

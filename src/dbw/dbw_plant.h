@@ -39,7 +39,8 @@
 // that stops applying commands faults the plant). The PACMod3 timeout of 3 periods (100 ms) is far below
 // a corridor-MPC tick on a loaded core, and the issue-12 runs tripped it while the stack computed: a
 // drive-by-wire node that sends only when its caller gets round to it is the design error, not the
-// timeout. Without the thread (tests on a ManualClock) the bus is serviced inside AdvanceTo, step by
+// timeout. The thread asks for SCHED_FIFO (common/realtime.h: a loaded machine starved it past the
+// timeout otherwise) and runs at the default priority when refused. Without the thread (tests on a ManualClock) the bus is serviced inside AdvanceTo, step by
 // step, as before. Every public call is safe against the link thread.
 //
 // Measurement: pose, lateral speed, yaw rate and accelerations from the newest pose sample, speed from
@@ -49,6 +50,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -98,6 +100,8 @@ class DbwPlant final : public plant::Plant {
   bool engaged() const;
   DbwLinkStats stats() const;
   const DbwVehicleConfig& config() const { return config_; }
+  // Whether the link thread got its real-time priority (common/realtime.h); false before it runs.
+  bool link_realtime() const { return link_realtime_; }
 
  private:
   enum class Phase { kIdle, kDisabling, kEnabling, kEngaged, kFaulted };
@@ -169,6 +173,7 @@ class DbwPlant final : public plant::Plant {
   // Guards everything above against the link thread (when there is one).
   mutable std::mutex mutex_;
   bool link_stop_ = false;
+  std::atomic<bool> link_realtime_{false};
   std::thread link_;
 };
 

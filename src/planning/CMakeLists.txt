@@ -1,6 +1,6 @@
 autopath_module(planning
   SOURCES drivable_curve.cc lattice_graph.cc lattice_builder.cc reverse_tree.cc plan_result.cc lattice_planner.cc
-          map_rules.cc focused_sampler.cc hybrid_planner.cc
+          map_rules.cc focused_sampler.cc hybrid_planner.cc plan_diagnosis.cc
   PUBLIC_DEPS autopath::common autopath::map autopath::collision)
 
 # The free-space baselines of Table I on OMPL (issue 5, item 2): their own target keeps OMPL out of the

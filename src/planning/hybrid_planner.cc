@@ -15,6 +15,7 @@
 #include <boost/geometry/index/rtree.hpp>
 
 #include "planning/drivable_curve.h"
+#include "planning/plan_diagnosis.h"
 
 namespace autopath::planning {
 namespace {
@@ -45,6 +46,7 @@ struct HybridPlanner::PlanState {
   std::vector<LatticeEdge> connections;   // from the start (-1) to a node
   std::vector<char> connection_state;     // 0 not yet taken, 1 legal and free, 2 illegal or blocked
   std::vector<int> disabled;               // edges found blocked by the current search, to repair
+  std::vector<int> blocked;                // every edge ref found blocked in this plan (the diagnosis)
   std::vector<char> edge_free;             // graph edges found free in this plan
   double best_cost = kInf;
   double last_improvement_s = 0.0;
@@ -171,6 +173,7 @@ bool HybridPlanner::EdgeFree(const LatticeEdge& edge) const {
 
 void HybridPlanner::BlockEdge(int ref, const LatticeEdge& edge, PlanState& st) {
   ++st.result.edges_in_collision;
+  st.blocked.push_back(ref);
   AddInvalid(edge.to, st);
   if (ref >= 0) {
     AddInvalid(edge.from, st);
@@ -488,7 +491,25 @@ HybridPlanResult HybridPlanner::Plan(const Pose2& start) {
     return finish(PlanStatus::kFound, "found (" + std::to_string(st.result.improvements.size()) +
                                           " solutions; stopped at " + why + ")");
   }
-  return finish(PlanStatus::kNoPath, "no collision-free path found; stopped at " + why);
+  // Why (plan_diagnosis.h): not joined, not reachable with the obstacles aside, or blocked.
+  std::vector<int> joined;
+  for (const LatticeEdge& c : st.connections) joined.push_back(c.to);
+  std::string diagnosis;
+  if (joined.empty()) {
+    diagnosis = "the start is not joined to the graph: no map point or sample within " +
+                FormatFigure(config_.connect_radius_m) + " m ahead of it that a drivable curve reaches; " +
+                NearestNodeNote(graph_, *index_, start);
+  } else if (!ReachesDestination(graph_, tree_, joined)) {
+    diagnosis = "the destination is not reachable in the lane graph from the start, obstacles aside (the start joins " +
+                std::to_string(joined.size()) + " nodes)";
+  } else {
+    std::vector<const std::vector<Pose2>*> blocked;
+    for (int ref : st.blocked) {
+      blocked.push_back(&(ref >= 0 ? graph_.edge(ref) : st.connections[static_cast<std::size_t>(-1 - ref)]).poses);
+    }
+    diagnosis = BlockedNote(*checker_, blocked);
+  }
+  return finish(PlanStatus::kNoPath, "no collision-free path found (" + diagnosis + "); stopped at " + why);
 }
 
 }  // namespace autopath::planning

@@ -11,6 +11,7 @@
 #include <tuple>
 
 #include "planning/drivable_curve.h"
+#include "planning/plan_diagnosis.h"
 
 namespace autopath::planning {
 namespace {
@@ -202,8 +203,10 @@ PlanResult LatticePlanner::Plan(const Pose2& start) const {
   if (!checker_->IsPoseFree(start)) return finish(PlanStatus::kInvalidStart, "the start pose is in collision");
   const std::vector<Connection> connections = ConnectStart(start);
   if (connections.empty()) {
-    return finish(PlanStatus::kInvalidStart, "no map point within " + Fmt(config_.connect_radius_m) +
-                                                 " m ahead of the start that a drivable curve reaches");
+    return finish(PlanStatus::kInvalidStart, "the start is not joined to the lattice: no map point within " +
+                                                 Fmt(config_.connect_radius_m) +
+                                                 " m ahead of the start that a drivable curve reaches; " +
+                                                 NearestNodeNote(*graph_, *index_, start));
   }
 
   // Queue entries refer to graph edges (>= 0) or start connections (-1 - k).
@@ -222,6 +225,7 @@ PlanResult LatticePlanner::Plan(const Pose2& start) const {
   };
   double best = kInf;
   int best_node = -1;
+  std::vector<const std::vector<Pose2>*> blocked;   // edges found in collision, for the diagnosis
   while (!queue.empty()) {
     if (std::chrono::duration<double>(Clock::now() - t0).count() > config_.time_budget_s) {
       return finish(PlanStatus::kTimeout, "time budget of " + Fmt(config_.time_budget_s) + " s ran out");
@@ -234,6 +238,7 @@ PlanResult LatticePlanner::Plan(const Pose2& start) const {
     if (reached[v]) continue;   // already reached at a lower or equal cost
     if (!checker_->IsPathFree(edge.poses)) {
       ++result.edges_in_collision;
+      blocked.push_back(&edge.poses);
       continue;
     }
     reached[v] = 1;
@@ -251,7 +256,15 @@ PlanResult LatticePlanner::Plan(const Pose2& start) const {
       if (h < kInf) queue.push({g[v] + out.cost + h, -(g[v] + out.cost), e});
     }
   }
-  if (best_node < 0) return finish(PlanStatus::kNoPath, "the lattice has no collision-free path to the destination");
+  if (best_node < 0) {
+    std::vector<int> joined;
+    for (const Connection& c : connections) joined.push_back(c.node);
+    if (!ReachesDestination(*graph_, tree_, joined)) {
+      return finish(PlanStatus::kNoPath, "the destination is not reachable in the lane graph from the start, obstacles "
+                                         "aside (the start joins " + std::to_string(joined.size()) + " lattice nodes)");
+    }
+    return finish(PlanStatus::kNoPath, "no collision-free path on the lattice: " + BlockedNote(*checker_, blocked));
+  }
 
   std::vector<int> refs;
   for (int v = best_node;;) {

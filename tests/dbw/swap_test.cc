@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "collision/collision_checker.h"
+#include "common/realtime.h"
 #include "common/vehicle_params.h"
 #include "config/controller_loader.h"
 #include "config/dbw_vehicle_loader.h"
@@ -91,7 +92,10 @@ Swap RunSwap(const std::string& scenario, const std::string& controller) {
   dbw::WallClock car_clock;
   std::atomic<bool> stop{false};
   car.Start(car_clock.Now());
-  std::thread car_thread([&] { dbw::RunVehicleRealtime(car, *car_bus, car_clock, stop); });
+  std::thread car_thread([&] {
+    RequestRealtimePriority();   // the car's ECU keeps its own time, as emulate-vehicle's loop does
+    dbw::RunVehicleRealtime(car, *car_bus, car_clock, stop);
+  });
 
   auto bus = dbw::UdpBus::Connect({"127.0.0.1", car_bus->local_port()});
   dbw::WallClock clock;

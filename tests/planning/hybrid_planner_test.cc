@@ -110,7 +110,25 @@ TEST(HybridPlanner, SamplesDoNotCrossASolidLine) {
   c.max_batches = 20;
   const HybridPlanResult r = w.Planner(c, {{75.0, 1.75, 0.0}})->Plan({5.0, 1.75, 0.0});
   EXPECT_EQ(r.status, PlanStatus::kNoPath) << r.message;
+  EXPECT_NE(r.message.find("blocked by barricade"), std::string::npos) << r.message;   // the diagnosis
   EXPECT_GT(r.samples_added, 0);
+}
+
+// The diagnosis of a failed plan (plan_diagnosis.h): a goal behind the start on a one-way road is not
+// reachable in the lane graph, obstacles aside; a start far off the road is not joined to the graph,
+// and the message names the nearest lattice node.
+TEST(HybridPlanner, AFailedPlanSaysWhy) {
+  const World w(map::BuildProceduralMap(testing::TwoLanes(80.0)), {});
+  HybridPlannerConfig c = Config();
+  c.max_batches = 2;
+  const HybridPlanResult behind = w.Planner(c, {{10.0, 1.75, 0.0}})->Plan({40.0, 1.75, 0.0});
+  EXPECT_EQ(behind.status, PlanStatus::kNoPath);
+  EXPECT_NE(behind.message.find("not reachable in the lane graph from the start, obstacles aside"), std::string::npos)
+      << behind.message;
+  const HybridPlanResult off = w.Planner(c, {{75.0, 1.75, 0.0}})->Plan({40.0, 40.0, 0.0});
+  EXPECT_EQ(off.status, PlanStatus::kNoPath);
+  EXPECT_NE(off.message.find("the start is not joined to the graph"), std::string::npos) << off.message;
+  EXPECT_NE(off.message.find("the nearest lattice node is"), std::string::npos) << off.message;
 }
 
 TEST(HybridPlanner, SameSeedSameResultOtherSeedOtherSamples) {

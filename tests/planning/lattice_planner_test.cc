@@ -124,6 +124,7 @@ TEST(LatticePlanner, BothLanesBlockedIsNoPath) {
   EXPECT_TRUE(r.path.empty());
   EXPECT_GT(r.edges_in_collision, 0);
   EXPECT_STREQ(ToString(r.status), "no_path");
+  EXPECT_NE(r.message.find("no collision-free path on the lattice: blocked by barricade"), std::string::npos) << r.message;
 }
 
 TEST(LatticePlanner, SolidLineKeepsTheCarBehindTheBarrel) {
@@ -131,7 +132,14 @@ TEST(LatticePlanner, SolidLineKeepsTheCarBehindTheBarrel) {
               testing::Road(2, 200.0, {map::LineType::kRoadEdge, map::LineType::kSolid, map::LineType::kRoadEdge})),
           {Barrel(60.0, 1.75)});
   ASSERT_TRUE(w.planner.SetDestination({{150.0, 1.75, 0.0}}));
-  EXPECT_EQ(w.planner.Plan({10.0, 1.75, 0.0}).status, PlanStatus::kNoPath);
+  const PlanResult r = w.planner.Plan({10.0, 1.75, 0.0});
+  EXPECT_EQ(r.status, PlanStatus::kNoPath);
+  EXPECT_NE(r.message.find("blocked by barrel"), std::string::npos) << r.message;
+  // A goal behind the start: not reachable in the lane graph, whatever the obstacles.
+  ASSERT_TRUE(w.planner.SetDestination({{5.0, 1.75, 0.0}}));
+  const PlanResult behind = w.planner.Plan({10.0, 1.75, 0.0});
+  EXPECT_EQ(behind.status, PlanStatus::kNoPath);
+  EXPECT_NE(behind.message.find("not reachable in the lane graph"), std::string::npos) << behind.message;
 }
 
 TEST(LatticePlanner, InvalidStartAndGoal) {
@@ -143,7 +151,9 @@ TEST(LatticePlanner, InvalidStartAndGoal) {
   EXPECT_FALSE(w.planner.SetDestination({{100.0, 1.75, M_PI}}));   // against the lane
   EXPECT_FALSE(w.planner.SetDestination({{28.0, 1.75, 0.0}}));     // in the barrel
   ASSERT_TRUE(w.planner.SetDestination({{100.0, 1.75, 0.0}}));
-  EXPECT_EQ(w.planner.Plan({10.0, 30.0, 0.0}).status, PlanStatus::kInvalidStart);   // off the road
+  const PlanResult off = w.planner.Plan({10.0, 30.0, 0.0});   // off the road
+  EXPECT_EQ(off.status, PlanStatus::kInvalidStart);
+  EXPECT_NE(off.message.find("the nearest lattice node is"), std::string::npos) << off.message;
   EXPECT_EQ(w.planner.Plan({29.0, 1.75, 0.0}).status, PlanStatus::kInvalidStart);   // in the barrel
   EXPECT_EQ(w.planner.Plan({10.0, 1.75, M_PI}).status, PlanStatus::kInvalidStart);  // facing backwards
 }

@@ -1,0 +1,63 @@
+#include "planning/plan_diagnosis.h"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+#include "planning/lattice_planner.h"
+
+namespace autopath::planning {
+
+std::string NearestNodeNote(const LatticeGraph& graph, const map::MapIndex& index, const Pose2& start) {
+  const std::vector<int> nearest = index.Nearest(start.position(), 1);
+  if (nearest.empty()) return "the map has no points";
+  const LatticeNode& n = graph.node(nearest.front());   // a map point's node has the point's index
+  return "the nearest lattice node is " + std::to_string(nearest.front()) + " (lane " + std::to_string(n.lane) + ") at (" +
+         FormatFigure(n.pose.x_m) + ", " + FormatFigure(n.pose.y_m) + "), " +
+         FormatFigure((n.pose.position() - start.position()).norm()) + " m away, heading " +
+         FormatFigure(std::abs(WrapAngle(n.pose.yaw_rad - start.yaw_rad))) + " rad off the start's";
+}
+
+bool ReachesDestination(const LatticeGraph& graph, const ReverseTree& tree, const std::vector<int>& from) {
+  std::vector<char> seen(static_cast<std::size_t>(graph.num_nodes()), 0);
+  std::queue<int> open;
+  for (int v : from) {
+    if (v >= 0 && v < graph.num_nodes() && !seen[v]) {
+      seen[v] = 1;
+      open.push(v);
+    }
+  }
+  while (!open.empty()) {
+    const int v = open.front();
+    open.pop();
+    if (tree.is_destination(v)) return true;
+    for (int e : graph.out_edges(v)) {
+      const int w = graph.edge(e).to;
+      if (!seen[w]) {
+        seen[w] = 1;
+        open.push(w);
+      }
+    }
+  }
+  return false;
+}
+
+std::string BlockedNote(const collision::CollisionChecker& checker, const std::vector<const std::vector<Pose2>*>& blocked) {
+  std::vector<std::string> ids;
+  const std::size_t looked = std::min<std::size_t>(blocked.size(), kMaxLooked);
+  for (std::size_t i = 0; i < looked; ++i) {
+    const int hit = checker.PathBlocker(*blocked[i]);
+    if (hit < 0) continue;
+    const std::string& id = checker.obstacles()[static_cast<std::size_t>(hit)].id;
+    if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
+  }
+  std::string note = "blocked by ";
+  if (ids.empty()) {
+    note += "edges found in collision by earlier plans";
+  } else {
+    for (std::size_t i = 0; i < ids.size(); ++i) note += (i ? ", " : "") + ids[i];
+  }
+  return note + " (" + std::to_string(blocked.size()) + " edges in collision in this plan)";
+}
+
+}  // namespace autopath::planning

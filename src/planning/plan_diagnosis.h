@@ -1,0 +1,30 @@
+// Why a plan failed, in words a user with a real map can act on (issue 13, item 2), for the lattice and
+// the hybrid planner alike: the start not joined to the graph (and the nearest lattice node), the
+// destination not reachable in the lane graph from the start with the obstacles aside, or the way
+// blocked (and by which obstacles).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "collision/collision_checker.h"
+#include "map/map_index.h"
+#include "planning/lattice_graph.h"
+#include "planning/reverse_tree.h"
+
+namespace autopath::planning {
+
+// "the nearest lattice node is N (lane L) at (x, y), D m away, heading H rad off the start's".
+std::string NearestNodeNote(const LatticeGraph& graph, const map::MapIndex& index, const Pose2& start);
+
+// Whether a destination node of `tree` can be reached from any of `from` over every edge of `graph`,
+// enabled or not (the obstacles aside: a planner disables edges it finds in collision). Breadth-first.
+bool ReachesDestination(const LatticeGraph& graph, const ReverseTree& tree, const std::vector<int>& from);
+
+// "blocked by ID, ID (N edges in collision)": the obstacles `checker` finds on `blocked` (each path's
+// first pose in collision), at most kMaxLooked paths looked at, ids in the order first met.
+std::string BlockedNote(const collision::CollisionChecker& checker, const std::vector<const std::vector<Pose2>*>& blocked);
+
+inline constexpr int kMaxLooked = 200;
+
+}  // namespace autopath::planning
