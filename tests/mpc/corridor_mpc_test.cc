@@ -283,7 +283,9 @@ TEST_F(CorridorMpcTest, ReferenceSlowsWhereTheLateralRoomIsSmall) {
   for (std::size_t k = 0; k < ref.size(); ++k) {
     const double centre_x = ref[k].pose.x_m + config.centre_offset_m;
     EXPECT_EQ(open[k].speed_mps, speed.cruise_mps) << k;
-    if (std::abs(centre_x - 40.0) < 0.2) EXPECT_NEAR(ref[k].speed_mps, speed.narrow_mps, 1e-9) << k;
+    if (std::abs(centre_x - 40.0) < 0.2) {
+      EXPECT_NEAR(ref[k].speed_mps, speed.narrow_mps, 1e-9) << k;
+    }
     if (k + 1 < ref.size()) {
       EXPECT_LE(ref[k].speed_mps, std::sqrt(ref[k + 1].speed_mps * ref[k + 1].speed_mps +
                                             2.0 * speed.stop_decel_mps2 * config.step_m) + 1e-9) << k;
