@@ -437,7 +437,8 @@ MpcResult CorridorMpc::SolveOnce(const MpcState& start_in, double previous_accel
         record.elastic_m = e.elastic_m;
         if (e.committed_stage >= 0) {
           code = MpcStatus::kInfeasible;
-          record.solver_status = "the corridor is infeasible " + std::to_string(e.committed_stage + 1) +
+          const long ahead_m = std::lround((e.committed_stage + 1) * config_.step_m);
+          record.solver_status = "the corridor is infeasible " + std::to_string(ahead_m) +
                                  " m ahead (the car's rectangle " + std::to_string(e.beyond_m).substr(0, 5) +
                                  " m beyond its hard edge)";
         }
