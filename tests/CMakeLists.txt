@@ -2,6 +2,9 @@ include(GoogleTest)
 
 # autopath_test(NAME SOURCES ... DEPS ... [LABELS unit|closed_loop|safety|render|bench] [SERIAL])
 # SERIAL: the test paces itself on the wall clock and must have the CPU to itself (ctest RUN_SERIAL).
+# Every test has a ctest TIMEOUT, so a hang fails the run instead of eating CI's time limit: 1200 s for
+# the safety suite (a group of ten barrel fields takes 80-120 s on a free core), 600 s for the rest
+# (the longest, the drive-by-wire swap, 43 s).
 # Tests find the project's files through AUTOPATH_SOURCE_DIR and shared/ through AUTOPATH_SHARED_DIR
 # (the read-only folder beside the clone).
 function(autopath_test name)
@@ -18,12 +21,17 @@ function(autopath_test name)
   if(ARG_SERIAL)
     set(serial TRUE)
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" RUN_SERIAL ${serial} DISCOVERY_TIMEOUT 60)
+  set(timeout 600)
+  if("safety" IN_LIST ARG_LABELS)
+    set(timeout 1200)
+  endif()
+  gtest_discover_tests(${name} PROPERTIES LABELS "${ARG_LABELS}" RUN_SERIAL ${serial} TIMEOUT ${timeout}
+                       DISCOVERY_TIMEOUT 60)
 endfunction()
 
 # scripts/setup-debian.sh's package list against the packages CMake found in this build.
 add_test(NAME package_list COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-package-list.sh ${PROJECT_BINARY_DIR})
-set_tests_properties(package_list PROPERTIES LABELS unit)
+set_tests_properties(package_list PROPERTIES LABELS unit TIMEOUT 600)
 
 add_subdirectory(common)
 add_subdirectory(plant)

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <memory>
@@ -17,6 +16,7 @@
 #include "cli/data_paths.h"
 #include "collision/collision_checker.h"
 #include "common/input_error.h"
+#include "common/output_file.h"
 #include "config/scenario_loader.h"
 #include "config/yaml_reader.h"
 #include "map/lanelet2_loader.h"
@@ -322,10 +322,7 @@ int BenchPlanners(const PlannersArgs& args) {
                            {"final_ms", OrNull(r.final_ms)},
                            {"final_length_m", OrNull(r.final_length_m)}});
     }
-    std::ofstream out(args.json);
-    if (!out) throw InputError(args.json, 0, "--json", "cannot write the file");
-    out << j.dump(2) << "\n";
-    if (!out) throw InputError(args.json, 0, "--json", "writing the file failed");
+    WriteWholeFile(args.json, j.dump(2) + "\n", "--json");
     std::printf("wrote %s (%zu runs)\n", args.json.c_str(), all.size());
   }
   return 0;

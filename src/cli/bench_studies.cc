@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -64,16 +63,7 @@ nlohmann::json BarrelsJson(const scenario::Scenario& sc) {
 // JSON has no infinity: a run that never measured a clearance has none.
 nlohmann::json OrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
-void WriteJson(const std::string& path, const nlohmann::json& j, const char* key) {
-  OutputFile file(path, key);
-  {
-    std::ofstream out(file.temporary());
-    if (!out) throw InputError(path, 0, key, "cannot write the file");
-    out << j.dump(2) << "\n";
-    if (!out) throw InputError(path, 0, key, "writing the file failed");
-  }
-  file.Commit();
-}
+void WriteJson(const std::string& path, const nlohmann::json& j, const char* key) { WriteWholeFile(path, j.dump(2) + "\n", key); }
 
 // A study runs for minutes: an output that cannot be written is refused before it starts.
 void CheckWritable(const std::string& path, const char* key) {

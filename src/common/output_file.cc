@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -45,6 +46,18 @@ void OutputFile::Commit() {
                              std::strerror(errno));
   }
   committed_ = true;
+}
+
+void WriteWholeFile(const std::filesystem::path& target, const std::string& text, const char* key) {
+  OutputFile file(target, key);
+  {
+    std::ofstream out(file.temporary(), std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(target.string(), 0, key, "cannot write the file");
+    out << text;
+    out.flush();
+    if (!out) throw InputError(target.string(), 0, key, "writing the file failed");
+  }
+  file.Commit();
 }
 
 }  // namespace autopath

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 
 namespace autopath {
 
@@ -25,5 +26,10 @@ class OutputFile {
   std::filesystem::path temporary_;
   bool committed_ = false;
 };
+
+// `text` written whole to `target` through an OutputFile (the one way the project writes a file).
+// Throws InputError (key `key`) when the folder is missing or a write fails, std::runtime_error when
+// the rename fails; the temporary file never stays behind.
+void WriteWholeFile(const std::filesystem::path& target, const std::string& text, const char* key);
 
 }  // namespace autopath

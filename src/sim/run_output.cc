@@ -2,10 +2,9 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
-#include <stdexcept>
-#include <unistd.h>
+
+#include "common/output_file.h"
 
 namespace autopath::sim {
 
@@ -49,20 +48,6 @@ nlohmann::json MetricsToJson(const RunMetrics& m) {
           {"tick_cpu_s", {{"median", m.tick_cpu_median_s}, {"p99", m.tick_cpu_p99_s}, {"max", m.tick_cpu_max_s}}}};
 }
 
-void WriteFileAtomically(const std::string& path, const std::string& text) {
-  const std::filesystem::path target(path);
-  const std::filesystem::path tmp =
-      target.parent_path() / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()));
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(tmp.string() + ": cannot write");
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error(tmp.string() + ": write failed");
-  }
-  std::filesystem::rename(tmp, target);
-}
-
 void WriteRunOutputs(const std::string& dir, const RunResult& result) {
   std::filesystem::create_directories(dir);
   std::ostringstream csv;
@@ -80,8 +65,8 @@ void WriteRunOutputs(const std::string& dir, const RunResult& result) {
         << m.lat_accel_mps2 << ',' << r.command.accel_mps2 << ',' << r.command.steer_rad << ',' << r.clearance_m << ','
         << r.road_departure_m << ',' << r.perceived.size() << ',' << (r.stopping ? 1 : 0) << ',' << status << '\n';
   }
-  WriteFileAtomically((std::filesystem::path(dir) / "trajectory.csv").string(), csv.str());
-  WriteFileAtomically((std::filesystem::path(dir) / "metrics.json").string(), MetricsToJson(result.metrics).dump(2) + "\n");
+  WriteWholeFile(std::filesystem::path(dir) / "trajectory.csv", csv.str(), "--out");
+  WriteWholeFile(std::filesystem::path(dir) / "metrics.json", MetricsToJson(result.metrics).dump(2) + "\n", "--out");
 }
 
 }  // namespace autopath::sim

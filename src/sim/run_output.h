@@ -13,10 +13,8 @@ namespace autopath::sim {
 
 nlohmann::json MetricsToJson(const RunMetrics& metrics);
 
-// Creates `dir` if needed. Throws std::runtime_error when a file cannot be written.
+// Creates `dir` if needed; each file appears whole or not at all (common/output_file.h). Throws
+// InputError (key --out) or std::runtime_error when a file cannot be written.
 void WriteRunOutputs(const std::string& dir, const RunResult& result);
-
-// Writes `text` to `path` through a temporary file in the same folder and a rename.
-void WriteFileAtomically(const std::string& path, const std::string& text);
 
 }  // namespace autopath::sim
