@@ -40,8 +40,8 @@
 // a corridor-MPC tick on a loaded core, and the issue-12 runs tripped it while the stack computed: a
 // drive-by-wire node that sends only when its caller gets round to it is the design error, not the
 // timeout. The thread asks for SCHED_FIFO (common/realtime.h: a loaded machine starved it past the
-// timeout otherwise) and runs at the default priority when refused. Without the thread (tests on a ManualClock) the bus is serviced inside AdvanceTo, step by
-// step, as before. Every public call is safe against the link thread.
+// timeout otherwise) and runs at the default priority when refused. Without the thread (tests on a
+// ManualClock) the bus is serviced inside AdvanceTo, step by step, as before. Every public call is safe against the link thread.
 //
 // Measurement: pose, lateral speed, yaw rate and accelerations from the newest pose sample, speed from
 // VEHICLE_SPEED_RPT, road-wheel angle from STEERING_RPT OUTPUT_VALUE / (sign * ratio), wheel speeds from

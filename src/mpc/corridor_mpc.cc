@@ -124,28 +124,25 @@ CorridorMpc& CorridorMpc::operator=(CorridorMpc&&) noexcept = default;
 
 void CorridorMpc::ResetWarmStart() { have_warm_ = false; }
 
+Pose2 FootprintCentre(const MpcConfig& config, const Pose2& rear_axle) {
+  const Vec2 c = rear_axle.Transform(config.centre_offset_m, 0.0);
+  return {c.x(), c.y(), rear_axle.yaw_rad};
+}
+
+corridor::Footprint MpcFootprint(const MpcConfig& config) { return {config.half_length_m, config.half_width_m}; }
+
 std::vector<Pose2> CorridorMpc::Centres(const std::vector<double>& z) const {
   std::vector<Pose2> c(config_.horizon);
   for (int k = 0; k < config_.horizon; ++k) {
     const double* s = z.data() + V::kStageVars * k;
-    const Vec2 p = Vec2(s[V::kX], s[V::kY]) +
-                   config_.centre_offset_m * Vec2(std::cos(s[V::kTheta]), std::sin(s[V::kTheta]));
-    c[k] = {p.x(), p.y(), s[V::kTheta]};
+    c[k] = FootprintCentre(config_, {s[V::kX], s[V::kY], s[V::kTheta]});
   }
   return c;
 }
 
-std::vector<Pose2> CorridorMpc::Centres(const MpcState& s) const {
-  const Pose2& p = s.pose;
-  return {{p.x_m + config_.centre_offset_m * std::cos(p.yaw_rad), p.y_m + config_.centre_offset_m * std::sin(p.yaw_rad),
-           p.yaw_rad}};
-}
-
-corridor::Footprint CorridorMpc::footprint() const { return {config_.half_length_m, config_.half_width_m}; }
-
 double CorridorMpc::Violation(const std::vector<Pose2>& centres, const std::vector<corridor::CorridorStep>& steps) const {
   double worst = 0.0;
-  const corridor::Footprint fp = footprint();
+  const corridor::Footprint fp = MpcFootprint(config_);
   for (std::size_t k = 0; k < steps.size(); ++k) {
     worst = std::max({worst, corridor::FootprintExcess(steps[k].left, centres[k], fp) - config_.buffer_m,
                       corridor::FootprintExcess(steps[k].right, centres[k], fp) - config_.buffer_m});
@@ -283,7 +280,7 @@ CorridorMpc::Excess CorridorMpc::CommittedExcess(const std::vector<double>& z, d
   const double stop_m = start_speed_mps * start_speed_mps / (2.0 * config_.max_accel_mps2);
   const int committed = std::min(config_.horizon, static_cast<int>(std::ceil(stop_m / config_.step_m)) + 2);
   const std::vector<Pose2> centres = Centres(z);
-  const corridor::Footprint fp = footprint();
+  const corridor::Footprint fp = MpcFootprint(config_);
   Excess e;
   for (int k = 0; k < config_.horizon; ++k) {
     const double* s = z.data() + V::kStageVars * k;
@@ -379,13 +376,13 @@ MpcResult CorridorMpc::SolveOnce(const MpcState& start_in, double previous_accel
     }
 
     const double inset = config_.margin_m + config_.buffer_m;
-    const corridor::Footprint fp = footprint();
+    const corridor::Footprint fp = MpcFootprint(config_);
     std::vector<double> accepted = nlp.x0;
     std::vector<Pose2> centres = Centres(accepted);
     std::vector<corridor::CorridorStep> steps = corridor.Linearize(centres, fp, inset);
     result.initial_violation_m = Violation(centres, steps);
     // How far the car itself is beyond the corridor's hard edge now: a plan may take that long to leave.
-    const std::vector<Pose2> start_centre = Centres(start);
+    const std::vector<Pose2> start_centre = {FootprintCentre(config_, start.pose)};
     const double start_excess_m = std::max(0.0, Violation(start_centre, corridor.Linearize(start_centre, fp, inset)));
     bool solved_any = false;
     Ipopt::OptionsList& o = *solver_->app->Options();

@@ -23,9 +23,9 @@
 // - The elastic slack (corridor_nlp.h) keeps every NLP solvable. A solution whose exact rectangle
 //   (not the NLP's smoothed support, which overstates it by up to 0.04 m when the car is parallel to
 //   a side) reaches beyond the hard edge (gamma + buffer; a side moved out for recovery, below, where
-//   it was moved to) by more than kExcessTolerance_m plus the
-//   car's own excess now, in a stage the car is committed to (those within a stop from the start
-//   speed at max_accel_mps2, plus two steps), is a failed iteration (kInfeasible on the first, else the
+//   it was moved to) by more than kExcessTolerance_m plus the car's own excess now, in a stage the
+//   car is committed to (those within a stop from the start speed at max_accel_mps2, plus two
+//   steps), is a failed iteration (kInfeasible on the first, else the
 //   previous iterate is kept), so the car never drives a plan that leaves the corridor where it
 //   cannot stop first. Beyond, it is accepted: the pinch lies further than the car can go before
 //   later ticks (or the stop governor, which stops before whatever blocks the path) see it again.
@@ -129,6 +129,11 @@ struct MpcResult {
 
 class CorridorNlp;
 
+// The rectangle the MPC constrains (corridor_nlp.h) and its centre pose for a rear-axle pose: the
+// corridor about a plan, and the reference's lateral room (reference.h), are measured with them.
+corridor::Footprint MpcFootprint(const MpcConfig& config);
+Pose2 FootprintCentre(const MpcConfig& config, const Pose2& rear_axle);
+
 class CorridorMpc {
  public:
   // Throws std::invalid_argument when `config` is not valid (the config layer validates it first).
@@ -169,9 +174,9 @@ class CorridorMpc {
                       const corridor::Corridor& corridor, std::chrono::steady_clock::time_point t_tick);
   bool BudgetSpent(std::chrono::steady_clock::time_point t_tick) const;
   // Where a solution `z` takes the car's exact rectangle beyond the hard edge (gamma + buffer) of the
-  // half-planes it was solved with (a side moved out for recovery where it was moved to) by more than the car's own excess `start_excess_m` now, in
-  // a stage the car is committed to (see the header): the first such stage (-1: none) and by how much;
-  // and the solution's largest elastic slack.
+  // half-planes it was solved with (a side moved out for recovery where it was moved to) by more than
+  // the car's own excess `start_excess_m` now, in a stage the car is committed to (see the header):
+  // the first such stage (-1: none) and by how much; and the solution's largest elastic slack.
   struct Excess {
     double elastic_m = 0.0;
     int committed_stage = -1;
@@ -181,8 +186,6 @@ class CorridorMpc {
   void ColdGuess(const MpcState& start, const std::vector<ReferencePoint>& reference);
   bool ShiftWarmStart(const MpcState& start);
   std::vector<Pose2> Centres(const std::vector<double>& z) const;
-  std::vector<Pose2> Centres(const MpcState& s) const;   // the start's, one pose
-  corridor::Footprint footprint() const;
   double Violation(const std::vector<Pose2>& centres, const std::vector<corridor::CorridorStep>& steps) const;
   double Moved(const std::vector<double>& a, const std::vector<double>& b) const;
   void Fill(const std::vector<double>& z, const MpcState& start, MpcResult* result) const;

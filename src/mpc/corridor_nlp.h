@@ -19,9 +19,10 @@
 // c_k = (x, y) + c (cos theta, sin theta), c = centre_offset_m, heading h = (cos theta, sin theta) and
 // left normal n = (-sin theta, cos theta), must satisfy, for each half-plane,
 //   alpha c_k,x + beta c_k,y + l |(alpha, beta) . h| + w |(alpha, beta) . n| - sigma <= gamma,
-// 0 <= sigma <= buffer (the paper's slack), less an elastic slack e >= 0 (below): the left side of eq. (6)-(7) is the rectangle's support in the direction of the
-// half-plane's normal, so its corners, not only its centre line, stay inside (a 4.3 m car yawed 5 deg
-// against a line reaches 0.19 m further than its half width). |u| is smoothed as sqrt(u^2 + e^2),
+// 0 <= sigma <= buffer (the paper's slack), less an elastic slack e >= 0 (below): the left side of
+// eq. (6)-(7) is the rectangle's support in the direction of the half-plane's normal, so its corners,
+// not only its centre line, stay inside (a 4.3 m car yawed 5 deg against a line reaches 0.19 m
+// further than its half width). |u| is smoothed as sqrt(u^2 + e^2),
 // e = kCornerSmoothing, which is >= |u|, so the NLP's constraint is never looser than the rectangle's;
 // it costs at most e l = 0.04 m when the car is parallel to the line.
 // Elastic slack (not in the paper): each corridor constraint also subtracts e >= 0, unbounded, costed

@@ -63,12 +63,8 @@ std::vector<ReferencePoint> BuildReference(const corridor::Corridor& corridor, c
   }
   // The lateral room about the reference poses (the rectangle the MPC constrains, centred as it is).
   std::vector<Pose2> centres(ref.size());
-  for (std::size_t k = 0; k < ref.size(); ++k) {
-    const Pose2& p = ref[k].pose;
-    centres[k] = {p.x_m + config.centre_offset_m * std::cos(p.yaw_rad), p.y_m + config.centre_offset_m * std::sin(p.yaw_rad),
-                  p.yaw_rad};
-  }
-  const corridor::Footprint fp{config.half_length_m, config.half_width_m};
+  for (std::size_t k = 0; k < ref.size(); ++k) centres[k] = FootprintCentre(config, ref[k].pose);
+  const corridor::Footprint fp = MpcFootprint(config);
   const std::vector<corridor::CorridorStep> steps = corridor.Linearize(centres, fp, 0.0);
   const double span = speed.open_room_m - speed.narrow_room_m;
   std::vector<double> room_cap(ref.size(), std::numeric_limits<double>::infinity());

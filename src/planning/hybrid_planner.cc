@@ -46,7 +46,7 @@ struct HybridPlanner::PlanState {
   std::vector<LatticeEdge> connections;   // from the start (-1) to a node
   std::vector<char> connection_state;     // 0 not yet taken, 1 legal and free, 2 illegal or blocked
   std::vector<int> disabled;               // edges found blocked by the current search, to repair
-  std::vector<int> blocked;                // every edge ref found blocked in this plan (the diagnosis)
+  std::vector<int> blockers;               // per edge found blocked in this plan, its obstacle (-1: unknown)
   std::vector<char> edge_free;             // graph edges found free in this plan
   double best_cost = kInf;
   double last_improvement_s = 0.0;
@@ -161,19 +161,20 @@ void HybridPlanner::AddInvalid(int node, PlanState& st) {
   if (st.result.trace) st.result.trace->invalid_nodes.push_back(graph_.node(node).pose);
 }
 
-bool HybridPlanner::EdgeFree(const LatticeEdge& edge) const {
-  if (!checker_->IsPathFree(edge.poses)) return false;
+int HybridPlanner::EdgeBlocker(const LatticeEdge& edge) const {
+  if (const int hit = checker_->PathBlocker(edge.poses); hit >= 0) return hit;
   // The model samples an edge every edge_resolution_m; its own poses are points of the path too
   // (checked where an obstacle is within reach).
   for (std::size_t i = 1; i + 1 < edge.poses.size(); ++i) {
-    if (NearObstacle(edge.poses[i]) && !checker_->IsPoseFree(edge.poses[i])) return false;
+    if (!NearObstacle(edge.poses[i])) continue;
+    if (const int hit = checker_->PoseBlocker(edge.poses[i]); hit >= 0) return hit;
   }
-  return true;
+  return -1;
 }
 
-void HybridPlanner::BlockEdge(int ref, const LatticeEdge& edge, PlanState& st) {
+void HybridPlanner::BlockEdge(int ref, const LatticeEdge& edge, int blocker, PlanState& st) {
   ++st.result.edges_in_collision;
-  st.blocked.push_back(ref);
+  st.blockers.push_back(blocker);
   AddInvalid(edge.to, st);
   if (ref >= 0) {
     AddInvalid(edge.from, st);
@@ -291,15 +292,17 @@ bool HybridPlanner::Search(PlanState& st) {
       continue;
     }
     bool free = ref >= 0 ? st.edge_free[ref] != 0 : st.connection_state[static_cast<std::size_t>(-1 - ref)] == 1;
+    int blocker = -1;
     if (!free) {
-      free = EdgeFree(edge);
+      blocker = EdgeBlocker(edge);
+      free = blocker < 0;
       if (r.trace.has_value()) {
         const bool to_sample = graph_.node(v).source_map_point >= 0 || (edge.from >= 0 && graph_.node(edge.from).source_map_point >= 0);
         r.trace->edges_checked.push_back({edge.poses, !free, to_sample});
       }
     }
     if (!free) {
-      BlockEdge(ref, edge, st);
+      BlockEdge(ref, edge, blocker, st);
       continue;
     }
     if (ref >= 0) st.edge_free[ref] = 1;
@@ -322,7 +325,8 @@ bool HybridPlanner::Search(PlanState& st) {
       // the edits below invalidate this search's tree, so the search starts over.
       const int bad = FirstBlockedPrefix(refs, edge_of, &candidate);
       if (bad >= 0) {
-        BlockEdge(refs[static_cast<std::size_t>(bad)], edge_of(refs[static_cast<std::size_t>(bad)]), st);
+        // Free alone, blocked where the whole path's sampling phase meets it: no obstacle named.
+        BlockEdge(refs[static_cast<std::size_t>(bad)], edge_of(refs[static_cast<std::size_t>(bad)]), -1, st);
         st.search_again = true;
         return true;
       }
@@ -503,11 +507,7 @@ HybridPlanResult HybridPlanner::Plan(const Pose2& start) {
     diagnosis = "the destination is not reachable in the lane graph from the start, obstacles aside (the start joins " +
                 std::to_string(joined.size()) + " nodes)";
   } else {
-    std::vector<const std::vector<Pose2>*> blocked;
-    for (int ref : st.blocked) {
-      blocked.push_back(&(ref >= 0 ? graph_.edge(ref) : st.connections[static_cast<std::size_t>(-1 - ref)]).poses);
-    }
-    diagnosis = BlockedNote(*checker_, blocked);
+    diagnosis = BlockedNote(checker_->obstacles(), st.blockers);
   }
   return finish(PlanStatus::kNoPath, "no collision-free path found (" + diagnosis + "); stopped at " + why);
 }

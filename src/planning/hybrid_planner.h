@@ -131,11 +131,12 @@ class HybridPlanner {
   std::optional<LatticeEdge> StartEdge(const Pose2& start, int node) const;
   std::vector<int> NodesNear(const Vec2& p, double radius_m) const;   // samples first, then map points
   bool Search(PlanState& st);
-  bool EdgeFree(const LatticeEdge& edge) const;
+  // The obstacle (index into the checker's) blocking `edge`, -1 when it is free.
+  int EdgeBlocker(const LatticeEdge& edge) const;
   bool NearObstaclesFree(const std::vector<PathPoint>& path) const;
   // Whether the car's bounding circle at `p` can reach an obstacle's (with a path segment's slack).
   bool NearObstacle(const Pose2& p) const;
-  void BlockEdge(int ref, const LatticeEdge& edge, PlanState& st);
+  void BlockEdge(int ref, const LatticeEdge& edge, int blocker, PlanState& st);
   int FirstBlockedPrefix(const std::vector<int>& refs, const std::function<const LatticeEdge&(int)>& edge_of,
                          PlanResult* path) const;
   void SampleBatch(PlanState& st);

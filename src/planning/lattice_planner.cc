@@ -225,7 +225,7 @@ PlanResult LatticePlanner::Plan(const Pose2& start) const {
   };
   double best = kInf;
   int best_node = -1;
-  std::vector<const std::vector<Pose2>*> blocked;   // edges found in collision, for the diagnosis
+  std::vector<int> blockers;   // per edge found in collision, its obstacle (the diagnosis)
   while (!queue.empty()) {
     if (std::chrono::duration<double>(Clock::now() - t0).count() > config_.time_budget_s) {
       return finish(PlanStatus::kTimeout, "time budget of " + Fmt(config_.time_budget_s) + " s ran out");
@@ -236,9 +236,9 @@ PlanResult LatticePlanner::Plan(const Pose2& start) const {
     const LatticeEdge& edge = edge_of(ref);
     const int v = edge.to;
     if (reached[v]) continue;   // already reached at a lower or equal cost
-    if (!checker_->IsPathFree(edge.poses)) {
+    if (const int blocker = checker_->PathBlocker(edge.poses); blocker >= 0) {
       ++result.edges_in_collision;
-      blocked.push_back(&edge.poses);
+      blockers.push_back(blocker);
       continue;
     }
     reached[v] = 1;
@@ -263,7 +263,7 @@ PlanResult LatticePlanner::Plan(const Pose2& start) const {
       return finish(PlanStatus::kNoPath, "the destination is not reachable in the lane graph from the start, obstacles "
                                          "aside (the start joins " + std::to_string(joined.size()) + " lattice nodes)");
     }
-    return finish(PlanStatus::kNoPath, "no collision-free path on the lattice: " + BlockedNote(*checker_, blocked));
+    return finish(PlanStatus::kNoPath, "no collision-free path on the lattice: " + BlockedNote(checker_->obstacles(), blockers));
   }
 
   std::vector<int> refs;

@@ -42,22 +42,17 @@ bool ReachesDestination(const LatticeGraph& graph, const ReverseTree& tree, cons
   return false;
 }
 
-std::string BlockedNote(const collision::CollisionChecker& checker, const std::vector<const std::vector<Pose2>*>& blocked) {
+std::string BlockedNote(const std::vector<Obstacle>& obstacles, const std::vector<int>& blockers) {
   std::vector<std::string> ids;
-  const std::size_t looked = std::min<std::size_t>(blocked.size(), kMaxLooked);
-  for (std::size_t i = 0; i < looked; ++i) {
-    const int hit = checker.PathBlocker(*blocked[i]);
-    if (hit < 0) continue;
-    const std::string& id = checker.obstacles()[static_cast<std::size_t>(hit)].id;
+  for (int hit : blockers) {
+    if (hit < 0 || hit >= static_cast<int>(obstacles.size())) continue;
+    const std::string& id = obstacles[static_cast<std::size_t>(hit)].id;
     if (std::find(ids.begin(), ids.end(), id) == ids.end()) ids.push_back(id);
   }
-  std::string note = "blocked by ";
-  if (ids.empty()) {
-    note += "edges found in collision by earlier plans";
-  } else {
-    for (std::size_t i = 0; i < ids.size(); ++i) note += (i ? ", " : "") + ids[i];
-  }
-  return note + " (" + std::to_string(blocked.size()) + " edges in collision in this plan)";
+  if (blockers.empty()) return "blocked by edges found in collision by earlier plans";
+  std::string note = "blocked";
+  for (std::size_t i = 0; i < ids.size(); ++i) note += (i ? ", " : " by ") + ids[i];
+  return note + " (" + std::to_string(blockers.size()) + " edges in collision in this plan)";
 }
 
 }  // namespace autopath::planning

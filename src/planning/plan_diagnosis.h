@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "collision/collision_checker.h"
+#include "common/obstacle.h"
 #include "map/map_index.h"
 #include "planning/lattice_graph.h"
 #include "planning/reverse_tree.h"
@@ -21,10 +21,10 @@ std::string NearestNodeNote(const LatticeGraph& graph, const map::MapIndex& inde
 // enabled or not (the obstacles aside: a planner disables edges it finds in collision). Breadth-first.
 bool ReachesDestination(const LatticeGraph& graph, const ReverseTree& tree, const std::vector<int>& from);
 
-// "blocked by ID, ID (N edges in collision)": the obstacles `checker` finds on `blocked` (each path's
-// first pose in collision), at most kMaxLooked paths looked at, ids in the order first met.
-std::string BlockedNote(const collision::CollisionChecker& checker, const std::vector<const std::vector<Pose2>*>& blocked);
-
-inline constexpr int kMaxLooked = 200;
+// "blocked by ID, ID (N edges in collision in this plan)": the ids of `obstacles` named by `blockers`
+// (one per edge the plan found in collision, its obstacle's index, -1 when the search did not say), in
+// the order first met; "blocked" alone when none is named; blocked by earlier plans' edges when the
+// plan found none.
+std::string BlockedNote(const std::vector<Obstacle>& obstacles, const std::vector<int>& blockers);
 
 }  // namespace autopath::planning
