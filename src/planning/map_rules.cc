@@ -31,6 +31,8 @@ MapRules::MapRules(const map::MapIndex& index, const VehicleParams& vehicle) : i
     lane_right_.push_back(DistanceToPolyline(mid, lane.right.points));
     half_left_.push_back(std::max(0.0, lane_left_.back() - half_body));
     half_right_.push_back(std::max(0.0, lane_right_.back() - half_body));
+    const double spacing = lane.num_points > 1 ? lane.length_m / (lane.num_points - 1) : 0.0;
+    reach_m_ = std::max(reach_m_, std::hypot(std::max(lane_left_.back(), lane_right_.back()), spacing));
   }
 }
 
@@ -42,9 +44,39 @@ bool MapRules::CanEnter(int from, int to) const {
          (a.right_neighbour.lane == to && a.right.lane_change_allowed);
 }
 
-bool MapRules::IsPoseLegal(const Pose2& pose) const {
+std::vector<int> MapRules::LanePointsOf(const Pose2& pose) const {
   const map::RoadMap& map = index_->map();
-  const map::MapPoint& mp = map.points[NearestPoint(pose.position())];
+  auto heading_ok = [&](int point) { return std::abs(WrapAngle(pose.yaw_rad - map.points[point].pose.yaw_rad)) <= M_PI_2; };
+  std::vector<int> out, seen_lanes;
+  int fallback = -1;
+  for (int point : index_->InRadius(pose.position(), reach_m_)) {   // nearest first: each lane's nearest point
+    const map::MapPoint& mp = map.points[point];
+    if (Contains(seen_lanes, mp.lane)) continue;
+    seen_lanes.push_back(mp.lane);
+    if (!heading_ok(point)) continue;
+    if (fallback < 0) fallback = point;
+    const map::Lane& lane = map.lanes[mp.lane];
+    const double spacing = lane.num_points > 1 ? lane.length_m / (lane.num_points - 1) : 0.0;
+    const Vec2 d = pose.position() - mp.pose.position();
+    const double along = d.dot(mp.pose.heading());
+    const double across = mp.pose.heading().x() * d.y() - mp.pose.heading().y() * d.x();
+    if (std::abs(along) <= spacing && across <= lane_left_[mp.lane] && -across <= lane_right_[mp.lane]) out.push_back(point);
+  }
+  if (out.empty()) {
+    if (fallback < 0) {
+      // Nothing heading this way within reach: the nearest compatible point, else the nearest point.
+      const std::vector<int> near = index_->Nearest(pose.position(), 16);
+      const auto it = std::find_if(near.begin(), near.end(), heading_ok);
+      fallback = it != near.end() ? *it : near.front();
+    }
+    out.push_back(fallback);
+  }
+  return out;
+}
+
+bool MapRules::IsLegalAt(const Pose2& pose, int point) const {
+  const map::RoadMap& map = index_->map();
+  const map::MapPoint& mp = map.points[point];
   const map::Lane& lane = map.lanes[mp.lane];
   if (!lane.car_allowed) return false;
   if (std::abs(WrapAngle(pose.yaw_rad - mp.pose.yaw_rad)) > M_PI_2) return false;
@@ -55,14 +87,26 @@ bool MapRules::IsPoseLegal(const Pose2& pose) const {
   return true;
 }
 
+bool MapRules::IsPoseLegal(const Pose2& pose) const {
+  for (int point : LanePointsOf(pose)) {
+    if (IsLegalAt(pose, point)) return true;
+  }
+  return false;
+}
+
 bool MapRules::IsPathLegal(const std::vector<Pose2>& poses, bool skip_first) const {
   const map::RoadMap& map = index_->map();
-  int prev_lane = -1;
+  std::vector<int> reachable;   // the lanes a legal sequence can be in at the previous pose
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    const int lane = map.points[NearestPoint(poses[i].position())].lane;
-    if (!(skip_first && i == 0) && !IsPoseLegal(poses[i])) return false;
-    if (prev_lane >= 0 && !CanEnter(prev_lane, lane)) return false;
-    prev_lane = lane;
+    std::vector<int> next;
+    for (int point : LanePointsOf(poses[i])) {
+      const int lane = map.points[point].lane;
+      if (!(skip_first && i == 0) && !IsLegalAt(poses[i], point)) continue;
+      if (i > 0 && std::none_of(reachable.begin(), reachable.end(), [&](int from) { return CanEnter(from, lane); })) continue;
+      next.push_back(lane);
+    }
+    if (next.empty()) return false;
+    reachable = std::move(next);
   }
   return true;
 }

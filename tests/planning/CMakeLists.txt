@@ -14,3 +14,4 @@ target_compile_definitions(plot_plan_test PRIVATE AUTOPATH_BINARY="$<TARGET_FILE
 add_dependencies(plot_plan_test autopath)
 
 autopath_test(ompl_baseline_test SOURCES ompl_baseline_test.cc DEPS autopath::planning_ompl autopath::config)
+autopath_test(map_routes_test SOURCES map_routes_test.cc DEPS autopath::planning autopath::controller_config)
