@@ -10,10 +10,16 @@
 #include <vector>
 
 #include "common/input_error.h"
+#include "map/centreline_smoothing.h"
 #include "map/local_projection.h"
 
 namespace autopath::map {
 namespace {
+
+// The centrelines' smoothing (centreline_smoothing.h): 1.5 m spreads a vertex's kink over about
+// 4 m of road, and brings every car lane of both shipped maps within the Bolt's full lock (measured
+// by tests/planning/map_routes_test).
+constexpr double kCentrelineSigmaM = 1.5;
 
 using Tags = std::map<std::string, std::string, std::less<>>;
 
@@ -363,6 +369,7 @@ class Loader {
     }
     LinkSuccessors();
     LinkNeighbours();
+    SmoothCentrelines(map_, kCentrelineSigmaM);
   }
 
   void LinkSuccessors() {

@@ -30,25 +30,13 @@ int AddLane(RoadMap& map, Lane lane, const std::vector<Vec2>& centre, double ste
   std::vector<double> cum(pts.size(), 0.0);
   for (std::size_t i = 1; i < pts.size(); ++i) cum[i] = cum[i - 1] + (pts[i] - pts[i - 1]).norm();
   const double length = cum.back();
-  const int n = std::max(1, static_cast<int>(std::lround(length / step_m)));
+  const int n = std::max(1, static_cast<int>(std::ceil(length / step_m - 1e-9)));   // spacing at most step_m
   std::vector<Vec2> sampled(static_cast<std::size_t>(n) + 1);
   for (int k = 0; k <= n; ++k) sampled[k] = PointAt(pts, cum, length * k / n);
 
-  // Yaw from central differences (one-sided at the ends); curvature as the change of yaw per metre.
-  std::vector<Pose2> poses(sampled.size());
-  for (std::size_t k = 0; k < sampled.size(); ++k) {
-    const Vec2 a = sampled[k == 0 ? 0 : k - 1];
-    const Vec2 b = sampled[k + 1 == sampled.size() ? k : k + 1];
-    const Vec2 d = b - a;
-    poses[k] = {sampled[k].x(), sampled[k].y(), std::atan2(d.y(), d.x())};
-  }
-  std::vector<double> curvature(poses.size(), 0.0);
-  const double ds = length / n;
-  for (std::size_t k = 0; k < poses.size(); ++k) {
-    const std::size_t a = k == 0 ? 0 : k - 1;
-    const std::size_t b = k + 1 == poses.size() ? k : k + 1;
-    if (b > a) curvature[k] = WrapAngle(poses[b].yaw_rad - poses[a].yaw_rad) / (ds * static_cast<double>(b - a));
-  }
+  std::vector<Pose2> poses;
+  std::vector<double> curvature;
+  HeadingsAndCurvatures(sampled, length / n, &poses, &curvature);
   return AddSampledLane(map, std::move(lane), poses, curvature);
 }
 
@@ -68,6 +56,21 @@ int AddSampledLane(RoadMap& map, Lane lane, const std::vector<Pose2>& poses,
   lane.length_m = s;
   map.lanes.push_back(std::move(lane));
   return lane_index;
+}
+
+void HeadingsAndCurvatures(const std::vector<Vec2>& pts, double ds, std::vector<Pose2>* poses,
+                           std::vector<double>* curvature) {
+  poses->assign(pts.size(), Pose2{});
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    const Vec2 d = pts[k + 1 == pts.size() ? k : k + 1] - pts[k == 0 ? 0 : k - 1];
+    (*poses)[k] = {pts[k].x(), pts[k].y(), std::atan2(d.y(), d.x())};
+  }
+  curvature->assign(pts.size(), 0.0);
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    const std::size_t a = k == 0 ? 0 : k - 1;
+    const std::size_t b = k + 1 == pts.size() ? k : k + 1;
+    if (b > a) (*curvature)[k] = WrapAngle((*poses)[b].yaw_rad - (*poses)[a].yaw_rad) / (ds * static_cast<double>(b - a));
+  }
 }
 
 void LinkPredecessors(RoadMap& map) {

@@ -136,6 +136,11 @@ int AddLane(RoadMap& map, Lane lane, const std::vector<Vec2>& centre, double ste
 int AddSampledLane(RoadMap& map, Lane lane, const std::vector<Pose2>& poses,
                    const std::vector<double>& curvature_1pm);
 
+// Poses along `points` (yaw from central differences, one-sided at the ends) and their curvatures (the
+// change of yaw per metre of the points' mean spacing `spacing_m`), as AddLane computes them.
+void HeadingsAndCurvatures(const std::vector<Vec2>& points, double spacing_m, std::vector<Pose2>* poses,
+                           std::vector<double>* curvature_1pm);
+
 // Fills predecessors from successors (each lane's successors must be set).
 void LinkPredecessors(RoadMap& map);
 
