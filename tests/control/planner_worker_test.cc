@@ -108,17 +108,19 @@ TEST(PlannerWorker, OnARealTimeStackPollNeverWaits) {
 }
 
 TEST(PlannerWorker, TheDestructorWaitsForAPlanInFlight) {
-  std::atomic<bool> finished{false};
+  std::atomic<bool> started{false}, finished{false};
   {
     PlannerWorker w(
         [&](const Pose2& s, const std::vector<Obstacle>&) {
+          started = true;
           std::this_thread::sleep_for(std::chrono::milliseconds(30));
           finished = true;
           return Straight(s);
         },
         Fixed(1.0), false);
     ASSERT_TRUE(w.Submit(0.0, {}, {}));
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    // In flight: the worker has taken the job (a job not yet taken is dropped by the destructor).
+    while (!started) std::this_thread::yield();
   }
   EXPECT_TRUE(finished);
 }
