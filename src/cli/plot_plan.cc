@@ -101,22 +101,35 @@ int PlotPlan(const PlotArgs& args) {
               r.improvements.empty() ? 0.0 : 1e3 * r.improvements.front().time_s, r.iterations, trace.samples.size(),
               trace.invalid_nodes.size(), trace.edges_checked.size());
 
-  Box box;
-  for (const Obstacle& o : sc.obstacles) box.Add(o.pose.position());
-  for (const Pose2& p : trace.invalid_nodes) box.Add(p.position());
-  if (box.empty()) {
-    box.Add(sc.start.position());
-    box.Add(sc.goal.pose.position());
+  // The view: the start, the goal and the search (focused samples, checked edges, blocked nodes, the path), with
+  // the obstacles and the lane boundaries near them, not the whole map (a real map's is kilometres).
+  Box search;
+  search.Add(sc.start.position());
+  search.Add(sc.goal.pose.position());
+  for (const Pose2& p : trace.invalid_nodes) search.Add(p.position());
+  for (const planning::TracedSample& t : trace.samples) {
+    if (!t.uniform) search.Add(t.pose.position());   // uniform samples cover the whole map
   }
-  for (const map::Lane& lane : map.lanes) {   // the road's width at least
-    for (const Vec2& p : lane.left.points) {
-      if (p.x() >= box.x0 - 15.0 && p.x() <= box.x1 + 15.0) box.Add({box.x0, p.y()});
-    }
-    for (const Vec2& p : lane.right.points) {
-      if (p.x() >= box.x0 - 15.0 && p.x() <= box.x1 + 15.0) box.Add({box.x0, p.y()});
+  for (const planning::TracedEdge& e : trace.edges_checked) {
+    for (const Pose2& p : e.poses) search.Add(p.position());
+  }
+  for (const planning::PathPoint& p : r.path) search.Add(p.pose.position());
+  constexpr double kNear = 10.0;
+  const auto near = [&](const Vec2& p) {
+    return p.x() >= search.x0 - kNear && p.x() <= search.x1 + kNear && p.y() >= search.y0 - kNear && p.y() <= search.y1 + kNear;
+  };
+  Box box = search;
+  for (const Obstacle& o : sc.obstacles) {
+    if (near(o.pose.position())) box.Add(o.pose.position());
+  }
+  for (const map::Lane& lane : map.lanes) {   // the road's width about the search
+    for (const std::vector<Vec2>* line : {&lane.left.points, &lane.right.points}) {
+      for (const Vec2& p : *line) {
+        if (near(p)) box.Add(p);
+      }
     }
   }
-  box.x0 -= 15.0, box.x1 += 15.0, box.y0 -= 2.0, box.y1 += 2.0;
+  box.x0 -= 2.0, box.x1 += 2.0, box.y0 -= 2.0, box.y1 += 2.0;
   const double scale = std::min(args.width / (box.x1 - box.x0), args.height / (box.y1 - box.y0));
   View v;
   v.scale = scale;
@@ -200,7 +213,8 @@ int PlotPlan(const PlotArgs& args) {
   if (cairo_surface_write_to_png(surface.get(), args.out.c_str()) != CAIRO_STATUS_SUCCESS) {
     throw InputError(args.out, 0, "--out", "cannot write the PNG file");
   }
-  std::printf("wrote %s (%dx%d)\n", args.out.c_str(), args.width, args.height);
+  std::printf("wrote %s (%dx%d, a view of %.0f x %.0f m)\n", args.out.c_str(), args.width, args.height, args.width / scale,
+              args.height / scale);
   return 0;
 }
 

@@ -166,6 +166,7 @@ class Corridor {
   double ProjectS(const Vec2& p) const;
 
   const std::vector<planning::PathPoint>& path() const { return path_; }
+  const map::RoadMap& map() const { return *map_; }
   const std::vector<BoundaryPoint>& points() const { return points_; }
   const CorridorConfig& config() const { return config_; }
 

@@ -28,6 +28,12 @@ std::vector<ReferencePoint> BuildReference(const corridor::Corridor& corridor, c
     return std::atan(config.wheelbase_m * k);
   };
   std::vector<ReferencePoint> ref(config.horizon);
+  // The caps reached from the points before (see the header): lane speed limits, curves, lateral room.
+  std::vector<double> reach_cap(ref.size(), std::numeric_limits<double>::infinity());
+  const map::RoadMap& map = corridor.map();
+  const auto lane_limit = [&](int lane) {
+    return lane >= 0 ? map.lanes[lane].speed_limit_mps : std::numeric_limits<double>::infinity();
+  };
   std::size_t seg = 0;
   for (int k = 0; k < config.horizon; ++k) {
     const double sk = s0 + (k + 1) * config.step_m;
@@ -38,6 +44,7 @@ std::vector<ReferencePoint> BuildReference(const corridor::Corridor& corridor, c
       r.pose = {last.x_m + (sk - length) * std::cos(last.yaw_rad), last.y_m + (sk - length) * std::sin(last.yaw_rad),
                 last.yaw_rad};
       r.track = false;
+      reach_cap[k] = lane_limit(path.back().lane);
     } else {
       while (seg + 2 < path.size() && s[seg + 1] < sk) ++seg;
       const double len = s[seg + 1] - s[seg];
@@ -49,9 +56,12 @@ std::vector<ReferencePoint> BuildReference(const corridor::Corridor& corridor, c
       r.pose.yaw_rad = WrapAngle(r.pose.yaw_rad);
       r.track = corridor.Tracked(static_cast<int>(seg)) && corridor.Tracked(static_cast<int>(seg + 1));
       curvature = std::max(std::abs(path[seg].curvature_1pm), std::abs(path[seg + 1].curvature_1pm));
+      reach_cap[k] = std::min(lane_limit(path[seg].lane), lane_limit(path[seg + 1].lane));
     }
     double v = speed.cruise_mps;
-    if (curvature > 1e-6) v = std::min(v, std::sqrt(speed.lat_accel_fraction * config.max_lat_accel_mps2 / curvature));
+    if (curvature > 1e-6) {
+      reach_cap[k] = std::min(reach_cap[k], std::sqrt(speed.lat_accel_fraction * config.max_lat_accel_mps2 / curvature));
+    }
     const double steer_change = std::abs(steer_at(sk + speed.steer_window_m) - steer_at(sk));
     if (steer_change > 1e-9) {
       v = std::min(v, speed.steer_rate_fraction * config.max_steer_rate_radps * speed.steer_window_m / steer_change);
@@ -67,7 +77,6 @@ std::vector<ReferencePoint> BuildReference(const corridor::Corridor& corridor, c
   const corridor::Footprint fp = MpcFootprint(config);
   const std::vector<corridor::CorridorStep> steps = corridor.Linearize(centres, fp, 0.0);
   const double span = speed.open_room_m - speed.narrow_room_m;
-  std::vector<double> room_cap(ref.size(), std::numeric_limits<double>::infinity());
   for (std::size_t k = 0; k < ref.size(); ++k) {
     double room = std::numeric_limits<double>::infinity();
     for (const corridor::HalfPlane* h : {&steps[k].left, &steps[k].right}) {
@@ -75,15 +84,15 @@ std::vector<ReferencePoint> BuildReference(const corridor::Corridor& corridor, c
     }
     if (room < speed.open_room_m) {
       const double f = std::clamp((room - speed.narrow_room_m) / span, 0.0, 1.0);
-      room_cap[k] = speed.narrow_mps + f * (speed.cruise_mps - speed.narrow_mps);
+      reach_cap[k] = std::min(reach_cap[k], speed.narrow_mps + f * (speed.cruise_mps - speed.narrow_mps));
     }
   }
   // Reached at stop_decel_mps2 from the points before it.
   for (std::size_t k = ref.size() - 1; k-- > 0;) {
-    room_cap[k] = std::min(room_cap[k], std::sqrt(room_cap[k + 1] * room_cap[k + 1] + 2.0 * speed.stop_decel_mps2 * config.step_m));
+    reach_cap[k] = std::min(reach_cap[k], std::sqrt(reach_cap[k + 1] * reach_cap[k + 1] + 2.0 * speed.stop_decel_mps2 * config.step_m));
   }
   for (std::size_t k = 0; k < ref.size(); ++k) {
-    ref[k].speed_mps = std::max(std::min(ref[k].speed_mps, room_cap[k]), config.min_speed_mps);
+    ref[k].speed_mps = std::max(std::min(ref[k].speed_mps, reach_cap[k]), config.min_speed_mps);
   }
   return ref;
 }

@@ -3,7 +3,9 @@
 // where the path points are tracked, as the corridor reports: on a lane centreline or a park
 // manoeuvre).
 //
-// Choices: the speed reference is the smallest of the cruise speed, the lane's curvature limit
+// Choices: the speed reference is the smallest of the cruise speed, the speed limit of the lane a path
+// point belongs to (Lane::speed_limit_mps: the map's legal limit; none on a park manoeuvre's points in
+// the slot, which belong to no lane), the curvature limit
 // sqrt(lat_accel_fraction * a_lat,max / |kappa|), a steering-rate limit and a stop profile
 // sqrt(2 b (s_end - s)) towards the path's end with b = stop_decel_mps2; poses past the path's end
 // continue straight along its last heading (never tracked).
@@ -28,8 +30,13 @@
 // with speed (the safety suite's barrel fields, 2.1 m wide passes at 8 m/s, ran the Ipopt solves out of
 // iterations and the body 0.1 m past the road edge while the fallback tracked). A lane driven on its
 // centreline (0.87 m either side of the Bolt in a 3.5 m lane) is not slowed by the defaults.
-// The lateral-room cap is reached: each point's is at most sqrt(v_next^2 + 2 stop_decel d) of the
-// point after it, so the reference slows before a narrow stretch at stop_decel_mps2, not in it.
+// The lane speed limit, the curvature limit and the lateral-room cap are reached: each point's is at
+// most sqrt(v_next^2 + 2 stop_decel d) of the point after it, so the reference slows before a slower
+// lane, a curve or a narrow stretch at stop_decel_mps2, not in it. (Issue 13: the first version ignored
+// the lane limits, and on the Kashiwanoha map, 10 km/h everywhere, the stack drove at 8 m/s and
+// exceeded Table II's lateral acceleration in a junction turn; and it capped the curve speed only at
+// the curve, so on Karlsruhe routes the car entered 14 m radius turns at 7-8 m/s instead of 6.2 and
+// the MuJoCo Bolt's tyres carried the body 0.4 m past the road edge.)
 #pragma once
 
 #include <vector>

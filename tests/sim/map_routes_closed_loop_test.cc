@@ -1,0 +1,58 @@
+// Every legal route plans (issue 13, item 1), in closed loop: a sample of the seeded routes of
+// tests/planning/map_routes_test (support/map_routes.h), 100 to 250 m long, driven by the aUToPath
+// stack (controllers/autopath.yaml) on the MuJoCo Bolt from a standstill, with no obstacle. Each run
+// must reach the goal with no road departure, no contact and no Table II limit exceeded
+// (RunMetrics::success). Prints one table row per route.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "sim/world.h"
+#include "../support/closed_loop.h"
+#include "../support/map_routes.h"
+
+namespace autopath {
+namespace {
+
+void ExpectRoutesDriven(const char* name, const std::string& file, std::optional<double> lat, std::optional<double> lon,
+                        std::uint64_t seed, int count) {
+  scenario::Scenario base;
+  base.map = scenario::MapFile{file, lat, lon};
+  const map::RoadMap map = sim::BuildMap(base);
+  const std::vector<testing::MapRoute> routes = testing::DrawMapRoutes(map, seed, count, 100.0, 250.0);
+  ASSERT_EQ(static_cast<int>(routes.size()), count);
+  std::printf("| map | route | road (m) | outcome | time (s) | max departure (m) | max lat accel (m/s^2) |\n");
+  int driven = 0;
+  for (std::size_t i = 0; i < routes.size(); ++i) {
+    scenario::Scenario sc = base;
+    sc.name = std::string(name) + "_route_" + std::to_string(i);
+    sc.start = routes[i].start(map);
+    sc.goal.pose = routes[i].goal(map);
+    sc.time_limit_s = 30.0 + routes[i].road_m / 3.0;
+    sc.seed = seed + i;
+    const sim::RunMetrics m = testing::RunOnMujoco(sc, "autopath").metrics;
+    driven += m.success();
+    std::printf("| %s | %s | %.0f | %s | %.1f | %.3f | %.2f |\n", name, testing::Describe(map, routes[i]).c_str(), routes[i].road_m,
+                m.success() ? "goal" : m.end_reason.c_str(), m.sim_time_s, m.max_road_departure_m, m.max_lat_accel_mps2);
+    EXPECT_TRUE(m.success()) << sc.name << " (" << testing::Describe(map, routes[i]) << "): " << m.end_reason
+                             << ", departure " << m.max_road_departure_m << " m, collisions " << m.collisions
+                             << ", limits exceeded: " << m.limit_violations.size() << "; start " << sc.start.x_m << " "
+                             << sc.start.y_m << " " << sc.start.yaw_rad << ", goal " << sc.goal.pose.x_m << " "
+                             << sc.goal.pose.y_m << " " << sc.goal.pose.yaw_rad;
+  }
+  std::printf("%s: %d of %zu routes driven\n", name, driven, routes.size());
+}
+
+TEST(MapRoutesClosedLoop, KarlsruheRoutesAreDrivenToTheGoalOnTheRoad) {
+  ExpectRoutesDriven("Karlsruhe", std::string(AUTOPATH_SHARED_DIR) + "/maps/lanelet2_mapping_example.osm", 49.0, 8.4, 21, 4);
+}
+
+TEST(MapRoutesClosedLoop, KashiwanohaRoutesAreDrivenToTheGoalOnTheRoad) {
+  ExpectRoutesDriven("Kashiwanoha", std::string(AUTOPATH_SHARED_DIR) + "/maps/kashiwanoha_lanelet2_map.osm", std::nullopt,
+                     std::nullopt, 21, 4);
+}
+
+}  // namespace
+}  // namespace autopath
