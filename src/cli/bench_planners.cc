@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -330,15 +331,54 @@ int BenchPlanners(const PlannersArgs& args) {
 
 struct MapArgs {
   std::string file;
+  std::string projection = "tangent";
   std::optional<double> origin_lat_deg, origin_lon_deg;
+  std::optional<std::string> mgrs_grid;
   int runs = 5;
 };
+
+std::string DescribeFrame(const map::MapFrame& frame) {
+  char buf[160];
+  switch (frame.projection) {
+    case map::MapProjection::kTangent:
+      std::snprintf(buf, sizeof buf, "tangent plane at %.6f, %.6f", frame.tangent_origin.lat_deg, frame.tangent_origin.lon_deg);
+      return std::string(buf) + (frame.mgrs_grid.empty() ? "" : " (local_x/local_y in MGRS " + frame.mgrs_grid + ")");
+    case map::MapProjection::kMgrs: return "MGRS square " + frame.mgrs_grid;
+    case map::MapProjection::kLocal: return "local frame (local_x/local_y)";
+  }
+  return "";
+}
+
+// What the map holds beyond its size: turn directions, the bounds' line types and heights.
+void PrintMapContents(const map::RoadMap& map) {
+  std::map<map::TurnDirection, int> turns;
+  std::map<map::LineType, int> lines;
+  double ele_min = std::numeric_limits<double>::infinity(), ele_max = -ele_min;
+  for (const map::Lane& l : map.lanes) {
+    if (l.inverted) continue;
+    ++turns[l.turn_direction];
+    for (const map::Boundary* b : {&l.left, &l.right}) {
+      ++lines[b->type];
+      for (double e : b->elevation_m) {
+        ele_min = std::min(ele_min, e);
+        ele_max = std::max(ele_max, e);
+      }
+    }
+  }
+  std::printf("  turn_direction: %d left, %d straight, %d right, %d untagged\n", turns[map::TurnDirection::kLeft],
+              turns[map::TurnDirection::kStraight], turns[map::TurnDirection::kRight], turns[map::TurnDirection::kNone]);
+  std::printf("  lanelet bounds: %d solid, %d dashed, %d road edge, %d curb, %d virtual (untyped included); ele %.2f to %.2f m\n",
+              lines[map::LineType::kSolid], lines[map::LineType::kDashed], lines[map::LineType::kRoadEdge],
+              lines[map::LineType::kCurb], lines[map::LineType::kVirtual], ele_min, ele_max);
+}
 
 int BenchMap(const MapArgs& args) {
   const std::string text = config::ReadTextFile(args.file);
   map::Lanelet2Options options;
+  options.projection = scenario::MapProjectionNames().at(args.projection);
   options.origin_lat_deg = args.origin_lat_deg;
   options.origin_lon_deg = args.origin_lon_deg;
+  options.mgrs_grid = args.mgrs_grid;
   std::vector<double> load_ms, index_ms, lattice_ms;
   map::RoadMap map;
   planning::LatticeGraph graph;
@@ -361,12 +401,12 @@ int BenchMap(const MapArgs& args) {
   std::map<planning::EdgeKind, int> kinds;
   for (int e = 0; e < graph.num_edges(); ++e) ++kinds[graph.edge(e).kind];
   const study::Summary load = study::Summarise(load_ms), index = study::Summarise(index_ms), lattice = study::Summarise(lattice_ms);
-  std::printf("%s: %zu bytes, origin %.6f, %.6f\n", args.file.c_str(), text.size(), map.geo_origin->lat_deg,
-              map.geo_origin->lon_deg);
+  std::printf("%s: %zu bytes, %s\n", args.file.c_str(), text.size(), DescribeFrame(*map.frame).c_str());
   std::printf("  %d lanelets -> %zu lanes (%d open to cars), %zu map points (lattice nodes), %zu regulatory elements, "
               "%zu parking lots, %zu areas\n",
               lanelets, map.lanes.size(), car_lanes, map.points.size(), map.regulatory_elements.size(),
               map.parking_lots.size(), map.areas.size());
+  PrintMapContents(map);
   std::printf("  lattice: %d edges (%d follow, %d junction, %d lane change)\n", graph.num_edges(),
               kinds[planning::EdgeKind::kFollow], kinds[planning::EdgeKind::kJunction],
               kinds[planning::EdgeKind::kLaneChange]);
@@ -393,7 +433,10 @@ void AddBenchCommand(CLI::App& app, CommandFn* run) {
   auto ma = std::make_shared<MapArgs>();
   CLI::App* map = bench->add_subcommand("map", "load time and size of a Lanelet2 map and its lattice");
   map->add_option("file", ma->file, "Lanelet2 OSM file")->required()->check(CLI::ExistingFile);
-  auto* lat = map->add_option("--origin-lat", ma->origin_lat_deg, "projection origin latitude, deg (default: first node)");
+  map->add_option("--projection", ma->projection, "frame: tangent, mgrs or local (map/lanelet2_loader.h)")
+      ->check(CLI::IsMember(scenario::MapProjectionNames()))->capture_default_str();
+  map->add_option("--mgrs-grid", ma->mgrs_grid, "MGRS 100 km square, e.g. 54SUE (default: the map's mgrs_code tags)");
+  auto* lat = map->add_option("--origin-lat", ma->origin_lat_deg, "tangent plane origin latitude, deg (default: first node)");
   auto* lon = map->add_option("--origin-lon", ma->origin_lon_deg, "projection origin longitude, deg");
   lat->needs(lon);
   lon->needs(lat);

@@ -11,9 +11,11 @@
 // first solution over all runs (a run without one counts as longer than the budget, printed ">budget")
 // and the median first -> final lengths of the successful runs.
 //
-// `autopath bench map FILE [--origin-lat D --origin-lon D] [--runs N]` loads a Lanelet2 map and prints
-// its load time (median of the runs; the file is read once, outside the timing), its size (lanelets,
-// lanes, map points = lattice nodes, lattice edges by kind) and the lattice build time.
+// `autopath bench map FILE [--projection tangent|mgrs|local] [--mgrs-grid SQUARE] [--origin-lat D
+// --origin-lon D] [--runs N]` loads a Lanelet2 map and prints its frame, its load time (median of the
+// runs; the file is read once, outside the timing), its size (lanelets, lanes, map points = lattice
+// nodes, lattice edges by kind), its lanelets' turn directions, its bounds' line types and height
+// range, and the lattice build time.
 #pragma once
 
 #include "cli/command.h"

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <regex>
 #include <set>
 
 #include "config/yaml_reader.h"
@@ -106,10 +107,23 @@ scenario::MapFile ReadMapFile(YamlMap m, const std::filesystem::path& folder) {
   const std::string rel = m.GetString("lanelet2");
   map.path = (folder / rel).lexically_normal().string();
   if (!std::filesystem::exists(map.path)) m.Fail("lanelet2", "map file not found: " + map.path);
+  using P = scenario::MapProjection;
+  map.projection = m.GetEnumOr("projection", P::kTangent, scenario::MapProjectionNames());
   if (std::optional<YamlMap> o = m.OptionalChild("origin")) {
+    if (map.projection != P::kTangent) m.Fail("origin", "an origin applies to projection tangent only");
     map.origin_lat_deg = o->GetDouble("lat_deg", Range::Closed(-90.0, 90.0));
     map.origin_lon_deg = o->GetDouble("lon_deg", Range::Closed(-180.0, 180.0));
     o->Finish();
+  }
+  if (m.Has("mgrs_grid")) {
+    if (map.projection == P::kLocal) m.Fail("mgrs_grid", "an MGRS grid does not apply to projection local");
+    map.mgrs_grid = m.GetString("mgrs_grid");
+    // The shape only (zone, band, square; MGRS has no I or O); GeographicLib checks the rest when the
+    // map loads.
+    static const std::regex kGrid("[0-9]{1,2}[C-HJ-NP-X][A-HJ-NP-Z]{2}");
+    if (!std::regex_match(*map.mgrs_grid, kGrid)) {
+      m.Fail("mgrs_grid", "'" + *map.mgrs_grid + "' is not an MGRS 100 km square (zone, latitude band, two letters: e.g. 54SUE)");
+    }
   }
   m.Finish();
   return map;

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
+#include <optional>
 #include <pugixml.hpp>
 #include <stdexcept>
 #include <unordered_map>
@@ -11,11 +13,17 @@
 
 #include "common/input_error.h"
 #include "map/local_projection.h"
+#include "map/mgrs_grid.h"
 
 namespace autopath::map {
 namespace {
 
 using Tags = std::map<std::string, std::string, std::less<>>;
+
+// How far apart a node's lat/lon and its local_x/local_y may lie in the MGRS square: far above the
+// rounding of written coordinates (1e-9 degree is 0.1 mm; Autoware writes local_x/local_y to 0.1 mm),
+// far below anything a planner would notice.
+constexpr double kAgreementTolerance_m = 0.05;
 
 struct Way {
   std::vector<long long> nodes;
@@ -99,25 +107,169 @@ class Loader {
     return tags;
   }
 
+  // What a node says about where it is, before the frame is chosen.
+  struct RawNode {
+    long long id = 0;
+    int line = 0;
+    std::optional<GeoOrigin> geo;      // lat/lon, when both are there and not empty
+    std::optional<Vec2> local;         // local_x/local_y tags
+    std::string mgrs_code;             // mgrs_code tag
+  };
+
+  std::string NodeName(long long id) const { return "node " + std::to_string(id); }
+
+  // A number from an attribute or tag; nullopt when absent or empty (Autoware writes lat="" lon="").
+  std::optional<double> Number(const char* text, const RawNode& n, const std::string& key) const {
+    const std::string value = text;
+    if (value.empty()) return std::nullopt;
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(value, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != value.size() || !std::isfinite(v)) Fail(n.line, NodeName(n.id), key + " '" + value + "' is not a number");
+    return v;
+  }
+
+  RawNode ReadNode(const pugi::xml_node& xml) {
+    RawNode n;
+    n.id = Id(xml, "node");
+    n.line = LineOf(xml);
+    const std::optional<double> lat = Number(xml.attribute("lat").as_string(), n, "lat");
+    const std::optional<double> lon = Number(xml.attribute("lon").as_string(), n, "lon");
+    if (lat.has_value() != lon.has_value()) Fail(n.line, NodeName(n.id), lat ? "has lat but no lon" : "has lon but no lat");
+    if (lat) {
+      if (std::abs(*lat) > 90.0 || std::abs(*lon) > 180.0) {
+        Fail(n.line, NodeName(n.id), "lat/lon " + std::to_string(*lat) + ", " + std::to_string(*lon) + " out of range");
+      }
+      n.geo = GeoOrigin{*lat, *lon};
+    }
+    const Tags tags = ReadTags(xml);
+    std::optional<double> local_x, local_y, ele;
+    for (const auto& [key, value] : tags) {
+      if (key == "local_x") local_x = Number(value.c_str(), n, key);
+      if (key == "local_y") local_y = Number(value.c_str(), n, key);
+      if (key == "ele") ele = Number(value.c_str(), n, key);
+    }
+    if (local_x.has_value() != local_y.has_value()) {
+      Fail(n.line, NodeName(n.id), local_x ? "has local_x but no local_y" : "has local_y but no local_x");
+    }
+    if (local_x) n.local = Vec2(*local_x, *local_y);
+    n.mgrs_code = Tag(tags, "mgrs_code");
+    elevation_[n.id] = ele.value_or(0.0);
+    return n;
+  }
+
+  // The MGRS square the map's local_x/local_y are in: the one given, else the first mgrs_code tag.
+  std::optional<MgrsGrid> GivenGrid(const std::vector<RawNode>& raw) const {
+    try {
+      if (options_.mgrs_grid) return MgrsGrid(*options_.mgrs_grid);
+    } catch (const std::invalid_argument& e) {
+      Fail(0, "mgrs_grid", e.what());
+    }
+    for (const RawNode& n : raw) {
+      if (!n.mgrs_code.empty()) return GridOfTag(n);
+    }
+    return std::nullopt;
+  }
+
+  MgrsGrid GridOfTag(const RawNode& n) const {
+    try {
+      return MgrsGrid(n.mgrs_code);
+    } catch (const std::invalid_argument& e) {
+      Fail(n.line, NodeName(n.id), std::string("mgrs_code: ") + e.what());
+    }
+  }
+
+  // A node with both lat/lon and local_x/local_y: they must name the same place in `grid`.
+  void CheckAgreement(const RawNode& n, const MgrsGrid& grid) const {
+    if (!n.mgrs_code.empty() && GridOfTag(n).code() != grid.code()) {
+      Fail(n.line, NodeName(n.id), "mgrs_code " + n.mgrs_code + " is not in the map's MGRS square " + grid.code() +
+                                       " (maps across squares are not supported)");
+    }
+    if (!n.geo) return;
+    const Vec2 from_geo = Project(grid, *n.geo, n);
+    const double off = (from_geo - *n.local).norm();
+    if (off > kAgreementTolerance_m) {
+      char msg[256];
+      std::snprintf(msg, sizeof msg, "lat/lon lie at x %.3f, y %.3f m in MGRS square %s but local_x/local_y say %.3f, %.3f (%.3f m apart)",
+                    from_geo.x(), from_geo.y(), grid.code().c_str(), n.local->x(), n.local->y(), off);
+      Fail(n.line, NodeName(n.id), msg);
+    }
+  }
+
+  Vec2 Project(const MgrsGrid& grid, const GeoOrigin& geo, const RawNode& n) const {
+    try {
+      return grid.Forward(geo.lat_deg, geo.lon_deg);
+    } catch (const std::invalid_argument& e) {
+      Fail(n.line, NodeName(n.id), e.what());
+    }
+  }
+
   void ReadNodes(const pugi::xml_node& osm) {
     const bool has_lat = options_.origin_lat_deg.has_value(), has_lon = options_.origin_lon_deg.has_value();
     if (has_lat != has_lon) {
       Fail(0, "origin", has_lat ? "projection origin has a latitude but no longitude" : "projection origin has a longitude but no latitude");
     }
-    std::optional<LocalProjection> proj;
-    if (has_lat) {
-      proj.emplace(GeoOrigin{*options_.origin_lat_deg, *options_.origin_lon_deg});
+    const MapProjection projection = options_.projection;
+    if (has_lat && projection != MapProjection::kTangent) {
+      Fail(0, "origin", std::string("an origin applies to projection tangent only, not ") + ToString(projection));
     }
-    for (const pugi::xml_node n : osm.children("node")) {
-      const long long id = Id(n, "node");
-      const std::string name = "node " + std::to_string(id);
-      const pugi::xml_attribute lat = n.attribute("lat"), lon = n.attribute("lon");
-      if (!lat || !lon) Fail(LineOf(n), name, "has no lat/lon");
-      if (!proj) proj.emplace(GeoOrigin{lat.as_double(), lon.as_double()});
-      nodes_[id] = proj->Forward(lat.as_double(), lon.as_double());
+    if (options_.mgrs_grid && projection == MapProjection::kLocal) Fail(0, "mgrs_grid", "an MGRS grid does not apply to projection local");
+    std::vector<RawNode> raw;
+    for (const pugi::xml_node n : osm.children("node")) raw.push_back(ReadNode(n));
+    MapFrame frame;
+    frame.projection = projection;
+    if (projection == MapProjection::kLocal) {
+      for (const RawNode& n : raw) {
+        if (!n.local) Fail(n.line, NodeName(n.id), "has no local_x/local_y (projection local)");
+        nodes_[n.id] = *n.local;
+      }
+      map_.frame = frame;
+      return;
     }
-    if (!proj) Fail(0, "origin", "projection origin missing: none given and the map has no nodes");
-    map_.geo_origin = proj->origin();
+    std::optional<MgrsGrid> grid = GivenGrid(raw);
+    if (projection == MapProjection::kMgrs && !grid) {
+      for (const RawNode& n : raw) {
+        if (n.geo && !grid) grid = MgrsGrid::Containing(n.geo->lat_deg, n.geo->lon_deg);
+      }
+      if (!grid) Fail(0, "mgrs_grid", "no MGRS grid: none given, no mgrs_code tag, and no node with lat/lon");
+    }
+    std::optional<LocalProjection> tangent;
+    if (has_lat) tangent.emplace(GeoOrigin{*options_.origin_lat_deg, *options_.origin_lon_deg});
+    for (const RawNode& n : raw) {
+      if (!n.geo && !n.local) Fail(n.line, NodeName(n.id), "has neither lat/lon nor local_x/local_y");
+      if (n.local && !grid) {
+        if (!n.geo) Fail(n.line, NodeName(n.id), "has local_x/local_y but no lat/lon, and no MGRS grid says where they are (give mgrs_grid, or projection local)");
+        // Without a grid the local coordinates cannot be placed: lat/lon alone count.
+      } else if (n.local) {
+        CheckAgreement(n, *grid);
+      }
+      if (projection == MapProjection::kMgrs) {
+        nodes_[n.id] = n.local ? *n.local : Project(*grid, *n.geo, n);
+        continue;
+      }
+      GeoOrigin geo;
+      if (n.geo) {
+        geo = *n.geo;
+      } else {
+        try {
+          geo = grid->Reverse(*n.local);
+        } catch (const std::invalid_argument& e) {
+          Fail(n.line, NodeName(n.id), e.what());
+        }
+      }
+      if (!tangent) tangent.emplace(geo);
+      nodes_[n.id] = tangent->Forward(geo.lat_deg, geo.lon_deg);
+    }
+    if (projection == MapProjection::kTangent) {
+      if (!tangent) Fail(0, "origin", "projection origin missing: none given and the map has no nodes");
+      frame.tangent_origin = tangent->origin();
+    }
+    if (grid) frame.mgrs_grid = grid->code();
+    map_.frame = frame;
   }
 
   void ReadWays(const pugi::xml_node& osm) {
@@ -284,6 +436,7 @@ class Loader {
     const bool lane_on_right_of_way = is_left != b.inverted;
     out.lane_change_allowed = LaneChangeAllowed(way, lane_on_right_of_way);
     out.points = Points(b.nodes);
+    for (long long id : b.nodes) out.elevation_m.push_back(elevation_.at(id));
     return out;
   }
 
@@ -314,8 +467,19 @@ class Loader {
     return sub == "road" || sub == "highway";
   }
 
+  // Autoware's turn_direction; the inverted lane of a two-way lanelet turns the other way.
+  TurnDirection TurnOf(const Relation& rel, bool inverted) const {
+    const std::string tagged = Tag(rel.tags, "turn_direction");
+    if (tagged.empty()) return TurnDirection::kNone;
+    if (tagged == "straight") return TurnDirection::kStraight;
+    if (tagged == "left") return inverted ? TurnDirection::kRight : TurnDirection::kLeft;
+    if (tagged == "right") return inverted ? TurnDirection::kLeft : TurnDirection::kRight;
+    Fail(rel.line, Name(rel), "turn_direction '" + tagged + "' is not left, right or straight");
+  }
+
   int AddLaneFrom(const Relation& rel, OrientedBound left, OrientedBound right, bool inverted) {
     Lane lane;
+    lane.turn_direction = TurnOf(rel, inverted);
     lane.source_id = "lanelet " + std::to_string(rel.id) + (inverted ? " (inverted)" : "");
     lane.subtype = Tag(rel.tags, "subtype", "road");
     lane.inverted = inverted;
@@ -470,6 +634,7 @@ class Loader {
   std::vector<std::ptrdiff_t> newlines_;
   pugi::xml_document doc_;
   std::unordered_map<long long, Vec2> nodes_;
+  std::unordered_map<long long, double> elevation_;
   std::unordered_map<long long, Way> ways_;
   std::vector<Relation> relations_;
   std::unordered_map<long long, std::size_t> relation_index_;

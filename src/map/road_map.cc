@@ -6,6 +6,17 @@
 #include <utility>
 
 namespace autopath::map {
+
+const char* ToString(TurnDirection turn) {
+  switch (turn) {
+    case TurnDirection::kNone: return "none";
+    case TurnDirection::kStraight: return "straight";
+    case TurnDirection::kLeft: return "left";
+    case TurnDirection::kRight: return "right";
+  }
+  return "unknown";
+}
+
 namespace {
 
 // Position at arc length `s` along the polyline with cumulative lengths `cum`.

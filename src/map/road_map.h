@@ -27,7 +27,15 @@ struct Boundary {
   // Lanelet2's solid_dashed / dashed_solid only from the dashed side).
   bool lane_change_allowed = false;
   std::vector<Vec2> points;
+  // Height of each point [m] (Lanelet2's `ele` tag, 0 where a node has none; procedural roads: empty).
+  // Kept as the map gives it; the testbed's world is flat and nothing else reads it (see
+  // lanelet2_loader.h).
+  std::vector<double> elevation_m;
 };
+
+// Autoware's `turn_direction` tag of a lanelet at a junction (kNone: untagged).
+enum class TurnDirection { kNone, kStraight, kLeft, kRight };
+const char* ToString(TurnDirection turn);
 
 // One map point: a lattice node on a lane centreline.
 struct MapPoint {
@@ -50,6 +58,7 @@ struct Lane {
   bool inverted = false;               // the second direction of a two-way Lanelet2 lanelet
   bool car_allowed = true;             // whether a car may drive it (the lattice uses only these)
   double speed_limit_mps = 13.9;
+  TurnDirection turn_direction = TurnDirection::kNone;
   double length_m = 0.0;
   int first_point = 0;                 // this lane's points are RoadMap::points[first_point, + num_points)
   int num_points = 0;                  // the first is at s = 0, the last at s = length_m
@@ -107,14 +116,25 @@ struct RegulatoryElement {
   std::vector<int> lanes;                     // lanes that reference it
 };
 
-// Where a map's local frame sits on the globe (Lanelet2 maps): x east, y north, metres, about here.
+// A WGS84 position.
 struct GeoOrigin {
   double lat_deg = 0.0;
   double lon_deg = 0.0;
 };
 
+using MapProjection = scenario::MapProjection;
+
+// Where a Lanelet2 map's frame lies on the globe (lanelet2_loader.h).
+struct MapFrame {
+  MapProjection projection = MapProjection::kTangent;
+  GeoOrigin tangent_origin;            // kTangent: x east, y north, metres, about this point
+  // kMgrs: the square the frame is (e.g. "54SUE"); kTangent: the square the nodes' local_x / local_y
+  // were read in, if the map has any; kLocal: empty (the frame has no known place on the globe).
+  std::string mgrs_grid;
+};
+
 struct RoadMap {
-  std::optional<GeoOrigin> geo_origin;   // none for procedural maps
+  std::optional<MapFrame> frame;         // none for procedural maps
   std::vector<Lane> lanes;
   std::vector<MapPoint> points;
   std::vector<ParkingLot> parking_lots;

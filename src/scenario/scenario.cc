@@ -13,4 +13,19 @@ const char* ToString(LineType type) {
   return "unknown";
 }
 
+const std::map<std::string, MapProjection>& MapProjectionNames() {
+  static const std::map<std::string, MapProjection> kNames{
+      {"tangent", MapProjection::kTangent}, {"mgrs", MapProjection::kMgrs}, {"local", MapProjection::kLocal}};
+  return kNames;
+}
+
+const char* ToString(MapProjection projection) {
+  switch (projection) {
+    case MapProjection::kTangent: return "tangent";
+    case MapProjection::kMgrs: return "mgrs";
+    case MapProjection::kLocal: return "local";
+  }
+  return "unknown";
+}
+
 }  // namespace autopath::scenario

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,12 +52,23 @@ struct RoadSpec {
   std::optional<ParkingArea> parking;
 };
 
-// A Lanelet2 OSM map, projected to a local metric frame about `origin_lat_deg`, `origin_lon_deg`
-// (when absent, the map's first node).
+// How a Lanelet2 map's nodes become the world frame (map/lanelet2_loader.h has the rules): a local
+// east-north tangent plane (lat/lon), Autoware's MGRS grid square, or Autoware's local frame (the
+// nodes' local_x / local_y as they are).
+enum class MapProjection { kTangent, kMgrs, kLocal };
+const char* ToString(MapProjection projection);
+// Name -> projection, as scenario files and the command line spell them.
+const std::map<std::string, MapProjection>& MapProjectionNames();
+
+// A Lanelet2 OSM map and the frame it is read in: the tangent plane about `origin_lat_deg`,
+// `origin_lon_deg` (when absent, the map's first node), or the MGRS square `mgrs_grid` (when absent,
+// the map's own), or the local frame.
 struct MapFile {
   std::string path;                         // resolved against the scenario file's folder
+  MapProjection projection = MapProjection::kTangent;
   std::optional<double> origin_lat_deg;
   std::optional<double> origin_lon_deg;
+  std::optional<std::string> mgrs_grid;
 };
 
 struct Goal {

@@ -14,8 +14,10 @@ map::RoadMap BuildMap(const scenario::Scenario& scenario) {
   if (scenario.road) return map::BuildProceduralMap(*scenario.road);
   const scenario::MapFile& file = *scenario.map;
   map::Lanelet2Options options;
+  options.projection = file.projection;
   options.origin_lat_deg = file.origin_lat_deg;
   options.origin_lon_deg = file.origin_lon_deg;
+  options.mgrs_grid = file.mgrs_grid;
   return map::LoadLanelet2Map(config::ReadTextFile(file.path), file.path, options);
 }
 
