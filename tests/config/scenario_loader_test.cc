@@ -133,6 +133,35 @@ TEST(ScenarioLoader, MapFileMustExist) {
   EXPECT_THAT(ErrorOf(text), HasSubstr("map.lanelet2: map file not found"));
 }
 
+// The map's frame keys, on a scenario beside ../shared/maps (the label's folder resolves the map).
+TEST(ScenarioLoader, MapProjectionKeys) {
+  const std::string label = std::string(AUTOPATH_SHARED_DIR) + "/maps/s.yaml";
+  const std::string road = "road:\n" + kValid.substr(kValid.find("  origin"), kValid.find("start:") - kValid.find("  origin"));
+  auto with_map = [&](const std::string& map) { return Replace(kValid, road, "map:\n  lanelet2: kashiwanoha_lanelet2_map.osm\n" + map); };
+  auto error_of = [&](const std::string& text) {
+    try {
+      LoadScenarioFromString(text, label);
+    } catch (const InputError& e) {
+      return std::string(e.what()).substr(label.size());
+    }
+    return std::string("no error");
+  };
+  const scenario::Scenario plain = LoadScenarioFromString(with_map(""), label);
+  EXPECT_EQ(plain.map->projection, scenario::MapProjection::kTangent);
+  EXPECT_FALSE(plain.map->mgrs_grid.has_value());
+  const scenario::Scenario mgrs = LoadScenarioFromString(with_map("  projection: mgrs\n  mgrs_grid: 54SVE\n"), label);
+  EXPECT_EQ(mgrs.map->projection, scenario::MapProjection::kMgrs);
+  EXPECT_EQ(mgrs.map->mgrs_grid, "54SVE");
+  const scenario::Scenario local = LoadScenarioFromString(with_map("  projection: local\n"), label);
+  EXPECT_EQ(local.map->projection, scenario::MapProjection::kLocal);
+  EXPECT_EQ(error_of(with_map("  projection: utm\n")), ":3: map.projection: must be one of {local, mgrs, tangent}, got 'utm'");
+  EXPECT_EQ(error_of(with_map("  projection: mgrs\n  origin: {lat_deg: 35.9, lon_deg: 139.9}\n")),
+            ":4: map.origin: an origin applies to projection tangent only");
+  EXPECT_EQ(error_of(with_map("  projection: local\n  mgrs_grid: 54SVE\n")),
+            ":4: map.mgrs_grid: an MGRS grid does not apply to projection local");
+  EXPECT_THAT(error_of(with_map("  mgrs_grid: 54SIE\n")), HasSubstr(":3: map.mgrs_grid: '54SIE' is not an MGRS 100 km square"));
+}
+
 TEST(ScenarioLoader, MissingFile) {
   try {
     LoadScenario("/nonexistent/none.yaml");
