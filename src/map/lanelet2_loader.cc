@@ -44,6 +44,19 @@ struct Relation {
   int line = 0;
 };
 
+// The whole of `text` as a finite number, or nullopt.
+std::optional<double> ParseNumber(const std::string& text) {
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (used != text.size() || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
 std::string Tag(const Tags& tags, std::string_view key, std::string fallback = "") {
   const auto it = tags.find(key);
   return it == tags.end() ? fallback : it->second;
@@ -122,14 +135,8 @@ class Loader {
   std::optional<double> Number(const char* text, const RawNode& n, const std::string& key) const {
     const std::string value = text;
     if (value.empty()) return std::nullopt;
-    std::size_t used = 0;
-    double v = 0.0;
-    try {
-      v = std::stod(value, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != value.size() || !std::isfinite(v)) Fail(n.line, NodeName(n.id), key + " '" + value + "' is not a number");
+    const std::optional<double> v = ParseNumber(value);
+    if (!v) Fail(n.line, NodeName(n.id), key + " '" + value + "' is not a number");
     return v;
   }
 
@@ -232,20 +239,21 @@ class Loader {
     }
     std::optional<MgrsGrid> grid = GivenGrid(raw);
     if (projection == MapProjection::kMgrs && !grid) {
-      for (const RawNode& n : raw) {
-        if (n.geo && !grid) grid = MgrsGrid::Containing(n.geo->lat_deg, n.geo->lon_deg);
+      const auto first = std::find_if(raw.begin(), raw.end(), [](const RawNode& n) { return n.geo.has_value(); });
+      if (first == raw.end()) Fail(0, "mgrs_grid", "no MGRS grid: none given, no mgrs_code tag, and no node with lat/lon");
+      try {
+        grid = MgrsGrid::Containing(first->geo->lat_deg, first->geo->lon_deg);
+      } catch (const std::invalid_argument& e) {
+        Fail(first->line, NodeName(first->id), e.what());
       }
-      if (!grid) Fail(0, "mgrs_grid", "no MGRS grid: none given, no mgrs_code tag, and no node with lat/lon");
     }
     std::optional<LocalProjection> tangent;
     if (has_lat) tangent.emplace(GeoOrigin{*options_.origin_lat_deg, *options_.origin_lon_deg});
     for (const RawNode& n : raw) {
       if (!n.geo && !n.local) Fail(n.line, NodeName(n.id), "has neither lat/lon nor local_x/local_y");
-      if (n.local && !grid) {
-        if (!n.geo) Fail(n.line, NodeName(n.id), "has local_x/local_y but no lat/lon, and no MGRS grid says where they are (give mgrs_grid, or projection local)");
-        // Without a grid the local coordinates cannot be placed: lat/lon alone count.
-      } else if (n.local) {
-        CheckAgreement(n, *grid);
+      if (n.local && grid) CheckAgreement(n, *grid);
+      if (n.local && !grid && !n.geo) {
+        Fail(n.line, NodeName(n.id), "has local_x/local_y but no lat/lon, and no MGRS grid says where they are (give mgrs_grid, or projection local)");
       }
       if (projection == MapProjection::kMgrs) {
         nodes_[n.id] = n.local ? *n.local : Project(*grid, *n.geo, n);
@@ -443,17 +451,9 @@ class Loader {
   double SpeedLimit(const Relation& rel) const {
     const std::string tagged = Tag(rel.tags, "speed_limit");
     if (!tagged.empty()) {
-      std::size_t used = 0;
-      double kmh = 0.0;
-      try {
-        kmh = std::stod(tagged, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != tagged.size() || !(kmh > 0.0)) {
-        Fail(rel.line, Name(rel), "speed_limit '" + tagged + "' is not a positive number of km/h");
-      }
-      return kmh / 3.6;
+      const std::optional<double> kmh = ParseNumber(tagged);
+      if (!kmh || !(*kmh > 0.0)) Fail(rel.line, Name(rel), "speed_limit '" + tagged + "' is not a positive number of km/h");
+      return *kmh / 3.6;
     }
     if (Tag(rel.tags, "subtype") == "highway") return 130.0 / 3.6;
     return (Tag(rel.tags, "location") == "nonurban" ? 100.0 : 50.0) / 3.6;
