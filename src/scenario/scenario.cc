@@ -20,10 +20,8 @@ const std::map<std::string, MapProjection>& MapProjectionNames() {
 }
 
 const char* ToString(MapProjection projection) {
-  switch (projection) {
-    case MapProjection::kTangent: return "tangent";
-    case MapProjection::kMgrs: return "mgrs";
-    case MapProjection::kLocal: return "local";
+  for (const auto& [name, p] : MapProjectionNames()) {
+    if (p == projection) return name.c_str();
   }
   return "unknown";
 }
