@@ -178,6 +178,13 @@ TEST(Lanelet2Loader, SmallMapLanesBoundsNeighboursSuccessors) {
   EXPECT_EQ(map.parking_lots[0].outline.size(), 3u);
 }
 
+TEST(Lanelet2Loader, TheInvertedLaneOfATwoWayLaneletTurnsTheOtherWay) {
+  const RoadMap map = LoadLanelet2Map(Replace(kSmallMap, "<tag k='one_way' v='no' />", "<tag k='one_way' v='no' /><tag k='turn_direction' v='left' />"), "small.osm");
+  EXPECT_EQ(map.lanes[3].turn_direction, TurnDirection::kLeft);
+  EXPECT_EQ(map.lanes[4].turn_direction, TurnDirection::kRight);
+  EXPECT_EQ(map.lanes[2].turn_direction, TurnDirection::kNone);
+}
+
 TEST(Lanelet2Loader, GivenOriginShiftsTheFrame) {
   Lanelet2Options options;
   options.origin_lat_deg = 49.0;
