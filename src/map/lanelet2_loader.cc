@@ -1,12 +1,15 @@
 #include "map/lanelet2_loader.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <optional>
 #include <pugixml.hpp>
 #include <stdexcept>
+#include <string_view>
+#include <system_error>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -44,16 +47,11 @@ struct Relation {
   int line = 0;
 };
 
-// The whole of `text` as a finite number, or nullopt.
-std::optional<double> ParseNumber(const std::string& text) {
-  std::size_t used = 0;
+// The whole of `text` as a finite number, or nullopt (std::from_chars: no locale, no allocation).
+std::optional<double> ParseNumber(std::string_view text) {
   double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-  if (used != text.size() || !std::isfinite(v)) return std::nullopt;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(v)) return std::nullopt;
   return v;
 }
 
@@ -132,11 +130,10 @@ class Loader {
   std::string NodeName(long long id) const { return "node " + std::to_string(id); }
 
   // A number from an attribute or tag; nullopt when absent or empty (Autoware writes lat="" lon="").
-  std::optional<double> Number(const char* text, const RawNode& n, const std::string& key) const {
-    const std::string value = text;
+  std::optional<double> Number(std::string_view value, const RawNode& n, std::string_view key) const {
     if (value.empty()) return std::nullopt;
     const std::optional<double> v = ParseNumber(value);
-    if (!v) Fail(n.line, NodeName(n.id), key + " '" + value + "' is not a number");
+    if (!v) Fail(n.line, NodeName(n.id), std::string(key) + " '" + std::string(value) + "' is not a number");
     return v;
   }
 
@@ -153,18 +150,18 @@ class Loader {
       }
       n.geo = GeoOrigin{*lat, *lon};
     }
-    const Tags tags = ReadTags(xml);
     std::optional<double> local_x, local_y, ele;
-    for (const auto& [key, value] : tags) {
-      if (key == "local_x") local_x = Number(value.c_str(), n, key);
-      if (key == "local_y") local_y = Number(value.c_str(), n, key);
-      if (key == "ele") ele = Number(value.c_str(), n, key);
+    for (const pugi::xml_node t : xml.children("tag")) {   // the few keys a node's position needs
+      const std::string_view key = t.attribute("k").as_string(), value = t.attribute("v").as_string();
+      if (key == "local_x") local_x = Number(value, n, key);
+      if (key == "local_y") local_y = Number(value, n, key);
+      if (key == "ele") ele = Number(value, n, key);
+      if (key == "mgrs_code") n.mgrs_code = value;
     }
     if (local_x.has_value() != local_y.has_value()) {
       Fail(n.line, NodeName(n.id), local_x ? "has local_x but no local_y" : "has local_y but no local_x");
     }
     if (local_x) n.local = Vec2(*local_x, *local_y);
-    n.mgrs_code = Tag(tags, "mgrs_code");
     elevation_[n.id] = ele.value_or(0.0);
     return n;
   }
@@ -227,6 +224,7 @@ class Loader {
     if (options_.mgrs_grid && projection == MapProjection::kLocal) Fail(0, "mgrs_grid", "an MGRS grid does not apply to projection local");
     std::vector<RawNode> raw;
     for (const pugi::xml_node n : osm.children("node")) raw.push_back(ReadNode(n));
+    nodes_.reserve(raw.size());
     MapFrame frame;
     frame.projection = projection;
     if (projection == MapProjection::kLocal) {
