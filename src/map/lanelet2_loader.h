@@ -27,7 +27,8 @@
 //   traffic rules). The left/right bounds are oriented as Lanelet2 does: the right bound is turned to run
 //   the same way as the left, and both are turned if the left bound then lies on the right. The
 //   centreline is the mean of the two bounds resampled at equal arc-length fractions, then resampled at
-//   `step_m`. Cars may drive subtype road and highway (participant:vehicle overrides);
+//   `step_m` (a `centerline` member, which Lanelet2 can store, is not read). Cars may drive subtype
+//   road and highway (participant:vehicle overrides);
 // - line types: line_thin/line_thick solid -> solid, dashed -> dashed, solid_dashed/dashed_solid ->
 //   dashed with a lane change only from the dashed side; curbstone -> curb; road_border, fence, wall,
 //   guard_rail, keepout -> road edge; everything else (virtual, pedestrian markings, ...) and a way
@@ -44,14 +45,16 @@
 // - multipolygons: subtype parking -> parking lots (no slots: Lanelet2 does not map them), others ->
 //   areas; regulatory elements: kind from subtype, ref_line ways (stop lines), refers ways, and the
 //   lanes that reference them.
+// - other elements (Autoware's <MetaInfo>, OSM's <bounds>) are ignored.
 // Errors (InputError naming file, line and element): broken XML, a node without a position in the
 // chosen frame, half a lat/lon or local_x/local_y pair, a coordinate or ele that is not a number,
 // lat/lon out of range, lat/lon and local_x/local_y that disagree, an MGRS grid or mgrs_code
 // GeographicLib cannot read, an origin with a projection other than tangent or an mgrs_grid with
-// local, a turn_direction other than left/right/straight, a way that
-// references a missing node, a relation that references a missing way or relation, a lanelet without a
-// left or right bound, a bound with fewer than two nodes, half an origin (lat without lon or the
-// reverse), no origin and no nodes, a speed_limit tag that is not a positive number.
+// local, a turn_direction other than left/right/straight, a way that references a missing node, a
+// relation that references a missing way or relation, a lanelet without a left or right bound, a
+// bound with fewer than two nodes, half an origin (lat without lon or the reverse), no origin and no
+// nodes, a speed_limit tag that is not a positive number. Errors about the options (origin,
+// mgrs_grid) have line 0 and name the map file.
 #pragma once
 
 #include <optional>
