@@ -13,4 +13,17 @@ const char* ToString(LineType type) {
   return "unknown";
 }
 
+const std::map<std::string, MapProjection>& MapProjectionNames() {
+  static const std::map<std::string, MapProjection> kNames{
+      {"tangent", MapProjection::kTangent}, {"mgrs", MapProjection::kMgrs}, {"local", MapProjection::kLocal}};
+  return kNames;
+}
+
+const char* ToString(MapProjection projection) {
+  for (const auto& [name, p] : MapProjectionNames()) {
+    if (p == projection) return name.c_str();
+  }
+  return "unknown";
+}
+
 }  // namespace autopath::scenario

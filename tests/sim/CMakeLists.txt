@@ -12,3 +12,5 @@ autopath_test(tracking_error_test SOURCES tracking_error_test.cc DEPS autopath::
 
 autopath_test(map_routes_closed_loop_test SOURCES map_routes_closed_loop_test.cc DEPS autopath::sim autopath::controller_config
   LABELS closed_loop)
+
+autopath_test(kashiwanoha_test SOURCES kashiwanoha_test.cc DEPS autopath::sim autopath::controller_config LABELS closed_loop)
