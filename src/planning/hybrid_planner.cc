@@ -47,6 +47,7 @@ struct HybridPlanner::PlanState {
   std::vector<char> connection_state;     // 0 not yet taken, 1 legal and free, 2 illegal or blocked
   std::vector<int> disabled;               // edges found blocked by the current search, to repair
   std::vector<int> blockers;               // per edge found blocked in this plan, its obstacle (-1: unknown)
+  int illegal_connections = 0;             // start connections the map rules refused
   std::vector<char> edge_free;             // graph edges found free in this plan
   double best_cost = kInf;
   double last_improvement_s = 0.0;
@@ -143,7 +144,10 @@ std::optional<LatticeEdge> HybridPlanner::StartEdge(const Pose2& start, int node
   } else {
     if (d.dot(start.heading()) <= 0.0) return std::nullopt;   // behind the vehicle
     DrivableCurve curve = HermiteCurve(start, n.pose, lattice_.curve_step_m);
-    if (!(curve.max_abs_curvature_1pm <= max_curvature_1pm_)) return std::nullopt;
+    if (!(curve.max_abs_curvature_1pm <=
+          StartConnectionCurvature(graph_, *index_, checker_->vehicle(), max_curvature_1pm_, start, node))) {
+      return std::nullopt;
+    }
     e.length_m = curve.length_m;
     e.poses = std::move(curve.poses);
     e.curvature_1pm = std::move(curve.curvature_1pm);
@@ -289,6 +293,7 @@ bool HybridPlanner::Search(PlanState& st) {
     if (ref < 0 && st.connection_state[static_cast<std::size_t>(-1 - ref)] == 0 &&
         !rules_.IsPathLegal(edge.poses, /*skip_first=*/true)) {
       st.connection_state[static_cast<std::size_t>(-1 - ref)] = 2;   // legality too is checked lazily
+      ++st.illegal_connections;
       continue;
     }
     bool free = ref >= 0 ? st.edge_free[ref] != 0 : st.connection_state[static_cast<std::size_t>(-1 - ref)] == 1;
@@ -502,6 +507,10 @@ HybridPlanResult HybridPlanner::Plan(const Pose2& start) {
   if (joined.empty()) {
     diagnosis = "the start is not joined to the graph: no map point or sample within " +
                 FormatFigure(config_.connect_radius_m) + " m ahead of it that a drivable curve reaches; " +
+                NearestNodeNote(graph_, *index_, start);
+  } else if (st.illegal_connections == static_cast<int>(joined.size())) {
+    diagnosis = "the start is not joined to the graph: each of its " + std::to_string(joined.size()) +
+                " connections crosses a line the map does not let a car cross or leaves the road; " +
                 NearestNodeNote(graph_, *index_, start);
   } else if (!ReachesDestination(graph_, tree_, joined)) {
     diagnosis = "the destination is not reachable in the lane graph from the start, obstacles aside (the start joins " +

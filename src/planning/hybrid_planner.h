@@ -26,7 +26,8 @@
 //    starts with a fresh queue.
 // Start connection (fixes the lattice planner's limit): curves to every map point and sample within
 // `connect_radius_m` ahead of the start, on any lane, heading within `connect_max_heading_rad`,
-// radius at or above MinTurnRadius, legal by the map (checked lazily, when the search takes the
+// radius at or above MinTurnRadius (or as StartConnectionCurvature allows on a tighter road), legal by
+// the map (checked lazily, when the search takes the
 // connection, like its collisions); a car mid lane change so reaches both lanes.
 // Samples added later within that radius get a start connection too; if nothing connects at first,
 // the nearest map point becomes a sampling centre, so the start can be joined through samples.

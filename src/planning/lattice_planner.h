@@ -15,7 +15,8 @@
 //   goal whose heading is within the yaw tolerance; its terminal cost is its distance to the goal.
 //   A parking goal (Destination::parking_slot) is that slot's park node alone (lattice_builder.h),
 //   which must lie within the tolerances of the goal pose.
-// - Start: the vehicle pose connects by a HermiteCurve (radius at or above MinTurnRadius) to the map
+// - Start: the vehicle pose connects by a HermiteCurve (radius at or above MinTurnRadius, or on a
+//   tighter road as tight as StartConnectionCurvature allows) to the map
 //   points within `connect_radius_m` on the lane of the nearest heading-compatible map point and its
 //   successors, ahead of the vehicle, with heading within `connect_max_heading_rad`; a point at the
 //   pose itself connects directly. No connection across lane lines: that is what lane-change edges are for.
@@ -68,6 +69,14 @@ std::vector<std::pair<int, double>> DestinationNodes(const LatticeGraph& graph, 
 // Appends `edge`'s poses to `result->path` (the joint with the previous edge once), with arc length
 // and the edge's parking slot, and counts a lane change.
 void AppendEdgeToPath(const LatticeEdge& edge, PlanResult* result);
+
+// The tightest curvature a start connection from `start` to `node` may have: the lattice's `limit_1pm`
+// (MinTurnRadius), or where the road itself turns tighter there, up to 1.2 times the centreline's
+// curvature at the node or at the map point nearest the start, but never past the Bolt's full lock.
+// A car standing or replanning on a junction's turn (Kashiwanoha's have radii of 3 to 7 m, under the
+// lattice's 7.0 m) is otherwise never joined to the lattice (issue 13). Shared by both planners.
+double StartConnectionCurvature(const LatticeGraph& graph, const map::MapIndex& index, const VehicleParams& vehicle,
+                                double limit_1pm, const Pose2& start, int node);
 
 // A figure for a message: "1" and "0.25", not std::to_string's "1.000000".
 std::string FormatFigure(double v);

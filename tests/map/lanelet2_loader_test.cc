@@ -408,11 +408,23 @@ TEST(Lanelet2Loader, LatLonAndLocalCoordinatesAgreeInEveryFrame) {
   const std::string geo = AutowareMap(Coordinates::kLatLonOnly);
   ASSERT_NE(local, both);
   ASSERT_NE(geo, both);
+  // The nodes (the lanes' bounds) agree; the centreline samples need not (a lane a few parts in 10^4
+  // longer in one frame may get one more point).
   auto expect_same_points = [](const RoadMap& a, const RoadMap& b, double tol_m) {
-    ASSERT_EQ(a.points.size(), b.points.size());
-    for (std::size_t i = 0; i < a.points.size(); ++i) {
-      EXPECT_NEAR((a.points[i].pose.position() - b.points[i].pose.position()).norm(), 0.0, tol_m) << i;
+    ASSERT_EQ(a.lanes.size(), b.lanes.size());
+    for (std::size_t l = 0; l < a.lanes.size(); ++l) {
+      for (const auto bound : {&Lane::left, &Lane::right}) {
+        const std::vector<Vec2>& pa = (a.lanes[l].*bound).points;
+        const std::vector<Vec2>& pb = (b.lanes[l].*bound).points;
+        ASSERT_EQ(pa.size(), pb.size()) << a.lanes[l].source_id;
+        for (std::size_t i = 0; i < pa.size(); ++i) EXPECT_NEAR((pa[i] - pb[i]).norm(), 0.0, tol_m) << a.lanes[l].source_id << " " << i;
+      }
     }
+  };
+  const auto bound_length = [](const Lane& lane) {
+    double length = 0.0;
+    for (std::size_t i = 1; i < lane.left.points.size(); ++i) length += (lane.left.points[i] - lane.left.points[i - 1]).norm();
+    return length;
   };
   // MGRS: local_x/local_y as they are, lat/lon projected into the square (the first mgrs_code tag's:
   // the lat/lon-only map keeps its tags).
@@ -436,7 +448,7 @@ TEST(Lanelet2Loader, LatLonAndLocalCoordinatesAgreeInEveryFrame) {
   // grid reads 0.63 degrees less. Lane 1001 in both frames:
   const Lane& lt = tangent_geo.lanes[0];
   const Lane& lm = mgrs_geo.lanes[0];
-  EXPECT_NEAR(lt.length_m / lm.length_m, 1.0 / 0.99972, 2e-5);
+  EXPECT_NEAR(bound_length(lt) / bound_length(lm), 1.0 / 0.99972, 2e-5);
   const double yaw_t = tangent_geo.point(0, 0).pose.yaw_rad, yaw_m = mgrs_geo.point(0, 0).pose.yaw_rad;
   EXPECT_NEAR(yaw_t - yaw_m, 0.63 * M_PI / 180.0, 0.01 * M_PI / 180.0);
 

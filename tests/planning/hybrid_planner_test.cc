@@ -131,6 +131,21 @@ TEST(HybridPlanner, AFailedPlanSaysWhy) {
   EXPECT_NE(off.message.find("the nearest lattice node is"), std::string::npos) << off.message;
 }
 
+// A car standing the wrong way in the opposite lane of a two-way road with a solid centre line: its
+// only connections (to its direction's lane) cross the solid line, and the plan says so rather than
+// "blocked" (there is no obstacle).
+TEST(HybridPlanner, AStartWhoseConnectionsAreAllIllegalIsNotJoined) {
+  const World w(map::BuildProceduralMap(testing::Road(2, 80.0, {map::LineType::kRoadEdge, map::LineType::kSolid, map::LineType::kRoadEdge},
+                                                      {false, true})),
+                {});
+  HybridPlannerConfig c = Config();
+  c.max_batches = 1;
+  const HybridPlanResult r = w.Planner(c, {{75.0, 1.75, 0.0}})->Plan({20.0, 4.6, 0.0});
+  EXPECT_EQ(r.status, PlanStatus::kNoPath);
+  EXPECT_NE(r.message.find("connections crosses a line the map does not let a car cross"), std::string::npos) << r.message;
+  EXPECT_EQ(r.message.find("blocked"), std::string::npos) << r.message;
+}
+
 TEST(HybridPlanner, SameSeedSameResultOtherSeedOtherSamples) {
   const World w(map::BuildProceduralMap(testing::Road(1, 80.0, {map::LineType::kRoadEdge, map::LineType::kRoadEdge})),
                 {MakeBarrel(40.0, 1.75 + 1.2)});

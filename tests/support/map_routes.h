@@ -11,11 +11,14 @@
 // Determinism: everything comes from one std::mt19937_64 seeded with `seed`, in the order above.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <queue>
 #include <random>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -28,6 +31,7 @@ struct MapRoute {
   int start_lane = -1, start_index = 0;   // the start is map point start_index of start_lane
   int goal_lane = -1, goal_index = 0;
   double road_m = 0.0;                    // along the centrelines, through successors
+  std::vector<int> lanes;                 // the lanes driven, from start_lane to goal_lane
 
   Pose2 start(const map::RoadMap& map) const { return map.point(start_lane, start_index).pose; }
   Pose2 goal(const map::RoadMap& map) const { return map.point(goal_lane, goal_index).pose; }
@@ -48,15 +52,17 @@ inline std::vector<MapRoute> DrawMapRoutes(const map::RoadMap& map, std::uint64_
     const map::Lane& sl = map.lanes[r.start_lane];
     r.start_index = std::uniform_int_distribution<int>(1, sl.num_points - 2)(rng);
     std::vector<double> to_start(map.lanes.size(), 1e18);   // road distance to each lane's first point
-    using Entry = std::pair<double, int>;
+    std::vector<int> parent(map.lanes.size(), -1);
+    using Entry = std::tuple<double, int, int>;              // distance, lane, the lane before it
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
-    for (int s : sl.successors) queue.push({sl.length_m - map.point(r.start_lane, r.start_index).s_m, s});
+    for (int s : sl.successors) queue.push({sl.length_m - map.point(r.start_lane, r.start_index).s_m, s, r.start_lane});
     while (!queue.empty()) {
-      const auto [d, lane] = queue.top();
+      const auto [d, lane, from] = queue.top();
       queue.pop();
       if (d >= to_start[lane] || d > max_m || !map.lanes[lane].car_allowed) continue;
       to_start[lane] = d;
-      for (int s : map.lanes[lane].successors) queue.push({d + map.lanes[lane].length_m, s});
+      parent[lane] = from;
+      for (int s : map.lanes[lane].successors) queue.push({d + map.lanes[lane].length_m, s, lane});
     }
     std::vector<std::pair<int, int>> goals;
     for (int lane : car_lanes) {
@@ -71,9 +77,20 @@ inline std::vector<MapRoute> DrawMapRoutes(const map::RoadMap& map, std::uint64_
     r.goal_lane = lane;
     r.goal_index = k;
     r.road_m = to_start[lane] + map.point(lane, k).s_m;
+    for (int at = lane; at != r.start_lane; at = parent[at]) r.lanes.insert(r.lanes.begin(), at);
+    r.lanes.insert(r.lanes.begin(), r.start_lane);
     routes.push_back(r);
   }
   return routes;
+}
+
+// The largest |curvature| of the centreline points of the lanes `route` drives.
+inline double MaxCurvature(const map::RoadMap& map, const MapRoute& route) {
+  double c = 0.0;
+  for (int lane : route.lanes) {
+    for (int k = 0; k < map.lanes[lane].num_points; ++k) c = std::max(c, std::abs(map.point(lane, k).curvature_1pm));
+  }
+  return c;
 }
 
 // "lanelet 45290 (inverted) -> lanelet 45260, 111.4 m" for messages and tables.
