@@ -23,6 +23,7 @@
 #include "sim/world.h"
 #include "study/perturbation.h"
 #include "study/statistics.h"
+#include "suite/run_charts.h"
 
 namespace autopath::cli {
 namespace {
@@ -274,48 +275,6 @@ std::vector<TableRow> TableThree() {
            v.max_steer_rate_radps}};
 }
 
-// The series of the paper's Fig. 10 from a run's log, as the metrics define them.
-struct CommandSeries {
-  std::vector<double> t_s, long_accel, cmd_accel, long_jerk, lat_accel, steer, cmd_steer, steer_rate;
-};
-
-CommandSeries SeriesOf(const std::vector<sim::TickRecord>& log, double dt) {
-  CommandSeries s;
-  for (std::size_t i = 0; i < log.size(); ++i) {
-    const sim::TickDynamics d =
-        sim::DynamicsAt(log[i], i >= 1 ? &log[i - 1] : nullptr, i >= 2 ? &log[i - 2] : nullptr, dt);
-    s.t_s.push_back(log[i].t_s);
-    s.long_accel.push_back(d.long_accel_mps2);
-    s.cmd_accel.push_back(log[i].command.accel_mps2);
-    s.long_jerk.push_back(d.long_jerk_mps3);
-    s.lat_accel.push_back(d.lat_accel_mps2);
-    s.steer.push_back(d.steering_angle_rad);
-    s.cmd_steer.push_back(log[i].command.steer_rad);
-    s.steer_rate.push_back(d.steering_rate_radps);
-  }
-  return s;
-}
-
-void WriteFigureTen(const CommandSeries& s, const std::string& title, const std::string& path) {
-  const VehicleParams v;
-  const plot::Rgb measured{31, 119, 180}, commanded{255, 127, 14};
-  auto limits = [](double l) {
-    return std::vector<plot::LimitLine>{{l, "Table II limit"}, {-l, "Table II limit"}};
-  };
-  plot::TimeSeriesChart chart;
-  chart.title = title;
-  chart.x_label = "time [s]";
-  chart.panels = {
-      {"long. accel. [m/s#u2#d]", {{"measured", measured, s.t_s, s.long_accel}, {"commanded", commanded, s.t_s, s.cmd_accel}},
-       limits(v.max_long_accel_mps2)},
-      {"long. jerk [m/s#u3#d]", {{"commanded", commanded, s.t_s, s.long_jerk}}, limits(v.max_long_jerk_mps3)},
-      {"lat. accel. [m/s#u2#d]", {{"measured", measured, s.t_s, s.lat_accel}}, limits(v.max_lat_accel_mps2)},
-      {"steering angle [rad]", {{"measured", measured, s.t_s, s.steer}, {"commanded", commanded, s.t_s, s.cmd_steer}},
-       limits(v.max_steer_rad)},
-      {"steering rate [rad/s]", {{"measured", measured, s.t_s, s.steer_rate}}, limits(v.max_steer_rate_radps)}};
-  plot::WritePng(chart, path, {1100, 1300}, "--png");
-}
-
 int BenchCourse(const CourseArgs& a) {
   CheckWritable(a.json, "--json");
   CheckWritable(a.png, "--png");
@@ -398,7 +357,7 @@ int BenchCourse(const CourseArgs& a) {
   }
 
   const double dt = 1.0 / stacks.front().rate_hz;
-  const CommandSeries series = SeriesOf(plotted->log, dt);
+  const suite::CommandSeries series = suite::SeriesOf(plotted->log, dt);
   if (!a.json.empty()) {
     const nlohmann::json j{{"study", "course"},
                            {"scenario", course.name},
@@ -424,8 +383,8 @@ int BenchCourse(const CourseArgs& a) {
   }
   if (!a.png.empty()) {
     // The outcome only: the end reason (printed above) can be longer than the page is wide.
-    WriteFigureTen(series, "Commands over " + stacks.front().name + " trial " + std::to_string(plotted_trial) + " (" +
-                               (plotted->metrics.success() ? "success" : "failed") + ")", a.png);
+    suite::WriteCommandChart(series, "Commands over " + stacks.front().name + " trial " + std::to_string(plotted_trial) + " (" +
+                               (plotted->metrics.success() ? "success" : "failed") + ")", a.png, "--png");
     std::printf("wrote %s (%s trial %d)\n", a.png.c_str(), stacks.front().name.c_str(), plotted_trial);
   }
   return 0;

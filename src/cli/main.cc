@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   autopath::cli::AddBenchCommand(app, &run);
   autopath::cli::AddStudyCommands(*app.get_subcommand("bench"), &run);
   autopath::cli::AddPlotPlanCommand(app, &run);
+  autopath::cli::AddSuiteCommand(app, &run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,5 +1,5 @@
 // `autopath run SCENARIO [--controller NAME] [--plant mujoco|bicycle] [--seed N] [--out DIR]
-// [--video FILE ...]` (the video flags: render/recorder_args.h) and `autopath validate FILE`.
+// [--perturb-obstacles-sigma M] [--perturb-start-radius M] [--video FILE ...]` (the video flags: render/recorder_args.h) and `autopath validate FILE`.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -16,6 +16,7 @@
 #include "sim/run_output.h"
 #include "sim/runner.h"
 #include "sim/world.h"
+#include "study/perturbation.h"
 
 namespace autopath::cli {
 namespace {
@@ -26,12 +27,29 @@ struct RunArgs {
   std::string plant = "mujoco";
   std::optional<std::uint64_t> seed;
   std::string out;
+  double perturb_obstacles_sigma_m = 0.0;
+  double perturb_start_radius_m = 0.0;
   render::RecorderArgs video;
 };
+
+// The studies' perturbations (study/perturbation.h), drawn from the run's seed: the barrels moved by
+// N(0, sigma) in x and y and the start uniformly within a disc, each kept on the road.
+scenario::Scenario Perturbed(const scenario::Scenario& sc, const RunArgs& args) {
+  if (args.perturb_obstacles_sigma_m <= 0.0 && args.perturb_start_radius_m <= 0.0) return sc;
+  // A zero sigma draws nothing: a disc of radius 0 (a normal distribution needs sigma > 0).
+  const study::Perturbation barrels =
+      args.perturb_obstacles_sigma_m > 0.0
+          ? study::Perturbation{study::Perturbation::Kind::kNormal, args.perturb_obstacles_sigma_m}
+          : study::Perturbation{study::Perturbation::Kind::kUniformDisc, 0.0};
+  const study::Perturbation start{study::Perturbation::Kind::kUniformDisc, args.perturb_start_radius_m};
+  std::mt19937_64 rng = study::TrialGenerator(sc.seed, 0);
+  return study::Perturb(sc, sim::BuildMap(sc), barrels, args.perturb_start_radius_m > 0.0 ? &start : nullptr, rng);
+}
 
 int Run(const RunArgs& args) {
   scenario::Scenario sc = config::LoadScenario(args.scenario);
   if (args.seed) sc.seed = *args.seed;
+  sc = Perturbed(sc, args);
   const control::ControllerConfig controller_config = config::LoadControllerConfig(ResolveController(args.controller));
   const sim::World world(sc);
   std::unique_ptr<plant::Plant> plant = MakePlant(args.plant, world.scenario());
@@ -67,6 +85,12 @@ void AddRunCommand(CLI::App& app, CommandFn* run) {
   cmd->add_option("--plant", args->plant, "vehicle plant")->check(CLI::IsMember(PlantNames()))->capture_default_str();
   cmd->add_option("--seed", args->seed, "overrides the scenario's seed");
   cmd->add_option("--out", args->out, "output folder for metrics.json and trajectory.csv (default renders/SCENARIO)");
+  cmd->add_option("--perturb-obstacles-sigma", args->perturb_obstacles_sigma_m,
+                  "move each barrel by N(0, M) metres in x and in y, drawn from the seed (kept on the road)")
+      ->check(CLI::Range(0.0, 10.0));
+  cmd->add_option("--perturb-start-radius", args->perturb_start_radius_m,
+                  "move the start uniformly within M metres, drawn from the seed (kept in a lane)")
+      ->check(CLI::Range(0.0, 10.0));
   render::RecorderArgs& v = args->video;
   cmd->add_option("--video", v.video, "write an H.264 mp4 of the run to this file");
   cmd->add_option("--camera", v.camera, "main view: chase, top or overview")->capture_default_str();

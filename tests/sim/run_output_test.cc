@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <cmath>
 #include <fstream>
+#include <limits>
 
+#include "common/input_error.h"
 #include "config/yaml_reader.h"
 
 namespace autopath::sim {
@@ -58,7 +61,44 @@ TEST(RunOutput, WritesMetricsAndTrajectoryWithNoTemporaryLeft) {
     ++files;
     EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos);
   }
-  EXPECT_EQ(files, 2);
+  EXPECT_EQ(files, 3);  // metrics.json, trajectory.csv, timing.csv
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RunOutput, ReadRunLogGivesBackTheTicks) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "autopath_run_log_test";
+  std::filesystem::remove_all(dir);
+  RunResult r;
+  TickRecord a;
+  a.t_s = 0.05;
+  a.measurement.pose = {1.5, -2.0, 0.25};
+  a.measurement.speed_mps = 3.0;
+  a.measurement.yaw_rate_radps = 0.1;
+  a.command = {0.05, -1.5, 0.02};
+  a.clearance_m = std::numeric_limits<double>::infinity();
+  a.stopping = true;
+  a.status = "stopping, now";
+  TickRecord b = a;
+  b.t_s = 0.1;
+  b.clearance_m = 0.4;
+  b.solve_time_s = 0.0125;
+  b.tick_cpu_s = 0.02;
+  r.log = {a, b};
+  WriteRunOutputs(dir.string(), r);
+  const std::vector<TickRecord> log = ReadRunLog(dir.string());
+  ASSERT_EQ(log.size(), 2u);
+  EXPECT_EQ(log[0].measurement.pose.y_m, -2.0);
+  EXPECT_EQ(log[0].measurement.speed_mps, 3.0);
+  EXPECT_EQ(log[0].command.accel_mps2, -1.5);
+  EXPECT_TRUE(std::isinf(log[0].clearance_m));
+  EXPECT_TRUE(log[0].stopping);
+  EXPECT_EQ(log[0].status, "stopping  now");
+  EXPECT_FALSE(log[0].solve_time_s.has_value());
+  ASSERT_TRUE(log[1].solve_time_s.has_value());
+  EXPECT_EQ(*log[1].solve_time_s, 0.0125);
+  EXPECT_EQ(log[1].tick_cpu_s, 0.02);
+  std::ofstream(dir / "trajectory.csv") << "t_s,x_m\n0,1\n";
+  EXPECT_THROW(ReadRunLog(dir.string()), InputError);
   std::filesystem::remove_all(dir);
 }
 
