@@ -6,3 +6,7 @@ autopath_test(suite_test SOURCES suite_test.cc DEPS autopath::suite)
 autopath_test(suite_run_test SOURCES suite_run_test.cc DEPS nlohmann_json::nlohmann_json LABELS closed_loop)
 target_compile_definitions(suite_run_test PRIVATE AUTOPATH_BINARY="$<TARGET_FILE:autopath>")
 add_dependencies(suite_run_test autopath)
+
+autopath_test(suite_page_test SOURCES page_test.cc DEPS nlohmann_json::nlohmann_json LABELS render)
+target_compile_definitions(suite_page_test PRIVATE AUTOPATH_BINARY="$<TARGET_FILE:autopath>")
+add_dependencies(suite_page_test autopath)
