@@ -5,7 +5,7 @@ JOBS ?= $(shell nproc)
 DEMO_SCENARIO ?= scenarios/paper_a.yaml
 DEMO_CONTROLLER ?= autopath
 
-.PHONY: all setup configure build test test-fast safety demo bench check-fresh clean
+.PHONY: all setup configure build test test-fast safety demo bench regression check-fresh clean
 
 all: build
 
@@ -34,6 +34,13 @@ demo: build
 	@mkdir -p renders
 	$(BUILD_DIR)/src/cli/autopath run $(DEMO_SCENARIO) --controller $(DEMO_CONTROLLER) --out renders/demo \
 	  --video renders/demo.mp4
+
+# suites/regression.yaml on every core, videos of the failed cases, the review page in
+# renders/suites/regression/index.html; BASELINE=DIR diffs against an earlier run (README "Regression suites").
+REGRESSION_OUT ?= renders/suites/regression
+regression: build
+	$(BUILD_DIR)/src/cli/autopath suite run suites/regression.yaml --jobs $(JOBS) --video failed \
+	  --out $(REGRESSION_OUT) --junit $(REGRESSION_OUT)/junit.xml $(if $(BASELINE),--baseline $(BASELINE))
 
 bench: build
 	$(BUILD_DIR)/tests/bench/autopath_bench_plant

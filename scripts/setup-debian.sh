@@ -19,6 +19,9 @@ packages=(
   libplplot-dev plplot-driver-cairo     # the bench charts; the driver gives PLplot its pngcairo device
   libgtest-dev libgmock-dev libbenchmark-dev
   iproute2                              # `ip netns` for the DBW link test over a veth pair
+  slurm-wlm munge                       # suite runs as Slurm job arrays: scripts/slurm-local.sh's private cluster
+  chromium                              # the review page's test in headless Chromium (tests/suite/page_test.cc)
+  libxml2-utils                         # xmllint: the suite's JUnit XML against tests/suite/data/junit.xsd
 )
 
 if [ "${1:-}" = --list ]; then

@@ -10,3 +10,7 @@ add_dependencies(suite_run_test autopath)
 autopath_test(suite_page_test SOURCES page_test.cc DEPS nlohmann_json::nlohmann_json LABELS render)
 target_compile_definitions(suite_page_test PRIVATE AUTOPATH_BINARY="$<TARGET_FILE:autopath>")
 add_dependencies(suite_page_test autopath)
+
+autopath_test(suite_slurm_test SOURCES slurm_test.cc DEPS nlohmann_json::nlohmann_json LABELS closed_loop)
+target_compile_definitions(suite_slurm_test PRIVATE AUTOPATH_BINARY="$<TARGET_FILE:autopath>")
+add_dependencies(suite_slurm_test autopath)
