@@ -1,7 +1,9 @@
 // `autopath suite run SUITE [--jobs N] [--out DIR] [--video failed|all|none] [--junit FILE]
-// [--backend local|slurm] [--baseline DIR]`, `autopath suite diff OLD_DIR NEW_DIR`, and `autopath suite
+// [--backend local|slurm] [--baseline DIR]`, `autopath suite diff OLD_DIR NEW_DIR`, `autopath suite list
+// SUITE` (the cases and their command lines, nothing run), and `autopath suite
 // exec SUITE DIR INDEX [--video ...]`, the one case a Slurm task runs (not for users: the Slurm backend
 // writes it into its array script). The work is in src/suite (suite_runner.h, suite_diff.h).
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -86,6 +88,22 @@ void AddSuiteCommand(CLI::App& app, CommandFn* run) {
       WriteWholeFile(std::filesystem::path(dirs->second) / "diff.json", diff.dump(2) + "\n", "new");
       suite::WriteReviewPage(newer, diff, dirs->second);
       return diff["regressions"].get<int>() > 0 ? 1 : 0;
+    };
+  });
+
+  auto listed = std::make_shared<std::string>();
+  CLI::App* l = cmd->add_subcommand("list", "print a suite's cases and the command line that runs each, without running");
+  l->add_option("suite", *listed, "suite file")->required();
+  l->callback([listed, run] {
+    *run = [listed] {
+      const suite::Suite s = suite::LoadSuite(*listed);
+      for (const suite::Case& c : s.cases) {
+        std::string line = c.id + ":  autopath";
+        for (const std::string& arg : suite::CaseArguments(c, "renders/suites/" + s.name + "/" + c.id, "")) line += " " + arg;
+        std::printf("%s\n", line.c_str());
+      }
+      std::printf("suite %s: %zu cases\n", s.name.c_str(), s.cases.size());
+      return 0;
     };
   });
 

@@ -22,10 +22,11 @@ struct ProcessResult {
   std::string Describe() const;  // "exit 1", "killed by signal 9 (Killed)", "timed out after 600 s"
 };
 
-// Runs `program` (a path, or a name looked up in PATH) with `args`, stdout and stderr to the given files (created or truncated), waiting at
-// most `limit_s`. `while_waiting`, when set, is called about every 200 ms (the Slurm backend counts its
-// finished tasks there). Never throws for the child's failure (output files that cannot be opened
-// make it not started); throws std::runtime_error only if waitpid fails.
+// Runs `program` (a path, or a name looked up in PATH) with `args`, stdout and stderr to the given
+// files (created or truncated), waiting at most `limit_s`. `while_waiting`, when set, is called about
+// every 200 ms (the Slurm backend counts its finished tasks there). Never throws for the child's
+// failure (output files that cannot be opened leave it not started); throws std::runtime_error only
+// if waitpid fails.
 ProcessResult RunProcess(const std::string& program, const std::vector<std::string>& args,
                          const std::filesystem::path& stdout_file, const std::filesystem::path& stderr_file,
                          double limit_s, const std::function<void()>& while_waiting = {});

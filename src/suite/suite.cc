@@ -136,6 +136,11 @@ Suite LoadSuite(const std::string& path) {
             Case c{(name.empty() ? fs::path(sc).stem().string() : name) + "-" + ControllerLabel(ctl) + "-" + plant +
                        "-s" + std::to_string(seed),
                    sc, ctl, plant, seed, perturb, expect, limit};
+            if (c.id.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.+-") !=
+                std::string::npos) {
+              entry.Fail(name.empty() ? "scenarios" : "name",
+                         "case id '" + c.id + "' must be letters, digits and _ . + - only (it names a folder)");
+            }
             const auto [it, fresh] = seen.emplace(c.id, where);
             if (!fresh) {
               entry.Fail("scenarios", "case " + c.id + " is also made by the entry at " + it->second +

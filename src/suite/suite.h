@@ -16,8 +16,9 @@
 //    on the road; Table II limits are not judged there, an emergency stop may exceed them by design.
 //  - A metric threshold names a numeric key of metrics.json; one whose value is null in the run (no
 //    obstacle, so no clearance) fails the case: the threshold asked for a figure the run did not give.
-//  - Case ids are NAME-CONTROLLER-PLANT-sSEED (NAME: the entry's `name`, else the scenario file's stem);
-//    two cases with one id are refused at load time, since their outputs would share a folder.
+//  - Case ids are NAME-CONTROLLER-PLANT-sSEED (NAME: the entry's `name`, else the scenario file's stem),
+//    letters, digits and _ . + - only, since an id names the case's folder; two cases with one id are
+//    refused at load time, since their outputs would share a folder.
 #pragma once
 
 #include <cstdint>

@@ -22,6 +22,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "suite_files.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -162,13 +164,12 @@ const char* kChecks = R"((async () => {
 })())";
 
 TEST(ReviewPageInChromium, OneRowPerCaseAVideoThatPlaysAndNoConsoleError) {
-  const fs::path d = fs::temp_directory_path() / ("autopath_page_test_" + std::to_string(getpid()));
-  fs::remove_all(d);
+  const fs::path d = autopath::testing::TempDir("page");
   fs::create_directories(d / "profile");
   const fs::path out = d / "out";
-  const std::string cmd = kBinary + " suite run " + kData + "page.yaml --jobs 2 --video failed --out " + out.string() +
-                          " >" + (d / "log").string() + " 2>&1";
-  ASSERT_EQ(WEXITSTATUS(std::system(cmd.c_str())), 1) << "one case fails by design";
+  ASSERT_EQ(autopath::testing::Shell(kBinary + " suite run " + kData + "page.yaml --jobs 2 --video failed --out " +
+                                         out.string(), d / "log"), 1)
+      << "one case fails by design: " << autopath::testing::Slurp(d / "log");
   const nlohmann::json summary = nlohmann::json::parse(std::ifstream(out / "summary.json"));
   ASSERT_EQ(summary["total"], 2);
   ASSERT_EQ(summary["cases"][1]["video"], "video.mp4") << "the failed case was run again for its video";

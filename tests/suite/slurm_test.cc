@@ -15,29 +15,19 @@
 
 #include <nlohmann/json.hpp>
 
+#include "suite_files.h"
+
 namespace {
 
 namespace fs = std::filesystem;
+using autopath::testing::Shell;
+using autopath::testing::Slurp;
 
 const std::string kBinary = AUTOPATH_BINARY;
 const std::string kSource = AUTOPATH_SOURCE_DIR;
 
-std::string Slurp(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-int Shell(const std::string& command, const fs::path& log) {
-  const int status = std::system((command + " >" + log.string() + " 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 TEST(SuiteSlurm, SmokeAsAJobArrayMatchesTheLocalBackend) {
-  const fs::path d = fs::temp_directory_path() / ("autopath_slurm_test_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
+  const fs::path d = autopath::testing::TempDir("slurm");
   const std::string script = kSource + "/scripts/slurm-local.sh";
   if (Shell("bash " + script + " check", d / "check") != 0) {
     const std::string why = Slurp(d / "check");

@@ -18,34 +18,19 @@
 
 #include <nlohmann/json.hpp>
 
+#include "suite_files.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
+using autopath::testing::Shell;
+using autopath::testing::Slurp;
+using autopath::testing::TempDir;
 
 const std::string kBinary = AUTOPATH_BINARY;
 const std::string kSource = AUTOPATH_SOURCE_DIR;
 const std::string kData = kSource + "/tests/suite/data/";
-
-fs::path TempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("autopath_suite_run_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-std::string Slurp(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// The exit code of `command` run by the shell, its stdout and stderr to `log`.
-int Shell(const std::string& command, const fs::path& log) {
-  const int status = std::system((command + " >" + log.string() + " 2>&1").c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 nlohmann::json Summary(const fs::path& dir) { return nlohmann::json::parse(Slurp(dir / "summary.json")); }
 
@@ -170,6 +155,17 @@ TEST(SuiteRun, SameMetricsWhateverJobsAndDiffFlagsAnEditedRegression) {
   EXPECT_THAT(diff, HasSubstr("1 regressions"));
   EXPECT_THAT(diff, HasSubstr("REGRESSION  " + a["cases"][0]["id"].get<std::string>()));
   EXPECT_THAT(Slurp(d / "j2" / "index.html"), HasSubstr("id=\"diff-table\""));
+  fs::remove_all(d);
+}
+
+TEST(SuiteRun, ListPrintsEveryCaseAndItsCommandLine) {
+  const fs::path d = TempDir("list");
+  ASSERT_EQ(Shell(kBinary + " suite list " + kSource + "/suites/regression.yaml", d / "log"), 0);
+  const std::string out = Slurp(d / "log");
+  EXPECT_THAT(out, HasSubstr("suite regression: 72 cases"));  // 6 scenarios x 2 stacks x 2 plants x 3 seeds
+  EXPECT_THAT(out, HasSubstr("paper_b-lattice-mujoco-s3:  autopath run " + kSource +
+                             "/scenarios/paper_b.yaml --controller lattice --plant mujoco --seed 3 --out "
+                             "renders/suites/regression/paper_b-lattice-mujoco-s3\n"));
   fs::remove_all(d);
 }
 

@@ -17,31 +17,19 @@
 #include "suite/suite.h"
 #include "suite/suite_diff.h"
 #include "suite/summary.h"
+#include "suite_files.h"
 
 namespace autopath::suite {
 namespace {
 
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
-
-// A fresh folder under the build's temporary space, removed by the test.
-fs::path TempDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("autopath_suite_test_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using testing::Slurp;
+using testing::TempDir;
 
 fs::path Write(const fs::path& file, const std::string& text) {
   std::ofstream(file) << text;
   return file;
-}
-
-std::string Slurp(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 std::string LoadError(const std::string& yaml) {
@@ -107,6 +95,7 @@ TEST(SuiteLoad, IsAsStrictAsAScenarioFile) {
                         "    plants: [dbw]\n    seeds: [1]\n"),
               HasSubstr(":4: cases[0].plants[0]: must be one of {bicycle, mujoco}"));
   EXPECT_THAT(LoadError("cases: []\n"), HasSubstr("cases: must hold at least one entry"));
+  EXPECT_THAT(LoadError(entry + "    seeds: [1]\n    name: ../up\n"), HasSubstr("cases[0].name: case id '../up-autopath"));
 }
 
 ProcessResult Exited(int code) { return {true, code, 0, false, 1.0, ""}; }
