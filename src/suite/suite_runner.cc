@@ -181,6 +181,9 @@ int RunSuite(const Suite& suite, const RunOptions& o) {
   nlohmann::json baseline;
   if (!o.baseline.empty()) baseline = LoadSummary(o.baseline, "--baseline");
   fs::create_directories(o.out_dir);
+  // Refuse a JUnit file that cannot be written now, not after hours of cases (OutputFile checks the
+  // folder and removes its temporary).
+  if (!o.junit.empty()) OutputFile check(o.junit, "--junit");
   const auto start = Clock::now();
   std::fprintf(stderr, "suite %s: %zu cases, %d at a time on the %s backend, into %s\n", suite.name.c_str(),
                suite.cases.size(), o.jobs, o.backend == RunOptions::Backend::kLocal ? "local" : "slurm", o.out_dir.c_str());

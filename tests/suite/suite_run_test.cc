@@ -174,6 +174,10 @@ TEST(SuiteRun, ABadSuiteFileIsOneErrorAndExitTwo) {
   std::ofstream(d / "bad.yaml") << "cases:\n  - scenarios: [x.yaml]\n    controller: [autopath]\n";
   EXPECT_EQ(Shell(kBinary + " suite run " + (d / "bad.yaml").string(), d / "log"), 2);
   EXPECT_THAT(Slurp(d / "log"), HasSubstr("bad.yaml:2: cases[0].scenarios: 'x.yaml' names no scenario file"));
+  EXPECT_EQ(Shell(kBinary + " suite run " + kData + "failing.yaml --out " + (d / "out").string() + " --junit " +
+                      (d / "no" / "j.xml").string(), d / "log"), 2);
+  EXPECT_THAT(Slurp(d / "log"), HasSubstr("--junit"));
+  EXPECT_TRUE(fs::is_empty(d / "out")) << "refused before any case ran";
   EXPECT_EQ(Shell(kBinary + " suite diff " + d.string() + " " + d.string(), d / "log"), 2);
   EXPECT_THAT(Slurp(d / "log"), HasSubstr("no summary.json"));
   fs::remove_all(d);
