@@ -1,9 +1,9 @@
 # The nightly regression: every shipped scenario with both stacks of the paper (aUToPath:
 # controllers/autopath.yaml, and the lattice-only baseline: controllers/lattice.yaml) on the MuJoCo
 # Bolt and on the dynamic bicycle model, three seeds each (`make regression`). Schema: suites/README.md.
-# narrow_gap must end in a standstill; the others must reach their goal (scenarios/README.md says
-# which have no lattice solution: paper_b is expected to fail with the lattice stack, and a failing
-# case is what this suite is there to show).
+# narrow_gap must end in a standstill; the others must reach their goal. The lattice-only baseline is
+# expected to miss some where the paper says it does (paper_b has no lattice solution,
+# scenarios/README.md): those cases fail here on purpose, and the pass rate per stack shows it.
 description: every shipped scenario, both stacks, MuJoCo and the bicycle model, seeds 1-3
 wall_limit_s: 900
 cases:
