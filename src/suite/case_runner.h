@@ -3,7 +3,7 @@
 // (run_charts.h) and DIR/ID/case.json. The local backend calls this on several threads; a Slurm task
 // calls it for its one case (`autopath suite exec`), so both backends leave the same folder behind:
 //
-//   DIR/ID/metrics.json, trajectory.csv   what the run wrote (absent when it crashed or hung)
+//   DIR/ID/metrics.json, trajectory.csv, timing.csv   what the run wrote (absent when it crashed or hung)
 //   DIR/ID/stdout.txt, stderr.txt         the run's output, kept whatever happened
 //   DIR/ID/video.mp4                      when the video policy asked for one
 //   DIR/ID/*.png                          the charts, when there is a trajectory
