@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/markup.h"
 #include "plant/ackermann.h"
 #include "plant/longitudinal_controller.h"
 #include "plant/mujoco_errors.h"
@@ -33,21 +34,6 @@ std::string Num(double v) {
   std::ostringstream os;
   os << std::setprecision(10) << v;
   return os.str();
-}
-
-std::string XmlEscape(const std::string& s) {
-  std::string out;
-  for (char ch : s) {
-    switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += ch;
-    }
-  }
-  return out;
 }
 
 std::string Vec3(double x, double y, double z) { return Num(x) + " " + Num(y) + " " + Num(z); }
@@ -80,7 +66,7 @@ void Geom(std::ostringstream& os, const char* cls, const std::string& size, doub
 
 void ObstacleBody(std::ostringstream& os, const Obstacle& o, std::size_t index) {
   const double half_yaw = 0.5 * o.pose.yaw_rad;
-  os << "    <body name=\"obstacle/" << XmlEscape(o.id.empty() ? std::to_string(index) : o.id) << "\" pos=\""
+  os << "    <body name=\"obstacle/" << EscapeMarkup(o.id.empty() ? std::to_string(index) : o.id) << "\" pos=\""
      << Vec3(o.pose.x_m, o.pose.y_m, 0.0) << "\" quat=\"" << Num(std::cos(half_yaw)) << " 0 0 "
      << Num(std::sin(half_yaw)) << "\" childclass=\"item\">\n";
   const double r = o.radius_m, h = o.height_m, l = o.length_m, w = o.width_m;
@@ -135,7 +121,7 @@ void ObstacleBody(std::ostringstream& os, const Obstacle& o, std::size_t index) 
   os << "    </body>\n";
 }
 
-std::string Quote(const std::string& s) { return "\"" + XmlEscape(s) + "\""; }
+std::string Quote(const std::string& s) { return "\"" + EscapeMarkup(s) + "\""; }
 
 // MuJoCo's messages name the line in the included file as "Line number=N" (XML syntax errors) or
 // "line N" / "line = N" (model errors); the former is the more precise, so it is tried first.

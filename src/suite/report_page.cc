@@ -4,25 +4,11 @@
 #include <filesystem>
 #include <sstream>
 
+#include "common/markup.h"
 #include "common/output_file.h"
 
 namespace autopath::suite {
 namespace {
-
-std::string Html(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 std::string Fixed(const nlohmann::json& v, int digits) {
   if (!v.is_number()) return "";
@@ -83,47 +69,47 @@ void DiffSection(const nlohmann::json& diff, std::ostringstream& h) {
   h << "<table id=\"diff-table\"><thead><tr><th>case</th><th>what</th><th>before</th><th>now</th><th></th></tr></thead><tbody>\n";
   for (const nlohmann::json& c : diff["outcomes"]) {
     const bool bad = c["regression"].get<bool>();
-    h << "<tr class=\"" << (bad ? "regression" : "improvement") << "\"><td>" << Html(c["id"].get<std::string>())
+    h << "<tr class=\"" << (bad ? "regression" : "improvement") << "\"><td>" << EscapeMarkup(c["id"].get<std::string>())
       << "</td><td>outcome</td><td>" << c["old"].get<std::string>() << "</td><td>" << c["new"].get<std::string>()
       << "</td><td>" << (bad ? "regression" : "improvement") << "</td></tr>\n";
   }
   for (const nlohmann::json& m : diff["moved"]) {
     const bool bad = m["regression"].get<bool>();
     const std::string what = !m["judged"].get<bool>() ? "timing, not judged" : bad ? "regression" : "improvement";
-    h << "<tr class=\"" << (bad ? "regression" : "improvement") << "\"><td>" << Html(m["id"].get<std::string>())
-      << "</td><td>" << Html(m["metric"].get<std::string>()) << "</td><td>" << Fixed(m["old"], 3) << "</td><td>"
+    h << "<tr class=\"" << (bad ? "regression" : "improvement") << "\"><td>" << EscapeMarkup(m["id"].get<std::string>())
+      << "</td><td>" << EscapeMarkup(m["metric"].get<std::string>()) << "</td><td>" << Fixed(m["old"], 3) << "</td><td>"
       << Fixed(m["new"], 3) << "</td><td>" << what << " (tolerance "
       << Fixed(m["tolerance"], 3) << ")</td></tr>\n";
   }
-  for (const nlohmann::json& id : diff["added"]) h << "<tr><td>" << Html(id.get<std::string>()) << "</td><td>added</td><td></td><td></td><td></td></tr>\n";
-  for (const nlohmann::json& id : diff["removed"]) h << "<tr><td>" << Html(id.get<std::string>()) << "</td><td>removed</td><td></td><td></td><td></td></tr>\n";
+  for (const nlohmann::json& id : diff["added"]) h << "<tr><td>" << EscapeMarkup(id.get<std::string>()) << "</td><td>added</td><td></td><td></td><td></td></tr>\n";
+  for (const nlohmann::json& id : diff["removed"]) h << "<tr><td>" << EscapeMarkup(id.get<std::string>()) << "</td><td>removed</td><td></td><td></td><td></td></tr>\n";
   h << "</tbody></table>\n";
 }
 
 void CaseSection(const nlohmann::json& c, std::ostringstream& h) {
   const std::string id = c["id"].get<std::string>();
   const bool passed = c["passed"].get<bool>();
-  h << "<section class=\"case\" id=\"case-" << Html(id) << "\" data-outcome=\"" << (passed ? "pass" : "fail") << "\">\n"
-    << "<h2>" << Html(id) << " &mdash; " << (passed ? "pass" : "FAIL") << "</h2>\n<p>" << Html(c["scenario"].get<std::string>())
-    << ", " << Html(c["controller"].get<std::string>()) << " on " << Html(c["plant"].get<std::string>()) << ", seed "
-    << c["seed"].get<std::uint64_t>() << ", expect " << c["expect"].get<std::string>() << "; " << Html(c["process"].get<std::string>());
-  if (!passed) h << "<br><b>why:</b> " << Html(c["reason"].get<std::string>());
+  h << "<section class=\"case\" id=\"case-" << EscapeMarkup(id) << "\" data-outcome=\"" << (passed ? "pass" : "fail") << "\">\n"
+    << "<h2>" << EscapeMarkup(id) << " &mdash; " << (passed ? "pass" : "FAIL") << "</h2>\n<p>" << EscapeMarkup(c["scenario"].get<std::string>())
+    << ", " << EscapeMarkup(c["controller"].get<std::string>()) << " on " << EscapeMarkup(c["plant"].get<std::string>()) << ", seed "
+    << c["seed"].get<std::uint64_t>() << ", expect " << c["expect"].get<std::string>() << "; " << EscapeMarkup(c["process"].get<std::string>());
+  if (!passed) h << "<br><b>why:</b> " << EscapeMarkup(c["reason"].get<std::string>());
   h << "</p>\n";
   if (!c["video"].get<std::string>().empty()) {
-    h << "<video class=\"run\" controls muted preload=\"auto\" src=\"" << Html(id + "/" + c["video"].get<std::string>())
+    h << "<video class=\"run\" controls muted preload=\"auto\" src=\"" << EscapeMarkup(id + "/" + c["video"].get<std::string>())
       << "\" data-sim-time=\"" << Fixed(Metric(c, "sim_time_s"), 3) << "\"></video>\n";
   }
   for (const nlohmann::json& png : c["charts"]) {
-    h << "<img class=\"chart\" alt=\"" << Html(png.get<std::string>()) << "\" src=\"" << Html(id + "/" + png.get<std::string>()) << "\">\n";
+    h << "<img class=\"chart\" alt=\"" << EscapeMarkup(png.get<std::string>()) << "\" src=\"" << EscapeMarkup(id + "/" + png.get<std::string>()) << "\">\n";
   }
   if (c["metrics"].is_object()) {
     h << "<details><summary>metrics</summary><table>";
-    for (const auto& [k, v] : c["metrics"].items()) h << "<tr><td>" << Html(k) << "</td><td>" << Html(v.dump()) << "</td></tr>";
-    for (const auto& [k, v] : c["timing"].items()) h << "<tr><td>" << Html(k) << " (wall clock)</td><td>" << Html(v.dump()) << "</td></tr>";
+    for (const auto& [k, v] : c["metrics"].items()) h << "<tr><td>" << EscapeMarkup(k) << "</td><td>" << EscapeMarkup(v.dump()) << "</td></tr>";
+    for (const auto& [k, v] : c["timing"].items()) h << "<tr><td>" << EscapeMarkup(k) << " (wall clock)</td><td>" << EscapeMarkup(v.dump()) << "</td></tr>";
     h << "</table></details>\n";
   }
   if (!c["stderr_tail"].get<std::string>().empty()) {
-    h << "<details open><summary>stderr (end)</summary><pre>" << Html(c["stderr_tail"].get<std::string>()) << "</pre></details>\n";
+    h << "<details open><summary>stderr (end)</summary><pre>" << EscapeMarkup(c["stderr_tail"].get<std::string>()) << "</pre></details>\n";
   }
   h << "</section>\n";
 }
@@ -134,14 +120,14 @@ void WriteReviewPage(const nlohmann::json& summary, const nlohmann::json& diff, 
   std::ostringstream h;
   const std::string name = summary["suite"].get<std::string>();
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><link rel=\"icon\" href=\"data:,\">"
-    << "<title>suite " << Html(name) << "</title>\n<style>" << kStyle << "</style></head><body>\n"
-    << "<h1>Suite " << Html(name) << "</h1>\n<p>" << Html(summary["description"].get<std::string>()) << "</p>\n<p id=\"totals\">"
+    << "<title>suite " << EscapeMarkup(name) << "</title>\n<style>" << kStyle << "</style></head><body>\n"
+    << "<h1>Suite " << EscapeMarkup(name) << "</h1>\n<p>" << EscapeMarkup(summary["description"].get<std::string>()) << "</p>\n<p id=\"totals\">"
     << summary["passed"].get<int>() << " of " << summary["total"].get<int>() << " cases passed; "
-    << Html(summary["backend"].get<std::string>()) << " backend, " << summary["jobs"].get<int>() << " jobs, "
+    << EscapeMarkup(summary["backend"].get<std::string>()) << " backend, " << summary["jobs"].get<int>() << " jobs, "
     << Fixed(summary["wall_s"], 1) << " s wall.</p>\n";
   h << "<table id=\"groups\"><thead><tr><th>controller</th><th>plant</th><th>passed</th></tr></thead><tbody>\n";
   for (const nlohmann::json& g : summary["groups"]) {
-    h << "<tr><td>" << Html(g["controller"].get<std::string>()) << "</td><td>" << Html(g["plant"].get<std::string>())
+    h << "<tr><td>" << EscapeMarkup(g["controller"].get<std::string>()) << "</td><td>" << EscapeMarkup(g["plant"].get<std::string>())
       << "</td><td>" << g["passed"].get<int>() << "/" << g["cases"].get<int>() << "</td></tr>\n";
   }
   h << "</tbody></table>\n";
@@ -157,13 +143,13 @@ void WriteReviewPage(const nlohmann::json& summary, const nlohmann::json& diff, 
     const nlohmann::json& solve = c["timing"]["solve_time_ms"];
     const nlohmann::json end = Metric(c, "end_reason");
     h << "<tr class=\"" << (passed ? "pass" : "fail") << "\" data-outcome=\"" << (passed ? "pass" : "fail")
-      << "\"><td><a href=\"#case-" << Html(id) << "\">" << Html(id) << "</a></td><td>" << (passed ? "pass" : "FAIL")
-      << "</td><td>" << Html(c["scenario"].get<std::string>()) << "</td><td>" << Html(c["controller"].get<std::string>())
-      << "</td><td>" << Html(c["plant"].get<std::string>()) << "</td>" << NumberCell(c["seed"], 0)
+      << "\"><td><a href=\"#case-" << EscapeMarkup(id) << "\">" << EscapeMarkup(id) << "</a></td><td>" << (passed ? "pass" : "FAIL")
+      << "</td><td>" << EscapeMarkup(c["scenario"].get<std::string>()) << "</td><td>" << EscapeMarkup(c["controller"].get<std::string>())
+      << "</td><td>" << EscapeMarkup(c["plant"].get<std::string>()) << "</td>" << NumberCell(c["seed"], 0)
       << NumberCell(Metric(c, "sim_time_s"), 1) << NumberCell(Metric(c, "min_obstacle_distance_m"), 2)
       << NumberCell(Metric(c, "max_long_jerk_mps3"), 2) << NumberCell(Metric(c, "max_lat_accel_mps2"), 2)
       << NumberCell(solve.is_object() ? solve["p95"] : nlohmann::json(), 1) << "<td>"
-      << Html(passed ? (end.is_string() ? end.get<std::string>() : "") : c["reason"].get<std::string>()) << "</td></tr>\n";
+      << EscapeMarkup(passed ? (end.is_string() ? end.get<std::string>() : "") : c["reason"].get<std::string>()) << "</td></tr>\n";
   }
   h << "</tbody></table>\n";
   for (const nlohmann::json& c : summary["cases"]) CaseSection(c, h);
