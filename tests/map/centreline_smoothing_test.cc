@@ -63,7 +63,9 @@ TEST(SmoothCentrelines, SpreadsAKinkAndKeepsTheEndsOfALaneThatLeadsNowhere) {
   double shift = 0.0, total_turn = 0.0;
   for (int k = 0; k < map.lanes[lane].num_points; ++k) {
     shift = std::max(shift, (At(map, lane, k) - At(before, lane, k)).norm());
-    if (k > 0) EXPECT_NEAR(map.point(lane, k).s_m - map.point(lane, k - 1).s_m, (At(map, lane, k) - At(map, lane, k - 1)).norm(), 1e-12);
+    if (k > 0) {
+      EXPECT_NEAR(map.point(lane, k).s_m - map.point(lane, k - 1).s_m, (At(map, lane, k) - At(map, lane, k - 1)).norm(), 1e-12);
+    }
   }
   for (int k = 1; k < map.lanes[lane].num_points; ++k) total_turn += WrapAngle(map.point(lane, k).pose.yaw_rad - map.point(lane, k - 1).pose.yaw_rad);
   EXPECT_GT(shift, 0.05);   // it did move the corner
