@@ -1,6 +1,6 @@
 <!-- Roadway items that scenarios place, as default classes: MujocoPlant writes one static body per
      autopath::Obstacle at its pose and gives each geom its size from the obstacle (radius/height for
-     the cylinders, length/width/height for the boxes). The collision geom of each item is exactly the
+     the cylinders, length/width/height for the boxes, a mesh asset per convex piece for a polygon). The collision geom of each item is exactly the
      obstacle's footprint shape (class *_collision); the others are looks only. Sizes in the
      comments are the typical ones a scenario would use. -->
 <mujoco model="autopath_items">
@@ -12,6 +12,7 @@
     <material name="item_sign" rgba="0.8 0.05 0.05 1" emission="0.1"/>
     <material name="item_car_paint" rgba="0.15 0.3 0.6 1" specular="0.6" reflectance="0.1"/>
     <material name="item_car_glass" rgba="0.08 0.1 0.14 1" specular="0.9"/>
+    <material name="item_concrete" rgba="0.68 0.66 0.62 1" specular="0.1"/>
   </asset>
   <default>
     <default class="item">
@@ -43,6 +44,12 @@
       <default class="parked_car_body"><geom type="box" material="item_car_paint" contype="0" conaffinity="0" group="1"/></default>
       <default class="parked_car_cabin"><geom type="box" material="item_car_glass" contype="0" conaffinity="0" group="1"/></default>
       <default class="parked_car_wheel"><geom type="cylinder" material="item_black" contype="0" conaffinity="0" group="1" zaxis="0 1 0"/></default>
+      <!-- Pillar, post or bollard (CommonRoad's circle obstacles): a plain concrete cylinder. -->
+      <default class="pillar_collision"><geom type="cylinder" material="item_concrete"/></default>
+      <!-- Polygon item (a wall, a building, a kerbed island: CommonRoad's polygon obstacles): one prism
+           mesh per convex piece of its outline, from the ground to its height; the pieces tile the
+           outline exactly, so the solid is the polygon's prism (src/common/polygon.h). -->
+      <default class="polygon_collision"><geom type="mesh" material="item_concrete"/></default>
     </default>
   </default>
 </mujoco>

@@ -14,5 +14,6 @@ using CommandFn = std::function<int()>;
 
 void AddRunCommand(CLI::App& app, CommandFn* run);
 void AddValidateCommand(CLI::App& app, CommandFn* run);
+void AddImportCommand(CLI::App& app, CommandFn* run);
 
 }  // namespace autopath::cli

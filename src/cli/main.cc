@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   autopath::cli::AddDbwRunOptions(app);
   autopath::cli::AddEmulateVehicleCommand(app, &run);
   autopath::cli::AddValidateCommand(app, &run);
+  autopath::cli::AddImportCommand(app, &run);
   autopath::cli::AddBenchCommand(app, &run);
   autopath::cli::AddStudyCommands(*app.get_subcommand("bench"), &run);
   autopath::cli::AddPlotPlanCommand(app, &run);

@@ -151,8 +151,14 @@ int PlotPlan(const PlotArgs& args) {
   }
   cairo_set_dash(cr, nullptr, 0, 0.0);
   for (const Obstacle& o : sc.obstacles) {
-    if (ShapeOf(o.kind) == ObstacleShape::kCylinder) Dot(cr, v, o.pose.position(), o.radius_m * scale);
-    else Rectangle(cr, v, o.pose, 0.0, o.length_m, o.width_m);
+    if (ShapeOf(o.kind) == ObstacleShape::kCylinder) {
+      Dot(cr, v, o.pose.position(), o.radius_m * scale);
+    } else if (ShapeOf(o.kind) == ObstacleShape::kPolygon) {
+      Polyline(cr, v, ToWorld(o, o.outline));
+      cairo_close_path(cr);
+    } else {
+      Rectangle(cr, v, o.pose, 0.0, o.length_m, o.width_m);
+    }
     SetColour(cr, 0xf08c00);
     cairo_fill(cr);
   }

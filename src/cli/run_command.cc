@@ -1,5 +1,8 @@
-// `autopath run SCENARIO [--controller NAME] [--plant mujoco|bicycle] [--seed N] [--out DIR]
-// [--video FILE ...]` (the video flags: render/recorder_args.h) and `autopath validate FILE`.
+// `autopath run SCENARIO [--planning-problem ID] [--controller NAME] [--plant mujoco|bicycle] [--seed N]
+// [--out DIR] [--video FILE ...]` (the video flags: render/recorder_args.h), `autopath validate FILE
+// [--planning-problem ID]` and `autopath import FILE.xml --out FILE.yaml [--planning-problem ID]`.
+// SCENARIO is a YAML scenario or a CommonRoad file (.xml); what a CommonRoad import could not honour
+// (its dynamic obstacles, a goal the planners cannot reach) is printed on stderr, one line each.
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -10,8 +13,10 @@
 #include "cli/data_paths.h"
 #include "cli/plant_factory.h"
 #include "common/input_error.h"
+#include "common/output_file.h"
 #include "config/controller_loader.h"
 #include "config/scenario_loader.h"
+#include "config/scenario_writer.h"
 #include "render/recorder_args.h"
 #include "sim/run_output.h"
 #include "sim/runner.h"
@@ -22,6 +27,7 @@ namespace {
 
 struct RunArgs {
   std::string scenario;
+  std::optional<std::string> planning_problem;
   std::string controller = "autopath";
   std::string plant = "mujoco";
   std::optional<std::uint64_t> seed;
@@ -29,8 +35,19 @@ struct RunArgs {
   render::RecorderArgs video;
 };
 
+config::ScenarioOptions Options(const std::optional<std::string>& planning_problem) {
+  config::ScenarioOptions options;
+  options.planning_problem = planning_problem;
+  return options;
+}
+
+void PrintNotes(const std::string& file, const scenario::Scenario& sc) {
+  for (const std::string& note : sc.notes) std::fprintf(stderr, "autopath: note: %s: %s\n", file.c_str(), note.c_str());
+}
+
 int Run(const RunArgs& args) {
-  scenario::Scenario sc = config::LoadScenario(args.scenario);
+  scenario::Scenario sc = config::LoadScenario(args.scenario, Options(args.planning_problem));
+  PrintNotes(args.scenario, sc);
   if (args.seed) sc.seed = *args.seed;
   const control::ControllerConfig controller_config = config::LoadControllerConfig(ResolveController(args.controller));
   const sim::World world(sc);
@@ -61,7 +78,8 @@ int Run(const RunArgs& args) {
 void AddRunCommand(CLI::App& app, CommandFn* run) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* cmd = app.add_subcommand("run", "drive a scenario in closed loop, headless");
-  cmd->add_option("scenario", args->scenario, "scenario file (scenarios/*.yaml)")->required();
+  cmd->add_option("scenario", args->scenario, "scenario file (scenarios/*.yaml), or a CommonRoad scenario (.xml)")->required();
+  cmd->add_option("--planning-problem", args->planning_problem, "a CommonRoad file's planning problem, by id (default: its first)");
   cmd->add_option("--controller", args->controller, "controller stack: a name in controllers/ or a file")
       ->capture_default_str();
   cmd->add_option("--plant", args->plant, "vehicle plant")->check(CLI::IsMember(PlantNames()))->capture_default_str();
@@ -80,14 +98,52 @@ void AddRunCommand(CLI::App& app, CommandFn* run) {
 
 void AddValidateCommand(CLI::App& app, CommandFn* run) {
   auto file = std::make_shared<std::string>();
-  CLI::App* cmd = app.add_subcommand("validate", "check a scenario file without running it");
+  auto problem = std::make_shared<std::optional<std::string>>();
+  CLI::App* cmd = app.add_subcommand("validate", "check a scenario file (YAML or CommonRoad) without running it");
   cmd->add_option("file", *file, "scenario file")->required();
-  cmd->callback([file, run] {
-    *run = [file] {
-      const scenario::Scenario sc = config::LoadScenario(*file);
+  cmd->add_option("--planning-problem", *problem, "a CommonRoad file's planning problem, by id (default: its first)");
+  cmd->callback([file, problem, run] {
+    *run = [file, problem] {
+      const scenario::Scenario sc = config::LoadScenario(*file, Options(*problem));
+      PrintNotes(*file, sc);
       const map::RoadMap map = sim::BuildMap(sc);
-      std::printf("%s: valid (%zu lanes, %zu map points, %zu obstacles)\n", file->c_str(), map.lanes.size(),
-                  map.points.size(), sc.obstacles.size());
+      std::printf("%s: valid (%zu lanes, %zu map points, %zu obstacles", file->c_str(), map.lanes.size(), map.points.size(),
+                  sc.obstacles.size());
+      if (!sc.planning_problem.empty()) std::printf(", planning problem %s", sc.planning_problem.c_str());
+      if (!sc.ignored_dynamic_obstacles.empty()) {
+        std::string ids;
+        for (const std::string& id : sc.ignored_dynamic_obstacles) ids += (ids.empty() ? "" : ", ") + id;
+        std::printf(", dynamic obstacles ignored: %s", ids.c_str());
+      }
+      std::printf(")\n");
+      return 0;
+    };
+  });
+}
+
+void AddImportCommand(CLI::App& app, CommandFn* run) {
+  struct ImportArgs {
+    std::string file;
+    std::string out;
+    std::optional<std::string> planning_problem;
+  };
+  auto args = std::make_shared<ImportArgs>();
+  CLI::App* cmd = app.add_subcommand("import", "write a CommonRoad scenario (.xml) as a YAML scenario file");
+  cmd->add_option("file", args->file, "CommonRoad scenario file (2018b or 2020a)")->required();
+  cmd->add_option("--out", args->out, "the YAML scenario to write (its map refers to the CommonRoad file)")->required();
+  cmd->add_option("--planning-problem", args->planning_problem, "the planning problem, by id (default: the file's first)");
+  cmd->callback([args, run] {
+    *run = [args] {
+      if (!config::IsCommonRoadFile(args->file)) {
+        throw InputError(args->file, 0, "file", "import reads CommonRoad scenario files (.xml)");
+      }
+      scenario::Scenario sc = config::LoadScenario(args->file, Options(args->planning_problem));
+      PrintNotes(args->file, sc);
+      sim::BuildMap(sc);   // the map file the YAML refers to must load
+      const std::string yaml = config::ScenarioToYaml(sc, args->out, "Imported by `autopath import " + args->file + "`.");
+      WriteWholeFile(args->out, yaml, "--out");
+      std::printf("%s: wrote %s (planning problem %s, %zu obstacles)\n", args->file.c_str(), args->out.c_str(),
+                  sc.planning_problem.c_str(), sc.obstacles.size());
       return 0;
     };
   });

@@ -1,6 +1,6 @@
 // The vehicle's collision model (issue 4, item 4): the Bolt EUV's footprint rectangle (its real length
-// and width, from VehicleParams) against the roadway items (cylinders for barrels and cones, boxes for
-// barricades, signs and parked cars), in exact planar geometry. Poses are rear-axle poses; the footprint's centre is
+// and width, from VehicleParams) against the roadway items (cylinders for barrels, cones and pillars,
+// boxes for barricades, signs and parked cars, convex pieces for polygon items), in exact planar geometry. Poses are rear-axle poses; the footprint's centre is
 // rear_axle_to_centre_m() ahead of the rear axle.
 //
 // Choices:
@@ -13,8 +13,12 @@
 //   so the margin is exact along the sides and slightly conservative at the corners); distance queries
 //   use the real footprint, so the runner's metrics measure what the car touches. Touching counts as
 //   in collision.
-// - No broad-phase tree: a bounding-circle test per obstacle skips those that cannot meet or beat the
-//   nearest so far; with 256 obstacles a pose check takes about 0.2 us and a distance 2 us, with
+// - A polygon item is the union of its convex pieces (common/polygon.h), each checked as a shape of
+//   its own: apart, the smallest distance over the pieces is the polygon's; overlapping, the reported
+//   depth is the deepest into one piece, which is negative (in collision) but may be smaller than the
+//   union's penetration depth where the footprint straddles two pieces.
+// - No broad-phase tree: a bounding-circle and a bounding-box test per shape skip those that cannot
+//   meet or beat the nearest so far; with 256 obstacles a pose check takes about 0.2 us and a distance 2 us, with
 //   FCL's AABB tree 3 and 100 us (tests/collision/collision_bench.cc). Scenarios hold tens.
 // - Counters report how many poses were checked; the planners report them per plan.
 // Not thread-safe (the counter is mutable state).
@@ -83,11 +87,14 @@ class CollisionChecker {
   const VehicleParams& vehicle() const { return vehicle_; }
 
  private:
-  // An obstacle as a planar shape, with the radius of a circle about its centre that holds it.
+  // An obstacle (or one convex piece of a polygon item) as a planar shape, with the radius of a circle
+  // about its centre and the axis-aligned box that hold it.
   struct Placed {
-    std::variant<Circle, Rectangle> shape;
+    std::variant<Circle, Rectangle, ConvexPolygon> shape;
     Vec2 centre;
     double reach_m = 0.0;
+    Vec2 box_min, box_max;
+    int obstacle = -1;               // index into obstacles_
   };
 
   // The footprint at rear-axle pose `pose`, grown by `margin_m` on every side.
@@ -96,7 +103,7 @@ class CollisionChecker {
   VehicleParams vehicle_;
   CollisionConfig config_;
   std::vector<Obstacle> obstacles_;
-  std::vector<Placed> placed_;       // obstacles_ in the same order
+  std::vector<Placed> placed_;       // obstacles_ in the same order, a polygon item's pieces in a row
   mutable std::int64_t pose_checks_ = 0;
 };
 

@@ -1,5 +1,5 @@
 // The collision model's planar shapes and their exact signed distances: oriented rectangles (the
-// footprint; boxes) and circles (cylinders). Signed distance is the distance between the shapes when
+// footprint; boxes), circles (cylinders) and convex polygons (the pieces of a polygon item). Signed distance is the distance between the shapes when
 // they are apart and minus the penetration depth (the length of the shortest translation that
 // separates them) when they overlap; 0 when they touch.
 //
@@ -17,7 +17,13 @@
 //   along an edge normal of one of them) and is positive exactly when they are apart. When apart, the
 //   distance is the smallest from a corner of one to the other rectangle (the closest points of two
 //   disjoint convex polygons include a vertex of one).
+// - Rectangle to convex polygon: the same two steps over the rectangle's two axes and the polygon's
+//   edge normals; apart, the smallest of the rectangle's corners to the polygon's edges and the
+//   polygon's vertices to the rectangle (issue 13, item 4).
 #pragma once
+
+#include <vector>
+
 
 #include "common/geometry.h"
 
@@ -42,12 +48,19 @@ struct Rectangle {
   double circumradius_m() const;
 };
 
+// Counter-clockwise and convex (common/polygon.h's pieces), three or more vertices.
+struct ConvexPolygon {
+  std::vector<Vec2> vertices;
+};
+
 double SignedDistance(const Rectangle& a, const Circle& b);
 double SignedDistance(const Rectangle& a, const Rectangle& b);
+double SignedDistance(const Rectangle& a, const ConvexPolygon& b);
 
 // A lower bound of SignedDistance with the same sign, equal to it whenever the shapes meet, and
 // cheaper for two rectangles (the separating-axis gap alone): for "do they meet" tests.
 double Separation(const Rectangle& a, const Circle& b);
 double Separation(const Rectangle& a, const Rectangle& b);
+double Separation(const Rectangle& a, const ConvexPolygon& b);
 
 }  // namespace autopath::collision

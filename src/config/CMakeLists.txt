@@ -1,6 +1,7 @@
 autopath_module(config
-  SOURCES yaml_reader.cc scenario_loader.cc
-  PUBLIC_DEPS autopath::common autopath::scenario yaml-cpp)
+  SOURCES yaml_reader.cc scenario_loader.cc scenario_writer.cc
+  PUBLIC_DEPS autopath::common autopath::scenario yaml-cpp
+  PRIVATE_DEPS autopath::commonroad)
 # The drive-by-wire vehicle loader (owned with src/dbw): its own target so config does not pull in dbw.
 autopath_module(dbw_config
   SOURCES dbw_vehicle_loader.cc

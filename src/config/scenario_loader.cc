@@ -4,7 +4,10 @@
 #include <filesystem>
 #include <map>
 #include <set>
+#include <stdexcept>
 
+#include "common/polygon.h"
+#include "commonroad/commonroad_scenario.h"
 #include "config/yaml_reader.h"
 
 namespace autopath::config {
@@ -19,7 +22,8 @@ const std::map<std::string, LineType> kLineTypes = {
 const std::map<std::string, ObstacleKind> kObstacleKinds = {
     {"barrel", ObstacleKind::kBarrel},       {"cone", ObstacleKind::kCone},
     {"barricade", ObstacleKind::kBarricade}, {"sign", ObstacleKind::kSign},
-    {"parked_car", ObstacleKind::kParkedCar}};
+    {"parked_car", ObstacleKind::kParkedCar}, {"pillar", ObstacleKind::kPillar},
+    {"polygon", ObstacleKind::kPolygon}};
 
 // Default sizes of the roadway items, used when a scenario leaves a size out.
 struct ItemSize {
@@ -32,6 +36,8 @@ ItemSize DefaultSize(ObstacleKind kind) {
     case ObstacleKind::kBarricade: return {0.0, 0.40, 2.40, 1.00}; // type III barricade, across the road
     case ObstacleKind::kSign: return {0.0, 0.30, 0.75, 2.10};      // portable sign on its stand
     case ObstacleKind::kParkedCar: return {0.0, 4.50, 1.85, 1.50};
+    case ObstacleKind::kPillar: return {0.25, 0.0, 0.0, 1.00};       // a bollard or post
+    case ObstacleKind::kPolygon: return {0.0, 0.0, 0.0, 1.00};       // a wall; its outline is always given
   }
   return {};
 }
@@ -103,9 +109,15 @@ scenario::RoadSpec ReadRoad(YamlMap m) {
 
 scenario::MapFile ReadMapFile(YamlMap m, const std::filesystem::path& folder) {
   scenario::MapFile map;
-  const std::string rel = m.GetString("lanelet2");
+  if (m.Has("lanelet2") == m.Has("commonroad")) m.Fail("lanelet2", "exactly one of 'lanelet2' and 'commonroad' must be given");
+  const char* key = m.Has("lanelet2") ? "lanelet2" : "commonroad";
+  if (m.Has("commonroad")) map.format = scenario::MapFile::Format::kCommonRoad;
+  const std::string rel = m.GetString(key);
   map.path = (folder / rel).lexically_normal().string();
-  if (!std::filesystem::exists(map.path)) m.Fail("lanelet2", "map file not found: " + map.path);
+  if (!std::filesystem::exists(map.path)) m.Fail(key, "map file not found: " + map.path);
+  if (map.format == scenario::MapFile::Format::kCommonRoad && m.Has("origin")) {
+    m.Fail("origin", "a CommonRoad lanelet network has its own local frame: 'origin' is for Lanelet2 maps");
+  }
   if (std::optional<YamlMap> o = m.OptionalChild("origin")) {
     map.origin_lat_deg = o->GetDouble("lat_deg", Range::Closed(-90.0, 90.0));
     map.origin_lon_deg = o->GetDouble("lon_deg", Range::Closed(-180.0, 180.0));
@@ -115,13 +127,31 @@ scenario::MapFile ReadMapFile(YamlMap m, const std::filesystem::path& folder) {
   return map;
 }
 
+std::vector<Vec2> ReadPoints(YamlMap& m, const std::string& key) {
+  std::vector<Vec2> points;
+  for (const auto& [x, y] : m.GetPairList(key, kCoordinate)) points.emplace_back(x, y);
+  return points;
+}
+
 Obstacle ReadObstacle(YamlMap& m) {
-  Obstacle o;
-  o.id = m.GetString("id");
-  o.kind = m.GetEnum("kind", kObstacleKinds);
-  o.pose = ReadPose(m);
-  const ItemSize size = DefaultSize(o.kind);
+  const std::string id = m.GetString("id");
+  const ObstacleKind kind = m.GetEnum("kind", kObstacleKinds);
+  const ItemSize size = DefaultSize(kind);
   const Range kSize = Range::Closed(0.02, 30.0);
+  if (kind == ObstacleKind::kPolygon) {
+    const std::vector<Vec2> points = ReadPoints(m, "points");
+    const double height = m.GetDoubleOr("height_m", size.height_m, kSize);
+    m.Finish();   // a pose or a size on a polygon is an unknown key: its points say where it is
+    try {
+      return MakePolygonObstacle(id, points, height);
+    } catch (const std::invalid_argument& e) {
+      m.Fail("points", std::string("the polygon ") + e.what());
+    }
+  }
+  Obstacle o;
+  o.id = id;
+  o.kind = kind;
+  o.pose = ReadPose(m);
   o.height_m = m.GetDoubleOr("height_m", size.height_m, kSize);
   if (ShapeOf(o.kind) == ObstacleShape::kCylinder) {
     o.radius_m = m.GetDoubleOr("radius_m", size.radius_m, kSize);
@@ -133,7 +163,61 @@ Obstacle ReadObstacle(YamlMap& m) {
   return o;
 }
 
+scenario::GoalArea ReadArea(YamlMap& m) {
+  scenario::GoalArea a;
+  a.shape = m.GetEnum("shape", std::map<std::string, scenario::GoalArea::Shape>{{"rectangle", scenario::GoalArea::Shape::kRectangle},
+                                                                               {"circle", scenario::GoalArea::Shape::kCircle},
+                                                                               {"polygon", scenario::GoalArea::Shape::kPolygon}});
+  const Range kSize = Range{0.0, 1e4, true, false};
+  switch (a.shape) {
+    case scenario::GoalArea::Shape::kRectangle:
+      a.pose = ReadPose(m);
+      a.length_m = m.GetDouble("length_m", kSize);
+      a.width_m = m.GetDouble("width_m", kSize);
+      break;
+    case scenario::GoalArea::Shape::kCircle:
+      a.pose = {m.GetDouble("x_m", kCoordinate), m.GetDouble("y_m", kCoordinate), 0.0};
+      a.radius_m = m.GetDouble("radius_m", kSize);
+      break;
+    case scenario::GoalArea::Shape::kPolygon: {
+      const std::vector<Vec2> points = ReadPoints(m, "points");
+      a.lanelet = m.GetStringOr("lanelet", "");
+      try {
+        a.points = NormalizedPolygon(points);
+      } catch (const std::invalid_argument& e) {
+        m.Fail("points", std::string("the polygon ") + e.what());
+      }
+      break;
+    }
+  }
+  m.Finish();
+  return a;
+}
+
+scenario::GoalState ReadGoalState(YamlMap& m) {
+  scenario::GoalState s;
+  if (m.Has("areas")) {
+    for (YamlMap& a : m.ChildList("areas")) s.areas.push_back(ReadArea(a));
+    if (s.areas.empty()) m.Fail("areas", "must hold at least one area (leave the key out for anywhere)");
+  }
+  auto interval = [&](const char* key, const Range& range) -> std::optional<scenario::Interval> {
+    if (!m.Has(key)) return std::nullopt;
+    const auto [lo, hi] = m.GetInterval(key, range);
+    return scenario::Interval{lo, hi};
+  };
+  s.orientation_rad = interval("orientation_rad", kYaw);
+  if (s.orientation_rad && s.orientation_rad->hi - s.orientation_rad->lo >= 2.0 * M_PI) {
+    m.Fail("orientation_rad", "must span less than a whole turn");
+  }
+  s.speed_mps = interval("speed_mps", Range::Closed(0.0, 40.0));
+  s.time_s = interval("time_s", Range::Closed(0.0, 3600.0));
+  m.Finish();
+  return s;
+}
+
 }  // namespace
+
+bool IsCommonRoadFile(const std::string& path) { return std::filesystem::path(path).extension() == ".xml"; }
 
 scenario::Scenario LoadScenarioFromString(const std::string& text, const std::string& file_label) {
   YamlMap root = YamlMap::LoadString(text, file_label);
@@ -169,6 +253,11 @@ scenario::Scenario LoadScenarioFromString(const std::string& text, const std::st
     }
     s.goal.parking_slot = slot;
   }
+  if (goal.Has("region")) {
+    if (s.goal.parking_slot) goal.Fail("region", "a goal is a parking slot or a region, not both");
+    for (YamlMap& state : goal.ChildList("region")) s.goal.region.push_back(ReadGoalState(state));
+    if (s.goal.region.empty()) goal.Fail("region", "must hold at least one goal state");
+  }
   goal.Finish();
 
   if (root.Has("obstacles")) {
@@ -187,11 +276,22 @@ scenario::Scenario LoadScenarioFromString(const std::string& text, const std::st
 
   s.time_limit_s = root.GetDouble("time_limit_s", Range{0.0, 3600.0, true, false});
   s.seed = root.GetUint64Or("seed", 0);
+  if (root.Has("ignored_dynamic_obstacles")) s.ignored_dynamic_obstacles = root.GetStringList("ignored_dynamic_obstacles");
+  if (root.Has("notes")) s.notes = root.GetStringList("notes");
+  s.planning_problem = root.GetStringOr("planning_problem", "");
   root.Finish();
   return s;
 }
 
-scenario::Scenario LoadScenario(const std::string& path) {
+scenario::Scenario LoadScenario(const std::string& path, const ScenarioOptions& options) {
+  if (IsCommonRoadFile(path)) {
+    commonroad::ScenarioOptions cr;
+    cr.planning_problem = options.planning_problem;
+    return commonroad::LoadCommonRoadScenario(ReadTextFile(path), path, cr);
+  }
+  if (options.planning_problem) {
+    throw InputError(path, 0, "--planning-problem", "applies to CommonRoad scenario files (.xml) only");
+  }
   return LoadScenarioFromString(ReadTextFile(path), path);
 }
 

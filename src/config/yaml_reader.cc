@@ -235,6 +235,33 @@ std::vector<std::string> YamlMap::GetStringList(const std::string& key) {
   return out;
 }
 
+std::vector<std::array<double, 2>> YamlMap::GetPairList(const std::string& key, const Range& range) {
+  const YAML::Node value = Required(key);
+  if (!value.IsSequence()) FailAt(LineOf(value), KeyPath(key), "expected a list of [a, b] pairs of numbers");
+  std::vector<std::array<double, 2>> out;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const std::string item = key + "[" + std::to_string(i) + "]";
+    if (!value[i].IsSequence() || value[i].size() != 2) FailAt(LineOf(value[i]), KeyPath(item), "expected a pair [a, b] of numbers");
+    std::array<double, 2> pair{};
+    for (std::size_t k = 0; k < 2; ++k) {
+      const double v = Convert<double>(value[i][k], item, "a number");
+      if (!std::isfinite(v) || !range.Contains(v)) {
+        FailAt(LineOf(value[i][k]), KeyPath(item), "must be " + range.Describe() + ", got " + FormatNumber(v));
+      }
+      pair[k] = v;
+    }
+    out.push_back(pair);
+  }
+  return out;
+}
+
+std::array<double, 2> YamlMap::GetInterval(const std::string& key, const Range& range) {
+  const std::vector<double> v = GetDoubleList(key, range);
+  if (v.size() != 2) Fail(key, "expected an interval [lo, hi], got " + std::to_string(v.size()) + " numbers");
+  if (v[0] > v[1]) Fail(key, "expected lo <= hi, got [" + FormatNumber(v[0]) + ", " + FormatNumber(v[1]) + "]");
+  return {v[0], v[1]};
+}
+
 void YamlMap::Finish() const {
   for (const auto& kv : node_) {
     const std::string key = kv.first.Scalar();

@@ -8,6 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <functional>
 #include <limits>
 #include <map>
@@ -84,6 +85,10 @@ class YamlMap {
   std::vector<double> GetDoubleList(const std::string& key, const Range& range = Range::Any());
   std::vector<int> GetIntList(const std::string& key, const Range& range = Range::Any());
   std::vector<std::string> GetStringList(const std::string& key);
+  // A list of [a, b] pairs of numbers (points, intervals).
+  std::vector<std::array<double, 2>> GetPairList(const std::string& key, const Range& range = Range::Any());
+  // One [lo, hi] pair with lo <= hi.
+  std::array<double, 2> GetInterval(const std::string& key, const Range& range = Range::Any());
   template <typename E>
   std::vector<E> GetEnumList(const std::string& key, const std::map<std::string, E>& choices) {
     std::vector<E> out;

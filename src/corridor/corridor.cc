@@ -323,11 +323,17 @@ void Corridor::AddObstaclePoints(const std::vector<Obstacle>& obstacles) {
       }
       continue;
     }
-    const double hl = 0.5 * ob.length_m, hw = 0.5 * ob.width_m;
-    const Vec2 corners[4] = {ob.pose.Transform(hl, hw), ob.pose.Transform(-hl, hw), ob.pose.Transform(-hl, -hw),
-                             ob.pose.Transform(hl, -hw)};
+    std::vector<Vec2> corners;
+    if (ShapeOf(ob.kind) == ObstacleShape::kPolygon) {
+      corners = ToWorld(ob, ob.outline);
+    } else {
+      const double hl = 0.5 * ob.length_m, hw = 0.5 * ob.width_m;
+      corners = {ob.pose.Transform(hl, hw), ob.pose.Transform(-hl, hw), ob.pose.Transform(-hl, -hw), ob.pose.Transform(hl, -hw)};
+    }
     std::vector<Vec2> points;
-    for (int c = 0; c < 4; ++c) Densify(corners[c], corners[(c + 1) % 4], config_.box_edge_spacing_m, &points);
+    for (std::size_t c = 0; c < corners.size(); ++c) {
+      Densify(corners[c], corners[(c + 1) % corners.size()], config_.box_edge_spacing_m, &points);
+    }
     for (const Vec2& p : points) {
       bp.position = p;
       AddPoint(bp);

@@ -44,8 +44,8 @@
 //   points are tracked as well (Tracked).
 // - Lane boundaries are densified to at most `boundary_spacing_m` between points (Lanelet2 ways can
 //   have points tens of metres apart); barrels and cones give `circle_points` points on their circle;
-//   boxes give their corners and points every `box_edge_spacing_m` along their edges (corners alone
-//   would let a half-plane cut through the middle of a parked car's side).
+//   boxes and polygon items give their corners and points every `box_edge_spacing_m` along their
+//   edges (corners alone would let a half-plane cut through the middle of a parked car's side).
 // - Nearest to what: to the footprint, a rectangle about each query pose (the car's corners reach
 //   boundary points its centre is far from when it is yawed against a lane or passes an item's
 //   corner). Normal: from the footprint's nearest point towards the boundary point ("a line inflated

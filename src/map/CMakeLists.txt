@@ -1,4 +1,5 @@
 autopath_module(map
   SOURCES road_map.cc procedural_map.cc local_projection.cc lanelet2_loader.cc map_index.cc drivable_area.cc
-  PUBLIC_DEPS autopath::common autopath::scenario
-  PRIVATE_DEPS pugixml::pugixml GeographicLib::GeographicLib)
+    xml_text.cc
+  PUBLIC_DEPS autopath::common autopath::scenario pugixml::pugixml
+  PRIVATE_DEPS GeographicLib::GeographicLib)

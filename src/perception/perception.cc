@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/polygon.h"
+
 namespace autopath::perception {
 namespace {
 
@@ -40,6 +42,61 @@ bool SegmentHitsBox(const Pose2& pose, double half_len, double half_wid, const V
   return true;
 }
 
+// Segment a-b against a polygon item: through its interior when an end lies strictly inside or the
+// segment crosses an edge (a box test first: most items are far from most sight lines).
+bool SegmentHitsPolygon(const Obstacle& o, const Vec2& a, const Vec2& b) {
+  const Vec2 half(0.5 * o.length_m, 0.5 * o.width_m);
+  const double c = std::cos(o.pose.yaw_rad), s = std::sin(o.pose.yaw_rad);
+  const Vec2 reach(std::abs(c) * half.x() + std::abs(s) * half.y(), std::abs(s) * half.x() + std::abs(c) * half.y());
+  const Vec2 lo = o.pose.position() - reach, hi = o.pose.position() + reach;
+  if ((a.array().min(b.array()) > hi.array()).any() || (a.array().max(b.array()) < lo.array()).any()) return false;
+  const std::vector<Vec2> ring = ToWorld(o, o.outline);
+  auto strictly_inside = [&](const Vec2& p) { return InPolygon(ring, p) && OutlineDistance(ring, p) > 1e-9; };
+  if (strictly_inside(a) || strictly_inside(b)) return true;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Vec2& p = ring[i];
+    const Vec2& q = ring[(i + 1) % ring.size()];
+    // A proper crossing: each segment's ends on either side of the other's line.
+    const double d1 = (q - p).x() * (a - p).y() - (q - p).y() * (a - p).x();
+    const double d2 = (q - p).x() * (b - p).y() - (q - p).y() * (b - p).x();
+    const double d3 = (b - a).x() * (p - a).y() - (b - a).y() * (p - a).x();
+    const double d4 = (b - a).x() * (q - a).y() - (b - a).y() * (q - a).x();
+    if (((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))) return true;
+  }
+  // Through a corner into the interior: the midpoint test catches a segment entering at one corner and
+  // leaving at another.
+  return strictly_inside(0.5 * (a + b));
+}
+
+// A polygon item's outline points: its corners, pulled in along their bisectors, and points at most
+// kPolygonSpacing_m apart along its edges, pulled in along the edges' normals (a wall hundreds of metres
+// long beside the car has points in the cone although its corners are not).
+constexpr double kPolygonSpacing_m = 1.0;
+
+std::vector<Vec2> PolygonOutlinePoints(const Obstacle& o) {
+  const std::vector<Vec2> ring = ToWorld(o, o.outline);   // counter-clockwise: the interior is on the left
+  std::vector<Vec2> pts;
+  const std::size_t n = ring.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& prev = ring[(i + n - 1) % n];
+    const Vec2& v = ring[i];
+    const Vec2& next = ring[(i + 1) % n];
+    const Vec2 in = (prev - v).normalized(), out = (next - v).normalized();
+    Vec2 bisector = in + out;
+    const double turn = (v - prev).x() * (next - v).y() - (v - prev).y() * (next - v).x();
+    if (bisector.norm() < 1e-9) bisector = Vec2(-out.y(), out.x());
+    bisector.normalize();
+    if (turn < 0.0) bisector = -bisector;   // a reflex corner: the interior lies the other way
+    pts.push_back(v + kInset_m * bisector);
+    const Vec2 e = next - v;
+    const double len = e.norm();
+    const int m = std::max(1, static_cast<int>(std::ceil(len / kPolygonSpacing_m)));
+    const Vec2 normal = Vec2(-e.y(), e.x()) / len;
+    for (int k = 0; k < m; ++k) pts.push_back(v + ((k + 0.5) / m) * e + kInset_m * normal);
+  }
+  return pts;
+}
+
 }  // namespace
 
 Pose2 SensorPose(const Pose2& rear_axle, const SensorMount& mount) {
@@ -48,11 +105,16 @@ Pose2 SensorPose(const Pose2& rear_axle, const SensorMount& mount) {
 }
 
 bool SegmentHits(const Obstacle& o, const Vec2& a, const Vec2& b) {
-  if (ShapeOf(o.kind) == ObstacleShape::kCylinder) return SegmentHitsCircle(o.pose.position(), o.radius_m, a, b);
-  return SegmentHitsBox(o.pose, 0.5 * o.length_m, 0.5 * o.width_m, a, b);
+  switch (ShapeOf(o.kind)) {
+    case ObstacleShape::kCylinder: return SegmentHitsCircle(o.pose.position(), o.radius_m, a, b);
+    case ObstacleShape::kBox: return SegmentHitsBox(o.pose, 0.5 * o.length_m, 0.5 * o.width_m, a, b);
+    case ObstacleShape::kPolygon: return SegmentHitsPolygon(o, a, b);
+  }
+  return false;
 }
 
 std::vector<Vec2> OutlinePoints(const Obstacle& o, const Vec2& from) {
+  if (ShapeOf(o.kind) == ObstacleShape::kPolygon) return PolygonOutlinePoints(o);
   std::vector<Vec2> pts;
   const Vec2 c = o.pose.position();
   if (ShapeOf(o.kind) == ObstacleShape::kCylinder) {

@@ -38,7 +38,8 @@ bool Visible(const Pose2& sensor, const scenario::SensorCone& cone, const std::v
 bool SegmentHits(const Obstacle& o, const Vec2& a, const Vec2& b);
 
 // Outline points of `o` as the sensor at `from` would test them: for a cylinder its centre, its point nearest
-// `from` and the two tangent points seen from `from`, pulled in by a millimetre; for a box its corners and edge midpoints.
+// `from` and the two tangent points seen from `from`, pulled in by a millimetre; for a box its corners and edge
+// midpoints; for a polygon item its corners and points at most 1 m apart along its edges, pulled in by a millimetre.
 std::vector<Vec2> OutlinePoints(const Obstacle& o, const Vec2& from);
 
 }  // namespace autopath::perception

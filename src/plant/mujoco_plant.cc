@@ -62,13 +62,35 @@ void CheckObstacle(const Obstacle& o, std::size_t index) {
   if (!std::isfinite(o.pose.x_m) || !std::isfinite(o.pose.y_m) || !std::isfinite(o.pose.yaw_rad)) {
     throw InputError("", 0, key + ".pose", "must be finite (obstacle '" + o.id + "')");
   }
-  if (ShapeOf(o.kind) == ObstacleShape::kCylinder) {
-    positive(o.radius_m, "radius_m");
-  } else {
-    positive(o.length_m, "length_m");
-    positive(o.width_m, "width_m");
+  switch (ShapeOf(o.kind)) {
+    case ObstacleShape::kCylinder: positive(o.radius_m, "radius_m"); break;
+    case ObstacleShape::kBox:
+      positive(o.length_m, "length_m");
+      positive(o.width_m, "width_m");
+      break;
+    case ObstacleShape::kPolygon:
+      if (o.outline.size() < 3 || o.pieces.empty()) {
+        throw InputError("", 0, key + ".points", "a polygon item needs its outline and convex pieces (obstacle '" + o.id + "')");
+      }
+      break;
   }
   positive(o.height_m, "height_m");
+}
+
+std::string MeshName(std::size_t obstacle, std::size_t piece) {
+  return "obstacle_piece_" + std::to_string(obstacle) + "_" + std::to_string(piece);
+}
+
+// A polygon item's convex pieces as prisms from the ground to its height: one mesh asset each (MuJoCo
+// collides a mesh as its convex hull, which for a convex piece is the piece itself).
+void PolygonMeshes(std::ostringstream& os, const Obstacle& o, std::size_t index) {
+  for (std::size_t k = 0; k < o.pieces.size(); ++k) {
+    os << "    <mesh name=\"" << MeshName(index, k) << "\" vertex=\"";
+    for (const double z : {0.0, o.height_m}) {
+      for (const Vec2& v : o.pieces[k]) os << Vec3(v.x(), v.y(), z) << " ";
+    }
+    os << "\"/>\n";
+  }
 }
 
 // One geom line of an item body (position relative to the footprint centre on the ground).
@@ -119,6 +141,14 @@ void ObstacleBody(std::ostringstream& os, const Obstacle& o, std::size_t index) 
       Geom(os, "sign_plate", Vec3(0.5 * plate, 0.015, 0.5 * plate), 0, 0, h - 0.5 * plate);
       break;
     }
+    case ObstacleKind::kPillar:
+      Geom(os, "pillar_collision", Num(r) + " " + Num(0.5 * h), 0, 0, 0.5 * h);
+      break;
+    case ObstacleKind::kPolygon:
+      for (std::size_t k = 0; k < o.pieces.size(); ++k) {
+        os << "      <geom class=\"polygon_collision\" mesh=\"" << MeshName(index, k) << "\"/>\n";
+      }
+      break;
     case ObstacleKind::kParkedCar: {
       Geom(os, "parked_car_collision", Vec3(0.5 * l, 0.5 * w, 0.5 * h), 0, 0, 0.5 * h);
       Geom(os, "parked_car_body", Vec3(0.5 * l, 0.5 * w, 0.25 * h), 0, 0, 0.38 * h);
@@ -180,18 +210,19 @@ std::string BuildSceneXml(const MujocoPlantConfig& config, const std::vector<Obs
         "    <texture name=\"scene_ground\" type=\"2d\" builtin=\"checker\" rgb1=\"0.33 0.34 0.35\" "
         "rgb2=\"0.3 0.31 0.32\" width=\"256\" height=\"256\"/>\n"
         "    <material name=\"scene_ground\" texture=\"scene_ground\" texrepeat=\"1 1\" texuniform=\"true\" "
-        "reflectance=\"0.05\"/>\n"
-        "  </asset>\n";
+        "reflectance=\"0.05\"/>\n";
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    CheckObstacle(obstacles[i], i);
+    if (obstacles[i].kind == ObstacleKind::kPolygon) PolygonMeshes(os, obstacles[i], i);
+  }
+  os << "  </asset>\n";
   os << "  <worldbody>\n"
         "    <light name=\"sun\" directional=\"true\" pos=\"0 0 50\" dir=\"-0.3 -0.2 -1\" diffuse=\"0.8 0.8 0.8\" "
         "specular=\"0.2 0.2 0.2\" castshadow=\"true\"/>\n";
   // The floor meets the body (bit 1) and the tyres (bit 2); obstacles meet only the body.
   os << "    <geom name=\"floor\" type=\"plane\" size=\"" << Vec3(config.floor_half_size_m, config.floor_half_size_m, 1.0)
      << "\" contype=\"1\" conaffinity=\"3\" condim=\"3\" friction=\"1 0.005 0.0001\" material=\"scene_ground\"/>\n";
-  for (std::size_t i = 0; i < obstacles.size(); ++i) {
-    CheckObstacle(obstacles[i], i);
-    ObstacleBody(os, obstacles[i], i);
-  }
+  for (std::size_t i = 0; i < obstacles.size(); ++i) ObstacleBody(os, obstacles[i], i);
   os << "  </worldbody>\n</mujoco>\n";
   return os.str();
 }

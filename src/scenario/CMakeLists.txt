@@ -1,3 +1,3 @@
 autopath_module(scenario
-  SOURCES scenario.cc
+  SOURCES scenario.cc goal_region.cc
   PUBLIC_DEPS autopath::common)

@@ -1,5 +1,7 @@
 #include "scenario/scenario.h"
 
+#include <cmath>
+
 namespace autopath::scenario {
 
 const char* ToString(LineType type) {
@@ -11,6 +13,13 @@ const char* ToString(LineType type) {
     case LineType::kVirtual: return "virtual";
   }
   return "unknown";
+}
+
+bool GoalReached(const Goal& goal, const Pose2& pose, double speed_mps, double t_s, double rear_axle_to_centre_m) {
+  if (!goal.region.empty()) return InGoalRegion(goal.region, pose, speed_mps, t_s, rear_axle_to_centre_m);
+  return (pose.position() - goal.pose.position()).norm() <= goal.tolerance_m &&
+         std::abs(WrapAngle(pose.yaw_rad - goal.pose.yaw_rad)) <= goal.yaw_tolerance_rad &&
+         std::abs(speed_mps) <= goal.max_speed_mps;
 }
 
 }  // namespace autopath::scenario

@@ -1,6 +1,7 @@
-// A scenario as the testbed runs it: the road (procedural segments or a Lanelet2 map file), the start
-// and the goal, the obstacles, the sensor cone, the time limit and the seed. Plain data; the strict
-// YAML loader in src/config fills it, and the schema is documented in scenarios/README.md.
+// A scenario as the testbed runs it: the road (procedural segments, or a Lanelet2 or CommonRoad map
+// file), the start and the goal, the obstacles, the sensor cone, the time limit and the seed. Plain
+// data; the strict YAML loader in src/config fills it (and reads CommonRoad files through
+// src/commonroad), and the schema is documented in scenarios/README.md.
 #pragma once
 
 #include <cstdint>
@@ -10,6 +11,7 @@
 
 #include "common/geometry.h"
 #include "common/obstacle.h"
+#include "scenario/goal_region.h"
 
 namespace autopath::scenario {
 
@@ -51,21 +53,34 @@ struct RoadSpec {
   std::optional<ParkingArea> parking;
 };
 
-// A Lanelet2 OSM map, projected to a local metric frame about `origin_lat_deg`, `origin_lon_deg`
-// (when absent, the map's first node).
+// A map file: a Lanelet2 OSM map, projected to a local metric frame about `origin_lat_deg`,
+// `origin_lon_deg` (when absent, the map's first node), or a CommonRoad scenario's lanelet network
+// (its own local frame; commonroad/lanelet_network.h).
 struct MapFile {
+  enum class Format { kLanelet2, kCommonRoad };
+  Format format = Format::kLanelet2;
   std::string path;                         // resolved against the scenario file's folder
-  std::optional<double> origin_lat_deg;
+  std::optional<double> origin_lat_deg;     // Lanelet2 only
   std::optional<double> origin_lon_deg;
 };
 
+// Where the car must get to. The pose and its tolerances are the planners' destination
+// (planning::DestinationOf); without a region they are also the test: reached when the rear-axle centre
+// is within tolerance_m of the pose, the heading within yaw_tolerance_rad and the speed below
+// max_speed_mps. With a region (a CommonRoad goal), the region is the test (goal_region.h) and the pose
+// is where the planners aim, a point of it they can reach (commonroad/commonroad_scenario.h says which).
 struct Goal {
   Pose2 pose;
   double tolerance_m = 2.0;                 // reached when the rear-axle centre is this close
   double yaw_tolerance_rad = 0.5;
-  double max_speed_mps = 1.0;               // and the car is slower than this
+  double max_speed_mps = 1.0;               // and the car is slower than this; the stacks' arrival speed
   std::optional<int> parking_slot;          // the goal is that slot of the parking area
+  std::vector<GoalState> region;            // CommonRoad's goal states; empty: the pose test above
 };
+
+// Whether a car at rear-axle pose `pose` with forward speed `speed_mps` at `t_s` has reached `goal`
+// (see Goal). `rear_axle_to_centre_m` is VehicleParams::rear_axle_to_centre_m().
+bool GoalReached(const Goal& goal, const Pose2& pose, double speed_mps, double t_s, double rear_axle_to_centre_m);
 
 struct SensorCone {
   double range_m = 40.0;
@@ -85,6 +100,12 @@ struct Scenario {
   SensorCone sensor;
   double time_limit_s = 60.0;
   std::uint64_t seed = 0;
+  // What a CommonRoad import could not honour (issue 13, item 4). Moving items are not modelled yet: the
+  // dynamic obstacles' ids are kept here so the run says it ran without them (metrics.json
+  // `ignored_dynamic_obstacles`, and a line on stderr).
+  std::vector<std::string> ignored_dynamic_obstacles;
+  std::vector<std::string> notes;           // one line each: printed on stderr, listed in metrics.json
+  std::string planning_problem;             // the CommonRoad planning problem's id; "" for others
 };
 
 }  // namespace autopath::scenario

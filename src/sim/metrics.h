@@ -43,6 +43,11 @@ struct RunMetrics {
   std::string controller;
   std::string plant;
   unsigned long long seed = 0;
+  std::string planning_problem;        // a CommonRoad scenario's planning problem; "" otherwise
+  // The scenario's dynamic obstacles the run left out (moving items are not modelled yet, issue 13) and
+  // what else its import could not honour (scenario::Scenario::notes).
+  std::vector<std::string> ignored_dynamic_obstacles;
+  std::vector<std::string> notes;
   bool reached_goal = false;
   std::string end_reason;              // "goal reached", "time limit", or what stopped the car
   int collisions = 0;                  // times the footprint went from clear to touching an obstacle

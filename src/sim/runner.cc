@@ -25,12 +25,6 @@ std::vector<Pose2> LaneStopPath(const map::RoadMap& map, const Pose2& pose, cons
   return path;
 }
 
-bool GoalReached(const scenario::Goal& goal, const plant::Measurement& m) {
-  return (m.pose.position() - goal.pose.position()).norm() <= goal.tolerance_m &&
-         std::abs(WrapAngle(m.pose.yaw_rad - goal.pose.yaw_rad)) <= goal.yaw_tolerance_rad &&
-         std::abs(m.speed_mps) <= goal.max_speed_mps;
-}
-
 // Records `value` against its Table II `limit` (metrics.h): a violation from the first tick it exceeds it.
 void JudgeLimit(RunMetrics& r, const char* name, double value, double limit, double t) {
   if (HoldsLimit(std::abs(value), limit)) return;
@@ -121,6 +115,9 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
   metrics.controller = controller.name();
   metrics.plant = plant.name();
   metrics.seed = sc.seed;
+  metrics.planning_problem = sc.planning_problem;
+  metrics.ignored_dynamic_obstacles = sc.ignored_dynamic_obstacles;
+  metrics.notes = sc.notes;
 
   plant.Reset({sc.start, sc.start_speed_mps, 0.0});
   const bool real_time = plant.clock() == plant::ClockKind::kWallClock;
@@ -168,7 +165,7 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
       for (const auto& [id, o] : remembered) known.push_back(o);
     }
 
-    const bool reached = GoalReached(sc.goal, m);
+    const bool reached = scenario::GoalReached(sc.goal, m.pose, m.speed_mps, t, setup.vehicle.rear_axle_to_centre_m());
     const bool out_of_time = t >= sc.time_limit_s;
 
     const bool stale = t - m.stamp_s > setup.stale_after_s;

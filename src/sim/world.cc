@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "common/footprint.h"
+#include "commonroad/lanelet_network.h"
 #include "config/yaml_reader.h"
 #include "map/lanelet2_loader.h"
 #include "map/procedural_map.h"
@@ -13,6 +14,9 @@ namespace autopath::sim {
 map::RoadMap BuildMap(const scenario::Scenario& scenario) {
   if (scenario.road) return map::BuildProceduralMap(*scenario.road);
   const scenario::MapFile& file = *scenario.map;
+  if (file.format == scenario::MapFile::Format::kCommonRoad) {
+    return commonroad::LoadLaneletNetwork(config::ReadTextFile(file.path), file.path);
+  }
   map::Lanelet2Options options;
   options.origin_lat_deg = file.origin_lat_deg;
   options.origin_lon_deg = file.origin_lon_deg;

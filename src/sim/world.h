@@ -1,5 +1,5 @@
 // The static world of a scenario as the stack and the runner use it: the road map (built from the
-// procedural road, or read from the Lanelet2 file) and the collision model holding every obstacle
+// procedural road, or read from the Lanelet2 file or the CommonRoad file's lanelet network) and the collision model holding every obstacle
 // (the ground truth the runner measures clearance against; perception decides what the stack sees),
 // and the map's drivable area (road departure).
 //

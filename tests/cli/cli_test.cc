@@ -112,4 +112,84 @@ TEST(Cli, SameSeedSameTrajectory) {
   std::filesystem::remove_all(b);
 }
 
+// CommonRoad files (issue 13, item 4): run, validate and import, the marks of what a run left out, the
+// choice of a planning problem, and bad input as one line at file:line with exit code 2.
+const std::string kTutorial = "../shared/commonroad/ZAM_Tutorial-1_2_T-1.xml";
+const std::string kLoadingBay = "../shared/commonroad/ZAM_Loading_Bay-1_1_T.xml";
+
+TEST(Cli, RunsACommonRoadScenarioAndMarksTheDynamicObstaclesItLeftOut) {
+  const auto out = TempDir("commonroad");
+  const Outcome o = RunAutopath("run " + kTutorial + " --plant bicycle --out " + out.string());
+  EXPECT_EQ(o.code, 0) << o.output;
+  EXPECT_THAT(o.output, HasSubstr("ZAM_Tutorial-1_2_T-1: success (goal reached)"));
+  EXPECT_THAT(o.output, HasSubstr("autopath: note: " + kTutorial + ": dynamic obstacles 42, 44 are ignored"));
+  std::ifstream in(out / "metrics.json");
+  const nlohmann::json m = nlohmann::json::parse(in);
+  EXPECT_EQ(m["planning_problem"], "100");
+  EXPECT_EQ(m["ignored_dynamic_obstacles"], nlohmann::json::array({"42", "44"}));
+  EXPECT_EQ(m["notes"].size(), 1u);
+  std::filesystem::remove_all(out);
+}
+
+TEST(Cli, ChoosesAPlanningProblemAndSaysWhyOneIsRefused) {
+  const auto out = TempDir("loading_bay");
+  Outcome o = RunAutopath("run " + kLoadingBay + " --planning-problem 107 --plant bicycle --out " + out.string());
+  EXPECT_EQ(o.code, 1) << o.output;
+  EXPECT_THAT(o.output, HasSubstr("ZAM_Loading_Bay-1_1_T_107: FAILED (stopped: controller failed"));
+  EXPECT_THAT(o.output, HasSubstr("planning problem 107: no car-lane map point puts the car's centre in the goal area"));
+  o = RunAutopath("validate " + kLoadingBay + " --planning-problem 111");
+  EXPECT_EQ(o.code, 0) << o.output;
+  EXPECT_THAT(o.output, HasSubstr("valid (3 lanes, 3315 map points, 67 obstacles, planning problem 111)"));
+  o = RunAutopath("validate " + kLoadingBay + " --planning-problem 5");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.output, "autopath: " + kLoadingBay +
+                          ": --planning-problem: no planning problem 5 in the file; it has 100, 101, 102, 103, 104, 105, 106, "
+                          "107, 108, 109, 110, 111\n");
+  o = RunAutopath("validate scenarios/paper_a.yaml --planning-problem 100");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_THAT(o.output, HasSubstr("--planning-problem: applies to CommonRoad scenario files (.xml) only"));
+  std::filesystem::remove_all(out);
+}
+
+TEST(Cli, ImportsACommonRoadScenarioAsAYamlScenarioThatRuns) {
+  const auto dir = TempDir("import");
+  std::filesystem::create_directories(dir);
+  const std::string yaml = (dir / "tutorial.yaml").string();
+  Outcome o = RunAutopath("import " + kTutorial + " --out " + yaml);
+  EXPECT_EQ(o.code, 0) << o.output;
+  EXPECT_THAT(o.output, HasSubstr("wrote " + yaml + " (planning problem 100, 1 obstacles)"));
+  o = RunAutopath("validate " + yaml);
+  EXPECT_EQ(o.code, 0) << o.output;
+  EXPECT_THAT(o.output, HasSubstr("valid (3 lanes, 600 map points, 1 obstacles, planning problem 100, dynamic obstacles ignored: 42, 44)"));
+  o = RunAutopath("run " + yaml + " --plant bicycle --out " + (dir / "run").string());
+  EXPECT_EQ(o.code, 0) << o.output;
+  EXPECT_THAT(o.output, HasSubstr("tutorial: success (goal reached) after 3.5 s"));
+  EXPECT_THAT(o.output, HasSubstr("dynamic obstacles 42, 44 are ignored"));
+  // Nothing half-written beside it, and import reads CommonRoad files only.
+  for (const auto& e : std::filesystem::directory_iterator(dir)) EXPECT_EQ(e.path().filename().string().find(".tutorial"), std::string::npos);
+  o = RunAutopath("import scenarios/paper_a.yaml --out " + (dir / "a.yaml").string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_THAT(o.output, HasSubstr("import reads CommonRoad scenario files (.xml)"));
+  o = RunAutopath("import " + kTutorial + " --out /nonexistent/dir/t.yaml");
+  EXPECT_EQ(o.code, 2) << o.output;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Cli, BrokenOrUnsupportedCommonRoadInputIsOneLineAtItsLine) {
+  const auto dir = TempDir("commonroad_bad");
+  const std::string broken = Write(dir, "broken.xml", "<?xml version=\"1.0\"?>\n<commonRoad commonRoadVersion=\"2020a\" timeStepSize=\"0.1\">\n  <lanelet id=\"1\">\n</commonRoad>\n");
+  Outcome o = RunAutopath("run " + broken);
+  EXPECT_EQ(o.code, 2);
+  EXPECT_THAT(o.output, ::testing::MatchesRegex("autopath: " + broken + ":[34]: xml: broken XML: .*\n"));
+  const std::string unsupported = Write(dir, "unsupported.xml",
+                                        "<?xml version=\"1.0\"?>\n<commonRoad commonRoadVersion=\"2018b\" timeStepSize=\"0.1\">\n"
+                                        "  <staticObstacle id=\"1\"/>\n</commonRoad>\n");
+  o = RunAutopath("validate " + unsupported);
+  EXPECT_EQ(o.code, 2);
+  EXPECT_EQ(o.output, "autopath: " + unsupported +
+                          ":3: staticObstacle: is a CommonRoad 2020a element; this file is 2018b, which writes obstacles as <obstacle> "
+                          "with a <role>\n");
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace

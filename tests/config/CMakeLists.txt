@@ -1,1 +1,1 @@
-autopath_test(config_test SOURCES yaml_reader_test.cc scenario_loader_test.cc DEPS autopath::config)
+autopath_test(config_test SOURCES yaml_reader_test.cc scenario_loader_test.cc scenario_region_test.cc DEPS autopath::config)

@@ -112,7 +112,7 @@ TEST(ScenarioLoader, BadInputsNameFileLineAndKey) {
   EXPECT_EQ(ErrorOf(Replace(kValid, "lane_width_m: 3.5", "lane_width_m: -3.5")),
             "s.yaml:4: road.lane_width_m: must be in [2.5, 6], got -3.5");
   EXPECT_EQ(ErrorOf(Replace(kValid, "kind: barrel", "kind: piano")),
-            "s.yaml:14: obstacles[0].kind: must be one of {barrel, barricade, cone, parked_car, sign}, got 'piano'");
+            "s.yaml:14: obstacles[0].kind: must be one of {barrel, barricade, cone, parked_car, pillar, polygon, sign}, got 'piano'");
   EXPECT_EQ(ErrorOf(Replace(kValid, "y_m: 1.75}\n  - {id: p1", "y_m: 1.75, width_m: 1.0}\n  - {id: p1")),
             "s.yaml:14: obstacles[0].width_m: unknown key");
   EXPECT_EQ(ErrorOf(Replace(kValid, "id: p1", "id: b1")), "s.yaml:15: obstacles[1].id: duplicate obstacle id 'b1'");

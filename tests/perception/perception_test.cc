@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "../support/obstacles.h"
+#include "common/polygon.h"
 
 namespace autopath::perception {
 namespace {
@@ -63,6 +64,33 @@ TEST(SensorPose, IsAheadOfTheRearAxle) {
   const Pose2 s = SensorPose({1, 1, M_PI / 2}, SensorMount{2.0});
   EXPECT_NEAR(s.x_m, 1.0, 1e-12);
   EXPECT_NEAR(s.y_m, 3.0, 1e-12);
+}
+
+
+// Polygon items (issue 13, item 4): an L-shaped wall hides what lies behind its arm but not what its
+// notch leaves open, and a wall far longer than the cone is seen by the points along its edges.
+TEST(Perceive, PolygonWallsHideAndAreSeenAlongTheirEdges) {
+  // The L: an arm from x 10 to 12 across y -10..10, and a foot along y -10..-8 out to x 30.
+  const Obstacle wall = MakePolygonObstacle("L", {{10, -10}, {30, -10}, {30, -8}, {12, -8}, {12, 10}, {10, 10}}, 1.0);
+  const std::vector<Obstacle> world = {wall, Barrel("behind_arm", 20, 0), Barrel("beyond", 45, 30)};
+  EXPECT_EQ(Ids(Perceive({0, 0, 0}, kCone, world)), (std::vector<std::string>{"L"}));
+  EXPECT_FALSE(LineOfSight({0, 0}, {20, 0}, world, 1));
+  EXPECT_TRUE(SegmentHits(wall, {0, 0}, {20, 0}));
+  EXPECT_FALSE(SegmentHits(wall, {0, 12}, {20, 12}));   // above the arm
+  EXPECT_FALSE(SegmentHits(wall, {20, -7}, {25, -7}));  // in the notch, above the foot
+  EXPECT_TRUE(SegmentHits(wall, {11, -20}, {11, 20}));  // through the arm lengthwise
+  // A wall 400 m long beside the road: its corners lie far outside the 40 m cone, its side does not.
+  const Obstacle side = MakePolygonObstacle("side", {{-200, 5}, {200, 5}, {200, 6}, {-200, 6}}, 1.0);
+  EXPECT_EQ(Ids(Perceive({0, 0, 0}, kCone, {side})), (std::vector<std::string>{"side"}));
+  // The outline points lie just inside the item, at reflex and at acute corners too.
+  const Obstacle spike = MakePolygonObstacle("spike", {{0, 0}, {10, 0.5}, {0, 1}}, 1.0);
+  for (const Obstacle& o : {wall, side, spike}) {
+    const std::vector<Vec2> ring = ToWorld(o, o.outline);
+    for (const Vec2& p : OutlinePoints(o, {0, 0})) {
+      EXPECT_TRUE(InPolygon(ring, p)) << o.id << " " << p.transpose();
+      EXPECT_GT(OutlineDistance(ring, p), 0.0) << o.id;
+    }
+  }
 }
 
 }  // namespace

@@ -240,6 +240,70 @@ TEST(MujocoScene, TheCarHitsAnObstacleThroughContacts) {
   EXPECT_TRUE(plant.status().ok()) << plant.status().reason;
 }
 
+// A polygon item (issue 13, item 4) is one prism mesh per convex piece, where its outline says, and the
+// car stops against it.
+TEST(MujocoScene, APolygonItemIsThePrismOfItsPiecesAndStopsTheCar) {
+  // An L across the road ahead: its arm at x 10-11 from y -3 to 3, its foot along y 2-3 back to x 5.
+  const Obstacle wall = MakePolygonObstacle("L", {{10, -3}, {11, -3}, {11, 3}, {5, 3}, {5, 2}, {10, 2}}, 1.2);
+  ASSERT_EQ(wall.pieces.size(), 2u);
+  MujocoPlant plant(MujocoPlantConfig{}, {wall});
+  const mjModel* m = plant.model();
+  const mjData* d = plant.data();
+  const int body = mj_name2id(m, mjOBJ_BODY, "obstacle/L");
+  ASSERT_GE(body, 0);
+  ASSERT_EQ(m->body_geomnum[body], 2);
+  for (int k = 0; k < 2; ++k) {
+    const int g = m->body_geomadr[body] + k;
+    ASSERT_EQ(m->geom_type[g], mjGEOM_MESH);
+    const int mesh = m->geom_dataid[g];
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+    for (int v = 0; v < m->mesh_vertnum[mesh]; ++v) {
+      const float* p = m->mesh_vert + 3 * (m->mesh_vertadr[mesh] + v);
+      const Eigen::Vector3d local(p[0], p[1], p[2]);
+      Eigen::Matrix3d r;
+      for (int i = 0; i < 9; ++i) r(i / 3, i % 3) = d->geom_xmat[9 * g + i];
+      const Eigen::Vector3d w = Eigen::Vector3d(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]) + r * local;
+      lo = lo.cwiseMin(w);
+      hi = hi.cwiseMax(w);
+    }
+    Vec2 plo = Vec2::Constant(1e9), phi = -plo;
+    for (const Vec2& v : ToWorld(wall, wall.pieces[static_cast<std::size_t>(k)])) {
+      plo = plo.cwiseMin(v);
+      phi = phi.cwiseMax(v);
+    }
+    EXPECT_NEAR(lo.x(), plo.x(), 1e-5);
+    EXPECT_NEAR(lo.y(), plo.y(), 1e-5);
+    EXPECT_NEAR(hi.x(), phi.x(), 1e-5);
+    EXPECT_NEAR(hi.y(), phi.y(), 1e-5);
+    EXPECT_NEAR(lo.z(), 0.0, 1e-5);
+    EXPECT_NEAR(hi.z(), 1.2, 1e-5);
+  }
+  plant.Reset(VehicleState{Pose2{}, 5.0, 0.0});
+  plant.AdvanceTo(3.0);
+  // The front bumper (3.535 m ahead of the rear axle) stops at the arm (x 10); the foot, above the
+  // car's side, is never touched.
+  EXPECT_LT(plant.Measure().pose.x_m, 10.0 - 3.4);
+  EXPECT_GT(plant.Measure().pose.x_m, 10.0 - 3.535 - 0.5);
+  EXPECT_GT(plant.obstacle_contact_steps(), 0);
+  EXPECT_TRUE(plant.status().ok()) << plant.status().reason;
+}
+
+TEST(MujocoScene, APillarIsACylinder) {
+  Obstacle pillar;
+  pillar.id = "p";
+  pillar.kind = ObstacleKind::kPillar;
+  pillar.pose = {10.0, 0.0, 0.0};
+  pillar.radius_m = 0.4;
+  pillar.height_m = 3.0;
+  MujocoPlant plant(MujocoPlantConfig{}, {pillar});
+  const int body = mj_name2id(plant.model(), mjOBJ_BODY, "obstacle/p");
+  ASSERT_GE(body, 0);
+  const int g = plant.model()->body_geomadr[body];
+  EXPECT_EQ(plant.model()->geom_type[g], mjGEOM_CYLINDER);
+  EXPECT_NEAR(plant.model()->geom_size[3 * g], 0.4, 1e-9);
+  EXPECT_NEAR(plant.model()->geom_size[3 * g + 1], 1.5, 1e-9);
+}
+
 TEST(MujocoScene, RollingOverIsAFaultThatStaysUntilReset) {
   // Spawned with the left half of the body inside a 1.2 m high box: the contact throws the car over.
   std::vector<Obstacle> obstacles = {{"box", ObstacleKind::kBarricade, Pose2{1.4, 0.9, 0.0}, 0.0, 4.0, 1.0, 1.2}};

@@ -9,3 +9,6 @@ target_compile_definitions(autopath_bench_closed_loop PRIVATE AUTOPATH_SOURCE_DI
 autopath_test(closed_loop_test SOURCES closed_loop_test.cc DEPS autopath::sim autopath::controller_config LABELS closed_loop)
 
 autopath_test(tracking_error_test SOURCES tracking_error_test.cc DEPS autopath::sim autopath::controller_config LABELS closed_loop)
+
+autopath_test(commonroad_closed_loop_test SOURCES commonroad_closed_loop_test.cc DEPS autopath::sim autopath::controller_config
+  LABELS closed_loop)
