@@ -15,5 +15,6 @@ using CommandFn = std::function<int()>;
 void AddRunCommand(CLI::App& app, CommandFn* run);
 void AddValidateCommand(CLI::App& app, CommandFn* run);
 void AddSuiteCommand(CLI::App& app, CommandFn* run);  // suite_command.cc
+void AddImportCommand(CLI::App& app, CommandFn* run);
 
 }  // namespace autopath::cli

@@ -1,5 +1,7 @@
 #include "scenario/scenario.h"
 
+#include <cmath>
+
 namespace autopath::scenario {
 
 const char* ToString(LineType type) {
@@ -24,6 +26,13 @@ const char* ToString(MapProjection projection) {
     if (p == projection) return name.c_str();
   }
   return "unknown";
+}
+
+bool GoalReached(const Goal& goal, const Pose2& pose, double speed_mps, double t_s, double rear_axle_to_centre_m) {
+  if (!goal.region.empty()) return InGoalRegion(goal.region, pose, speed_mps, t_s, rear_axle_to_centre_m);
+  return (pose.position() - goal.pose.position()).norm() <= goal.tolerance_m &&
+         std::abs(WrapAngle(pose.yaw_rad - goal.pose.yaw_rad)) <= goal.yaw_tolerance_rad &&
+         std::abs(speed_mps) <= goal.max_speed_mps;
 }
 
 }  // namespace autopath::scenario

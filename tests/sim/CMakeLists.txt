@@ -14,3 +14,6 @@ autopath_test(map_routes_closed_loop_test SOURCES map_routes_closed_loop_test.cc
   LABELS closed_loop)
 
 autopath_test(kashiwanoha_test SOURCES kashiwanoha_test.cc DEPS autopath::sim autopath::controller_config LABELS closed_loop)
+
+autopath_test(commonroad_closed_loop_test SOURCES commonroad_closed_loop_test.cc DEPS autopath::sim autopath::controller_config
+  LABELS closed_loop)
