@@ -305,7 +305,9 @@ class Reader {
     sc_.description = "CommonRoad " + std::string(ToString(f_.version())) + " scenario " +
                       f_.root().attribute("benchmarkID").as_string() + ", planning problem " + id + " (of " +
                       std::to_string(num_problems_) + ")";
-    sc_.map = scenario::MapFile{scenario::MapFile::Format::kCommonRoad, f_.file(), std::nullopt, std::nullopt};
+    sc_.map = scenario::MapFile{};
+    sc_.map->format = scenario::MapFile::Format::kCommonRoad;
+    sc_.map->path = f_.file();
     sc_.sensor = {options_.sensor_range_m, options_.sensor_fov_rad};
     sc_.seed = 0;
     double latest = 0.0;
