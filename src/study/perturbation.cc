@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "common/input_error.h"
+#include "common/polygon.h"
 
 namespace autopath::study {
 namespace {
@@ -39,19 +40,11 @@ double PolylineDistance(const Vec2& p, const std::vector<Vec2>& line) {
   return d;
 }
 
-// Even-odd rule over the ring left boundary, then the right boundary backwards.
+// The lane's polygon: its left boundary, then its right boundary backwards.
 bool InLane(const map::Lane& lane, const Vec2& p) {
   std::vector<Vec2> ring = lane.left.points;
   ring.insert(ring.end(), lane.right.points.rbegin(), lane.right.points.rend());
-  bool inside = false;
-  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-    const Vec2& a = ring[i];
-    const Vec2& b = ring[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
-      inside = !inside;
-    }
-  }
-  return inside;
+  return InPolygon(ring, p);
 }
 
 bool IsEdge(const map::Boundary& b) {

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include "common/input_error.h"
+#include "scenario_text.h"
 
 namespace autopath::config {
 namespace {
@@ -34,20 +35,8 @@ time_limit_s: 30
 seed: 7
 )";
 
-std::string ErrorOf(const std::string& text) {
-  try {
-    LoadScenarioFromString(text, "s.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
-
-std::string Replace(std::string text, const std::string& from, const std::string& to) {
-  const auto pos = text.find(from);
-  EXPECT_NE(pos, std::string::npos) << from;
-  return text.replace(pos, from.size(), to);
-}
+using testing::ErrorOf;
+using testing::Replace;
 
 TEST(ScenarioLoader, ReadsEveryField) {
   const scenario::Scenario s = LoadScenarioFromString(kValid, "dir/s.yaml");

@@ -10,6 +10,7 @@
 #include "common/vehicle_params.h"
 #include "config/scenario_loader.h"
 #include "config/scenario_writer.h"
+#include "scenario_text.h"
 
 namespace autopath::config {
 namespace {
@@ -49,20 +50,8 @@ ignored_dynamic_obstacles: ["13"]
 notes: ["dynamic obstacles 13 are ignored"]
 )";
 
-std::string ErrorOf(const std::string& text) {
-  try {
-    LoadScenarioFromString(text, kData + "s.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
-
-std::string Replace(std::string text, const std::string& from, const std::string& to) {
-  const auto pos = text.find(from);
-  EXPECT_NE(pos, std::string::npos) << from;
-  return text.replace(pos, from.size(), to);
-}
+std::string ErrorOf(const std::string& text) { return testing::ErrorOf(text, kData + "s.yaml"); }
+using testing::Replace;
 
 TEST(ScenarioRegion, ReadsPolygonsPillarsARegionAndTheImportsMarks) {
   const scenario::Scenario s = LoadScenarioFromString(kRegion, kData + "s.yaml");
