@@ -341,8 +341,8 @@ class Reader {
       lane.speed_limit_mps = SpeedLimit(l);
       const auto [left_type, left_change] = Line(l.left, l.adjacent_left);
       const auto [right_type, right_change] = Line(l.right, l.adjacent_right);
-      lane.left = {l.name + " left", left_type, left_change, l.left.points};
-      lane.right = {l.name + " right", right_type, right_change, l.right.points};
+      lane.left = {l.name + " left", left_type, left_change, l.left.points, {}};
+      lane.right = {l.name + " right", right_type, right_change, l.right.points, {}};
       std::vector<Vec2> centre(l.left.points.size());
       double length = 0.0;
       for (std::size_t i = 0; i < centre.size(); ++i) {
