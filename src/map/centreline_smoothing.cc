@@ -49,26 +49,27 @@ void SmoothCentrelines(RoadMap& map, double sigma_m) {
     }
     double pin_back = 0.0, pin_ahead = lane.length_m;
     for (const bool forward : {false, true}) {
-      double offset = forward ? lane.length_m : 0.0;   // s of the joint with the next lane out
+      const double joint = forward ? lane.length_m : 0.0;   // this lane's end that way
+      double offset = joint;                                // s of the joint with the next lane out
       int at = li;
       for (int hops = 0; hops < 1000; ++hops) {
         const int next = ChainNeighbour(map, at, forward);
         if (next < 0) break;
         const Lane& n = map.lanes[next];
+        const double base = forward ? offset : offset - n.length_m;   // s of n's first point
         for (int k = 0; k < n.num_points; ++k) {   // the joint's point is in the lane before already
-          const double sk = forward ? offset + map.points[n.first_point + k].s_m
-                                    : offset - n.length_m + map.points[n.first_point + k].s_m;
           if ((forward && k == 0) || (!forward && k + 1 == n.num_points)) continue;
-          if (std::abs(sk - (forward ? lane.length_m : 0.0)) <= reach) {
+          const double sk = base + map.points[n.first_point + k].s_m;
+          if (std::abs(sk - joint) <= reach) {
             pts.push_back(map.points[n.first_point + k].pose.position());
             s.push_back(sk);
           }
         }
         offset += forward ? n.length_m : -n.length_m;
         at = next;
-        if (std::abs(offset - (forward ? lane.length_m : 0.0)) > reach) break;
+        if (std::abs(offset - joint) > reach) break;
       }
-      const bool pinned = std::abs(offset - (forward ? lane.length_m : 0.0)) <= reach;
+      const bool pinned = std::abs(offset - joint) <= reach;
       (forward ? pin_ahead : pin_back) = pinned ? offset : (forward ? 1e300 : -1e300);
     }
     for (int k = 0; k < lane.num_points; ++k) {
@@ -92,20 +93,18 @@ void SmoothCentrelines(RoadMap& map, double sigma_m) {
   }
   for (Lane& lane : map.lanes) {
     const std::vector<Vec2> pts(smoothed.begin() + lane.first_point, smoothed.begin() + lane.first_point + lane.num_points);
-    double length = 0.0;
-    for (std::size_t k = 1; k < pts.size(); ++k) length += (pts[k] - pts[k - 1]).norm();
+    std::vector<double> s(pts.size(), 0.0);
+    for (std::size_t k = 1; k < pts.size(); ++k) s[k] = s[k - 1] + (pts[k] - pts[k - 1]).norm();
     std::vector<Pose2> poses;
     std::vector<double> curvature;
-    HeadingsAndCurvatures(pts, length / static_cast<double>(pts.size() - 1), &poses, &curvature);
-    double sk = 0.0;
+    HeadingsAndCurvatures(pts, s.back() / static_cast<double>(pts.size() - 1), &poses, &curvature);
     for (int k = 0; k < lane.num_points; ++k) {
       MapPoint& p = map.points[lane.first_point + k];
-      if (k > 0) sk += (pts[k] - pts[k - 1]).norm();
       p.pose = poses[k];
-      p.s_m = sk;
+      p.s_m = s[k];
       p.curvature_1pm = curvature[k];
     }
-    lane.length_m = sk;
+    lane.length_m = s.back();
   }
 }
 

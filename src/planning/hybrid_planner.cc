@@ -42,6 +42,7 @@ struct HybridPlanner::SampleIndex {
 // What one Plan call keeps: the start, its connections, the searches' figures and the best solution.
 struct HybridPlanner::PlanState {
   Pose2 start;
+  double start_road_1pm = 0.0;             // StartRoadCurvature(start)
   double t0 = 0.0;
   std::vector<LatticeEdge> connections;   // from the start (-1) to a node
   std::vector<char> connection_state;     // 0 not yet taken, 1 legal and free, 2 illegal or blocked
@@ -129,7 +130,7 @@ std::vector<int> HybridPlanner::NodesNear(const Vec2& p, double radius_m) const 
   return out;
 }
 
-std::optional<LatticeEdge> HybridPlanner::StartEdge(const Pose2& start, int node) const {
+std::optional<LatticeEdge> HybridPlanner::StartEdge(const Pose2& start, double start_road_1pm, int node) const {
   const LatticeNode& n = graph_.node(node);
   if (std::abs(WrapAngle(n.pose.yaw_rad - start.yaw_rad)) > config_.connect_max_heading_rad) return std::nullopt;
   const Vec2 d = n.pose.position() - start.position();
@@ -145,7 +146,7 @@ std::optional<LatticeEdge> HybridPlanner::StartEdge(const Pose2& start, int node
     if (d.dot(start.heading()) <= 0.0) return std::nullopt;   // behind the vehicle
     DrivableCurve curve = HermiteCurve(start, n.pose, lattice_.curve_step_m);
     if (!(curve.max_abs_curvature_1pm <=
-          StartConnectionCurvature(graph_, *index_, checker_->vehicle(), max_curvature_1pm_, start, node))) {
+          StartConnectionCurvature(graph_, checker_->vehicle(), max_curvature_1pm_, start_road_1pm, node))) {
       return std::nullopt;
     }
     e.length_m = curve.length_m;
@@ -389,7 +390,7 @@ void HybridPlanner::AddSample(PlanState& st, const Sample& s) {
   }
   samples_->rtree.insert({BPoint(p.x(), p.y()), id});
   if ((p - st.start.position()).norm() <= config_.connect_radius_m) {
-    if (std::optional<LatticeEdge> e = StartEdge(st.start, id)) {
+    if (std::optional<LatticeEdge> e = StartEdge(st.start, st.start_road_1pm, id)) {
       st.connections.push_back(std::move(*e));
       st.connection_state.push_back(0);
     }
@@ -450,8 +451,9 @@ HybridPlanResult HybridPlanner::Plan(const Pose2& start) {
   };
   if (destination_.empty()) return finish(PlanStatus::kInvalidGoal, destination_error_);
   if (!checker_->IsPoseFree(start)) return finish(PlanStatus::kInvalidStart, "the start pose is in collision");
+  st.start_road_1pm = StartRoadCurvature(*index_, start);
   for (int node : NodesNear(start.position(), config_.connect_radius_m)) {
-    if (std::optional<LatticeEdge> e = StartEdge(start, node)) st.connections.push_back(std::move(*e));
+    if (std::optional<LatticeEdge> e = StartEdge(start, st.start_road_1pm, node)) st.connections.push_back(std::move(*e));
   }
   st.connection_state.assign(st.connections.size(), 0);
   if (st.connections.empty()) {

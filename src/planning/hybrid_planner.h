@@ -129,7 +129,8 @@ class HybridPlanner {
 
  private:
   struct PlanState;
-  std::optional<LatticeEdge> StartEdge(const Pose2& start, int node) const;
+  // The start connection to `node`; `start_road_1pm` is StartRoadCurvature(start) (lattice_planner.h).
+  std::optional<LatticeEdge> StartEdge(const Pose2& start, double start_road_1pm, int node) const;
   std::vector<int> NodesNear(const Vec2& p, double radius_m) const;   // samples first, then map points
   bool Search(PlanState& st);
   // The obstacle (index into the checker's) blocking `edge`, -1 when it is free.

@@ -142,16 +142,21 @@ bool LatticePlanner::SetDestination(const Destination& destination, std::string*
   return true;
 }
 
-double StartConnectionCurvature(const LatticeGraph& graph, const map::MapIndex& index, const VehicleParams& vehicle,
-                                double limit_1pm, const Pose2& start, int node) {
+double StartConnectionCurvature(const LatticeGraph& graph, const VehicleParams& vehicle, double limit_1pm,
+                                double start_road_1pm, int node) {
   const double road = std::max(std::abs(graph.node(node).map_point >= 0 ? graph.node(node).curvature_1pm : 0.0),
-                               std::abs(index.map().points[index.Nearest(start.position()).front()].curvature_1pm));
+                               std::abs(start_road_1pm));
   return std::max(limit_1pm, std::min(1.0 / FullLockRadius(vehicle), 1.2 * road));
+}
+
+double StartRoadCurvature(const map::MapIndex& index, const Pose2& start) {
+  return index.map().points[index.Nearest(start.position()).front()].curvature_1pm;
 }
 
 std::vector<LatticePlanner::Connection> LatticePlanner::ConnectStart(const Pose2& start) const {
   const map::RoadMap& map = index_->map();
   const std::vector<int> near = index_->InRadius(start.position(), config_.connect_radius_m);
+  const double start_road_1pm = StartRoadCurvature(*index_, start);
   auto heading_ok = [&](int node) {
     return std::abs(WrapAngle(graph_->node(node).pose.yaw_rad - start.yaw_rad)) <= config_.connect_max_heading_rad;
   };
@@ -182,7 +187,8 @@ std::vector<LatticePlanner::Connection> LatticePlanner::ConnectStart(const Pose2
     } else {
       if (d.dot(start.heading()) <= 0.0) continue;   // behind the vehicle
       DrivableCurve curve = HermiteCurve(start, n.pose, lattice_.curve_step_m);
-      if (!(curve.max_abs_curvature_1pm <= StartConnectionCurvature(*graph_, *index_, checker_->vehicle(), max_curvature_1pm_, start, node))) {
+      if (!(curve.max_abs_curvature_1pm <=
+            StartConnectionCurvature(*graph_, checker_->vehicle(), max_curvature_1pm_, start_road_1pm, node))) {
         continue;
       }
       c.edge.length_m = curve.length_m;

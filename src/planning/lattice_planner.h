@@ -70,13 +70,16 @@ std::vector<std::pair<int, double>> DestinationNodes(const LatticeGraph& graph, 
 // and the edge's parking slot, and counts a lane change.
 void AppendEdgeToPath(const LatticeEdge& edge, PlanResult* result);
 
-// The tightest curvature a start connection from `start` to `node` may have: the lattice's `limit_1pm`
+// The tightest curvature a start connection to `node` may have: the lattice's `limit_1pm`
 // (MinTurnRadius), or where the road itself turns tighter there, up to 1.2 times the centreline's
-// curvature at the node or at the map point nearest the start, but never past the Bolt's full lock.
-// A car standing or replanning on a junction's turn (Kashiwanoha's have radii of 3 to 7 m, under the
-// lattice's 7.0 m) is otherwise never joined to the lattice (issue 13). Shared by both planners.
-double StartConnectionCurvature(const LatticeGraph& graph, const map::MapIndex& index, const VehicleParams& vehicle,
-                                double limit_1pm, const Pose2& start, int node);
+// curvature at the node or `start_road_1pm` (StartRoadCurvature: at the map point nearest the start),
+// but never past the Bolt's full lock. A car standing or replanning on a junction's turn
+// (Kashiwanoha's have radii of 3 to 7 m, under the lattice's 7.0 m) is otherwise never joined to the
+// lattice (issue 13). Shared by both planners.
+double StartConnectionCurvature(const LatticeGraph& graph, const VehicleParams& vehicle, double limit_1pm,
+                                double start_road_1pm, int node);
+// The centreline curvature at the map point nearest `start`, found once per plan.
+double StartRoadCurvature(const map::MapIndex& index, const Pose2& start);
 
 // A figure for a message: "1" and "0.25", not std::to_string's "1.000000".
 std::string FormatFigure(double v);

@@ -31,8 +31,8 @@ MapRules::MapRules(const map::MapIndex& index, const VehicleParams& vehicle) : i
     lane_right_.push_back(DistanceToPolyline(mid, lane.right.points));
     half_left_.push_back(std::max(0.0, lane_left_.back() - half_body));
     half_right_.push_back(std::max(0.0, lane_right_.back() - half_body));
-    const double spacing = lane.num_points > 1 ? lane.length_m / (lane.num_points - 1) : 0.0;
-    reach_m_ = std::max(reach_m_, std::hypot(std::max(lane_left_.back(), lane_right_.back()), spacing));
+    spacing_.push_back(lane.num_points > 1 ? lane.length_m / (lane.num_points - 1) : 0.0);
+    reach_m_ = std::max(reach_m_, std::hypot(std::max(lane_left_.back(), lane_right_.back()), spacing_.back()));
   }
 }
 
@@ -55,12 +55,10 @@ std::vector<int> MapRules::LanePointsOf(const Pose2& pose) const {
     seen_lanes.push_back(mp.lane);
     if (!heading_ok(point)) continue;
     if (fallback < 0) fallback = point;
-    const map::Lane& lane = map.lanes[mp.lane];
-    const double spacing = lane.num_points > 1 ? lane.length_m / (lane.num_points - 1) : 0.0;
     const Vec2 d = pose.position() - mp.pose.position();
     const double along = d.dot(mp.pose.heading());
     const double across = mp.pose.heading().x() * d.y() - mp.pose.heading().y() * d.x();
-    if (std::abs(along) <= spacing && across <= lane_left_[mp.lane] && -across <= lane_right_[mp.lane]) out.push_back(point);
+    if (std::abs(along) <= spacing_[mp.lane] && across <= lane_left_[mp.lane] && -across <= lane_right_[mp.lane]) out.push_back(point);
   }
   if (out.empty()) {
     if (fallback < 0) {

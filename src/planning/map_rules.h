@@ -63,6 +63,7 @@ class MapRules {
   const map::MapIndex* index_;
   std::vector<double> lane_left_, lane_right_;   // centre to boundary, per lane
   std::vector<double> half_left_, half_right_;   // body-on-road limits of the rear axle, per lane
+  std::vector<double> spacing_;                   // between a lane's points, per lane
   double reach_m_ = 0.0;                          // the farthest a lane's strip reaches from its points
 };
 
