@@ -8,6 +8,11 @@ namespace autopath::control {
 namespace {
 
 constexpr double kRealTimeBudgetShare = 0.6;   // of the control period, for the MPC's solve on the car
+// The arrival speed, as a share of the goal's max_speed_mps. The MPC follows a falling speed reference
+// from above and meets a constant one only asymptotically, so a car told to arrive at the goal's
+// limit crawls a few hundredths above it through the goal region (demo_curve with seed 2 ran out its
+// time 1.3 m from the goal at 1.01 m/s for a limit of 1.0): it aims a fifth below the limit.
+constexpr double kArrivalSpeedShare = 0.8;
 
 void CopyVisuals(const mpc::TrackerOutput& t, Visuals* v) {
   v->path = t.path;
@@ -68,7 +73,7 @@ void MpcStack::DoReset(const ControllerContext& context) {
   };
   supervisor_.emplace(config_.supervisor, &*checker_, std::move(plan), context.real_time);
   mpc::SpeedProfile speed = config_.speed;
-  speed.arrival_mps = goal.max_speed_mps;
+  speed.arrival_mps = kArrivalSpeedShare * goal.max_speed_mps;
   mpc_ = std::make_unique<mpc::CorridorMpcTracker>(*context.map, config_.mpc, config_.corridor, speed);
   // On the car a tick must not hold the command past its period (see the header).
   if (context.real_time) mpc_->SetTickBudget(kRealTimeBudgetShare * period_s_);

@@ -10,8 +10,8 @@
 // sqrt(2 b (s_end - s)) towards the path's end with b = stop_decel_mps2; poses past the path's end
 // continue straight along its last heading (never tracked).
 // Arrival: within `arrival_distance_m` of the path's end the speed is at most `arrival_mps` (the stack
-// sets it to the goal's max_speed_mps), and the stop profile before brakes towards that speed there
-// (sqrt(v_a^2 + 2 b (s_end - arrival_distance - s))): a park manoeuvre's turn into the slot is driven
+// sets it a fifth below the goal's max_speed_mps: control/mpc_stack.cc), and the stop profile before
+// brakes towards that speed there (sqrt(v_a^2 + 2 b (s_end - arrival_distance - s))): a park manoeuvre's turn into the slot is driven
 // at the speed the goal is judged at, and the tracker's last step stops from it.
 // The steering-rate limit: the road-wheel angle the path needs, atan(wheelbase kappa), changes by
 // |d delta| over the `steer_window_m` ahead of a point; at speed v that takes |d delta| v / window of
