@@ -15,6 +15,7 @@ corridor_mpc:
     time_budget_s: 2.0
     stop_rule: budget
     no_improvement_s: 0.2
+    lattice_preference: 0.01        # a path through samples must beat the lattice's by 1%
     connect_radius_m: 12.0
     connect_max_heading_rad: 0.6
     sample_radius_m: 15.0

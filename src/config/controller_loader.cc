@@ -140,6 +140,7 @@ planning::HybridPlannerConfig ReadHybridPlanner(YamlMap m) {
                                            {"first_solution", planning::HybridPlannerConfig::StopRule::kFirstSolution},
                                            {"no_improvement", planning::HybridPlannerConfig::StopRule::kNoImprovement}});
   c.no_improvement_s = m.GetDouble("no_improvement_s", Range{0.0, 60.0, true, false});
+  c.lattice_preference = m.GetDoubleOr("lattice_preference", c.lattice_preference, Range{0.0, 0.5, false, true});
   c.connect_radius_m = m.GetDouble("connect_radius_m", Range{0.0, 100.0, true, false});
   c.connect_max_heading_rad = m.GetDouble("connect_max_heading_rad", Range{0.0, M_PI, true, false});
   c.sample_radius_m = m.GetDouble("sample_radius_m", Range{0.0, 100.0, true, false});

@@ -51,6 +51,7 @@ struct HybridPlanner::PlanState {
   int illegal_connections = 0;             // start connections the map rules refused
   std::vector<char> edge_free;             // graph edges found free in this plan
   double best_cost = kInf;
+  double bar = kInf;                       // the cost a new solution must beat (lattice_preference)
   double last_improvement_s = 0.0;
   HybridPlanResult result;
   bool out_of_time = false;
@@ -67,6 +68,9 @@ bool HybridPlannerConfig::IsValid(std::string* error) const {
   auto num = [](double v) { return FormatFigure(v); };
   if (!(time_budget_s > 0.0)) return fail("time_budget_s = " + num(time_budget_s) + ". Violated constraint: x > 0");
   if (!(no_improvement_s > 0.0)) return fail("no_improvement_s = " + num(no_improvement_s) + ". Violated constraint: x > 0");
+  if (!(lattice_preference >= 0.0 && lattice_preference < 0.5)) {
+    return fail("lattice_preference = " + num(lattice_preference) + ". Violated constraint: 0 <= x < 0.5");
+  }
   if (!(connect_radius_m > 0.0)) return fail("connect_radius_m = " + num(connect_radius_m) + ". Violated constraint: x > 0");
   if (!(connect_max_heading_rad > 0.0 && connect_max_heading_rad < M_PI_2)) {
     return fail("connect_max_heading_rad = " + num(connect_max_heading_rad) + ". Violated constraint: 0 < x < pi/2");
@@ -286,7 +290,7 @@ bool HybridPlanner::Search(PlanState& st) {
     if (st.Elapsed(clock_) > config_.time_budget_s) return false;
     const auto [f, neg_g, ref] = queue.top();
     queue.pop();
-    if (f >= st.best_cost) break;   // nothing left can improve the solution
+    if (f >= st.bar) break;   // nothing left can improve the solution
     const LatticeEdge& edge = edge_of(ref);
     const int v = edge.to;
     if (reached[v] || (ref >= 0 && !edge.enabled)) continue;
@@ -317,7 +321,7 @@ bool HybridPlanner::Search(PlanState& st) {
     g[v] = gv;
     parent[v] = ref;
     ++r.expansions;
-    if (tree_.is_destination(v) && gv + tree_.terminal_cost(v) < st.best_cost) {
+    if (tree_.is_destination(v) && gv + tree_.terminal_cost(v) < st.bar) {
       std::vector<int> refs;
       for (int u = v;;) {
         refs.push_back(parent[u]);
@@ -337,6 +341,10 @@ bool HybridPlanner::Search(PlanState& st) {
         return true;
       }
       st.best_cost = gv + tree_.terminal_cost(v);
+      const bool through_samples = std::any_of(refs.begin(), refs.end(), [&](int ref) {
+        return edge_of(ref).to >= lattice_nodes_ || (ref >= 0 && graph_.edge(ref).from >= lattice_nodes_);
+      });
+      st.bar = through_samples ? st.best_cost : st.best_cost * (1.0 - config_.lattice_preference);
       r.path = std::move(candidate.path);
       r.lane_changes = candidate.lane_changes;
       r.length_m = r.path.back().s_m;
@@ -373,12 +381,15 @@ void HybridPlanner::AddSample(PlanState& st, const Sample& s) {
     if (!ahead && !behind) continue;
     const int from = ahead ? id : other, to = ahead ? other : id;
     DrivableCurve curve = HermiteCurve(graph_.node(from).pose, graph_.node(to).pose, lattice_.curve_step_m);
-    if (!(curve.max_abs_curvature_1pm <= max_curvature_1pm_) || !rules_.IsPathLegal(curve.poses)) continue;
+    if (!(curve.max_abs_curvature_1pm <= max_curvature_1pm_)) continue;
+    const std::optional<int> lane_changes = rules_.LaneChanges(curve.poses);
+    if (!lane_changes) continue;
     LatticeEdge e;
     e.from = from;
     e.to = to;
     e.kind = EdgeKind::kSample;
-    e.length_m = e.cost = curve.length_m;
+    e.length_m = curve.length_m;
+    e.cost = curve.length_m + lattice_.lane_change_penalty_m * *lane_changes;
     e.poses = std::move(curve.poses);
     e.curvature_1pm = std::move(curve.curvature_1pm);
     for (std::size_t i = 0; i < e.poses.size(); ++i) {
@@ -414,7 +425,7 @@ void HybridPlanner::SampleBatch(PlanState& st) {
       s = sampler_.DrawUniform(rng_);
       if (s && st.best_cost < kInf) {
         const Vec2 p = s->pose.position();
-        if ((p - st.start.position()).norm() + (p - goal).norm() > st.best_cost) s.reset();
+        if ((p - st.start.position()).norm() + (p - goal).norm() > st.bar) s.reset();
       }
     } else {
       std::uniform_int_distribution<std::size_t> pick(0, invalid_.size() - 1);

@@ -22,7 +22,10 @@
 //    first, up to `max_connections` edges: when the heading difference is at most
 //    `sample_max_heading_rad`, the other node lies ahead (edge out of the sample) or behind (edge into
 //    it) along both headings, the HermiteCurve's radius is at least MinTurnRadius, and the curve is
-//    legal by the map (map_rules.h). The tree is updated (OnNodeAdded/OnEdgeAdded) and the next search
+//    legal by the map (map_rules.h). Its cost is its length plus the lattice's `lane_change_penalty_m`
+//    for each lane change it makes (MapRules::LaneChanges): a path through samples pays for crossing a
+//    lane line what the lattice's lane change pays, so on an open road the samples do not trade the
+//    centreline for a path that weaves across the lanes to cut a bend by centimetres. The tree is updated (OnNodeAdded/OnEdgeAdded) and the next search
 //    starts with a fresh queue.
 // Start connection (fixes the lattice planner's limit): curves to every map point and sample within
 // `connect_radius_m` ahead of the start, on any lane, heading within `connect_max_heading_rad`,
@@ -33,6 +36,14 @@
 // the nearest map point becomes a sampling centre, so the start can be joined through samples.
 //
 // Choices:
+// - Preference for the lattice (`lattice_preference`, 0 in the paper's planner and the benches, 0.01 in
+//   controllers/autopath.yaml): while the best solution is the lattice's own (no sample on it), a
+//   solution through samples replaces it only when it costs at least that share less; once a path
+//   through samples is the best, every improvement counts. With no obstacle on the road the uniform
+//   samples otherwise trade the centreline, which the MPC tracks and whose curvature is smooth, for a
+//   racing line through the bends a fraction of a percent shorter that the speed reference then
+//   drives slower (demo_curve, seed 2: 0.6% shorter, its curvature kinks at the samples cut the speed
+//   to 3.6 m/s and the run ran out of time). Where the lattice is blocked it has no solution to prefer.
 // - Anytime: each improvement is reported with its time from the start of Plan. Status found with the
 //   best path at the budget or at the stop rule (first solution; or no improvement for
 //   `no_improvement_s` once a solution exists), no_path when the budget or the sample limit ends the
@@ -73,6 +84,7 @@ struct HybridPlannerConfig {
   double time_budget_s = 1.0;
   StopRule stop_rule = StopRule::kNoImprovement;
   double no_improvement_s = 0.2;
+  double lattice_preference = 0.0;   // in [0, 0.5): see "Choices" above
   double connect_radius_m = 12.0;
   double connect_max_heading_rad = 0.6;
   double sample_radius_m = 15.0;

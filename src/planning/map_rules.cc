@@ -36,6 +36,11 @@ MapRules::MapRules(const map::MapIndex& index, const VehicleParams& vehicle) : i
   }
 }
 
+bool MapRules::IsLaneChange(int from, int to) const {
+  const map::Lane& a = index_->map().lanes[from];
+  return from != to && !Contains(a.successors, to) && !Contains(a.predecessors, to);
+}
+
 bool MapRules::CanEnter(int from, int to) const {
   if (from == to) return true;
   const map::Lane& a = index_->map().lanes[from];
@@ -92,21 +97,29 @@ bool MapRules::IsPoseLegal(const Pose2& pose) const {
   return false;
 }
 
-bool MapRules::IsPathLegal(const std::vector<Pose2>& poses, bool skip_first) const {
+std::optional<int> MapRules::LaneChanges(const std::vector<Pose2>& poses, bool skip_first) const {
   const map::RoadMap& map = index_->map();
-  std::vector<int> reachable;   // the lanes a legal sequence can be in at the previous pose
+  std::vector<std::pair<int, int>> reachable;   // the lanes a legal sequence can be in at the previous pose,
+                                                // each with the fewest lane changes that reach it
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    std::vector<int> next;
+    std::vector<std::pair<int, int>> next;
     for (int point : LanePointsOf(poses[i])) {
       const int lane = map.points[point].lane;
       if (!(skip_first && i == 0) && !IsLegalAt(poses[i], point)) continue;
-      if (i > 0 && std::none_of(reachable.begin(), reachable.end(), [&](int from) { return CanEnter(from, lane); })) continue;
-      next.push_back(lane);
+      int fewest = i == 0 ? 0 : std::numeric_limits<int>::max();
+      for (const auto& [from, changes] : reachable) {
+        if (CanEnter(from, lane)) fewest = std::min(fewest, changes + (IsLaneChange(from, lane) ? 1 : 0));
+      }
+      if (fewest != std::numeric_limits<int>::max()) next.emplace_back(lane, fewest);
     }
-    if (next.empty()) return false;
+    if (next.empty()) return std::nullopt;
     reachable = std::move(next);
   }
-  return true;
+  int fewest = 0;
+  if (!reachable.empty()) {
+    fewest = std::min_element(reachable.begin(), reachable.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->second;
+  }
+  return fewest;
 }
 
 }  // namespace autopath::planning

@@ -24,6 +24,7 @@
 // - Half widths are measured once per lane, at its middle map point, to its boundary polylines.
 #pragma once
 
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -42,7 +43,14 @@ class MapRules {
   bool IsPoseLegal(const Pose2& pose) const;
   // Whether driving along `poses` (in order) is legal by the rules above; `skip_first` exempts the
   // first pose from the on-road test (the vehicle's own pose, wherever it is).
-  bool IsPathLegal(const std::vector<Pose2>& poses, bool skip_first = false) const;
+  bool IsPathLegal(const std::vector<Pose2>& poses, bool skip_first = false) const {
+    return LaneChanges(poses, skip_first).has_value();
+  }
+  // The fewest lane changes (moves to a left or right neighbour) a legal lane sequence along `poses`
+  // makes, or none when the path is not legal. The hybrid planner charges a free-space connection the
+  // lattice's lane-change penalty for each, so that a path through samples pays what the lattice's own
+  // lane change pays.
+  std::optional<int> LaneChanges(const std::vector<Pose2>& poses, bool skip_first = false) const;
 
   // The lateral offsets (left positive) of the lane's right and left boundaries from its centre:
   // [-right, +left] (the uniform samples cover this band).
@@ -53,6 +61,7 @@ class MapRules {
 
  private:
   bool CanEnter(int from_lane, int to_lane) const;
+  bool IsLaneChange(int from_lane, int to_lane) const;   // neither the same lane, a successor nor a predecessor
   // The map points (one per lane) of the lanes `pose` may belong to (see the header), nearest first;
   // never empty.
   std::vector<int> LanePointsOf(const Pose2& pose) const;
