@@ -162,7 +162,7 @@ TEST(SuiteRun, ListPrintsEveryCaseAndItsCommandLine) {
   const fs::path d = TempDir("list");
   ASSERT_EQ(Shell(kBinary + " suite list " + kSource + "/suites/regression.yaml", d / "log"), 0);
   const std::string out = Slurp(d / "log");
-  EXPECT_THAT(out, HasSubstr("suite regression: 72 cases"));  // 6 scenarios x 2 stacks x 2 plants x 3 seeds
+  EXPECT_THAT(out, HasSubstr("suite regression: 96 cases"));  // 8 scenarios x 2 stacks x 2 plants x 3 seeds
   EXPECT_THAT(out, HasSubstr("paper_b-lattice-mujoco-s3:  autopath run " + kSource +
                              "/scenarios/paper_b.yaml --controller lattice --plant mujoco --seed 3 --out "
                              "renders/suites/regression/paper_b-lattice-mujoco-s3\n"));
