@@ -11,8 +11,9 @@
 // continue straight along its last heading (never tracked).
 // Arrival: within `arrival_distance_m` of the path's end the speed is at most `arrival_mps` (the stack
 // sets it a fifth below the goal's max_speed_mps: control/mpc_stack.cc), and the stop profile before
-// brakes towards that speed there (sqrt(v_a^2 + 2 b (s_end - arrival_distance - s))): a park manoeuvre's turn into the slot is driven
-// at the speed the goal is judged at, and the tracker's last step stops from it.
+// brakes towards that speed there (sqrt(v_a^2 + 2 b (s_end - arrival_distance - s))): a park
+// manoeuvre's turn into the slot is driven below the speed the goal is judged at, and the tracker's
+// last step stops from it.
 // The steering-rate limit: the road-wheel angle the path needs, atan(wheelbase kappa), changes by
 // |d delta| over the `steer_window_m` ahead of a point; at speed v that takes |d delta| v / window of
 // steering rate, which must stay within steer_rate_fraction * max_steer_rate. A park manoeuvre's

@@ -341,8 +341,8 @@ bool HybridPlanner::Search(PlanState& st) {
         return true;
       }
       st.best_cost = gv + tree_.terminal_cost(v);
-      const bool through_samples = std::any_of(refs.begin(), refs.end(), [&](int ref) {
-        return edge_of(ref).to >= lattice_nodes_ || (ref >= 0 && graph_.edge(ref).from >= lattice_nodes_);
+      const bool through_samples = std::any_of(refs.begin(), refs.end(), [&](int step) {
+        return edge_of(step).to >= lattice_nodes_ || (step >= 0 && graph_.edge(step).from >= lattice_nodes_);
       });
       st.bar = through_samples ? st.best_cost : st.best_cost * (1.0 - config_.lattice_preference);
       r.path = std::move(candidate.path);
