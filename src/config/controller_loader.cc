@@ -100,6 +100,7 @@ control::PathSupervisorConfig ReadSupervisor(YamlMap m) {
   c.check_horizon_m = m.GetDouble("check_horizon_m", Range{0.0, 1000.0, true, false});
   c.improvement_threshold_m = m.GetDouble("improvement_threshold_m", Range::Closed(0.0, 1000.0));
   c.replan_lead_m = m.GetDouble("replan_lead_m", Range::Closed(0.0, 100.0));
+  c.forget_after_s = m.GetDoubleOr("forget_after_s", c.forget_after_s, Range{0.0, 60.0, true, false});
   c.planner_latency = ReadPlannerLatency(m.Child("planner_latency"));
   m.Finish();
   return c;

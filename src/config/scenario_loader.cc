@@ -234,6 +234,33 @@ scenario::GoalState ReadGoalState(YamlMap& m) {
   return s;
 }
 
+scenario::UpstreamErrors ReadUpstreamErrors(YamlMap m) {
+  scenario::UpstreamErrors e;
+  e.detection_sigma_m = m.GetDoubleOr("detection_sigma_m", 0.0, Range::Closed(0.0, 5.0));
+  e.miss_probability = m.GetDoubleOr("miss_probability", 0.0, Range{0.0, 1.0, false, true});
+  if (std::optional<YamlMap> f = m.OptionalChild("false_detections")) {
+    e.false_rate_hz = f->GetDouble("rate_hz", Range::Closed(0.0, 100.0));
+    e.false_size_m = f->GetDoubleOr("size_m", e.false_size_m, Range{0.0, 10.0, true, false});
+    e.false_lifetime_s = f->GetDoubleOr("lifetime_s", e.false_lifetime_s, Range{0.0, 60.0, true, false});
+    f->Finish();
+  }
+  if (m.Has("scripted_false_detections")) {
+    for (YamlMap& f : m.ChildList("scripted_false_detections")) {
+      scenario::ScriptedFalseDetection d;
+      d.position = Vec2(f.GetDouble("x_m"), f.GetDouble("y_m"));
+      d.t_s = f.GetDouble("t_s", Range::Closed(0.0, 3600.0));
+      d.lifetime_s = f.GetDoubleOr("lifetime_s", d.lifetime_s, Range{0.0, 3600.0, true, false});
+      d.size_m = f.GetDoubleOr("size_m", d.size_m, Range{0.0, 10.0, true, false});
+      f.Finish();
+      e.scripted_false_detections.push_back(d);
+    }
+  }
+  e.detection_latency_s = m.GetDoubleOr("detection_latency_s", 0.0, Range::Closed(0.0, 2.0));
+  e.drift_sigma_m = m.GetDoubleOr("drift_sigma_m", 0.0, Range::Closed(0.0, 5.0));
+  m.Finish();
+  return e;
+}
+
 }  // namespace
 
 bool IsCommonRoadFile(const std::string& path) { return std::filesystem::path(path).extension() == ".xml"; }
@@ -292,6 +319,7 @@ scenario::Scenario LoadScenarioFromString(const std::string& text, const std::st
   s.sensor.range_m = sensor.GetDouble("range_m", Range{0.0, 300.0, true, false});
   s.sensor.fov_rad = sensor.GetDouble("fov_rad", Range{0.0, 2.0 * M_PI, true, false});
   sensor.Finish();
+  if (root.Has("upstream_errors")) s.upstream_errors = ReadUpstreamErrors(root.Child("upstream_errors"));
 
   s.time_limit_s = root.GetDouble("time_limit_s", Range{0.0, 3600.0, true, false});
   s.seed = root.GetUint64Or("seed", 0);

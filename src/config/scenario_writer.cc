@@ -73,6 +73,27 @@ void Strings(YAML::Emitter& out, const char* key, const std::vector<std::string>
   out << YAML::EndSeq;
 }
 
+void UpstreamErrors(YAML::Emitter& out, const scenario::UpstreamErrors& e) {
+  out << YAML::Key << "upstream_errors" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "detection_sigma_m" << YAML::Value << e.detection_sigma_m;
+  out << YAML::Key << "miss_probability" << YAML::Value << e.miss_probability;
+  out << YAML::Key << "false_detections" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "rate_hz"
+      << YAML::Value << e.false_rate_hz << YAML::Key << "size_m" << YAML::Value << e.false_size_m << YAML::Key
+      << "lifetime_s" << YAML::Value << e.false_lifetime_s << YAML::EndMap;
+  if (!e.scripted_false_detections.empty()) {
+    out << YAML::Key << "scripted_false_detections" << YAML::Value << YAML::BeginSeq;
+    for (const scenario::ScriptedFalseDetection& f : e.scripted_false_detections) {
+      out << YAML::Flow << YAML::BeginMap << YAML::Key << "x_m" << YAML::Value << f.position.x() << YAML::Key << "y_m"
+          << YAML::Value << f.position.y() << YAML::Key << "t_s" << YAML::Value << f.t_s << YAML::Key << "lifetime_s"
+          << YAML::Value << f.lifetime_s << YAML::Key << "size_m" << YAML::Value << f.size_m << YAML::EndMap;
+    }
+    out << YAML::EndSeq;
+  }
+  out << YAML::Key << "detection_latency_s" << YAML::Value << e.detection_latency_s;
+  out << YAML::Key << "drift_sigma_m" << YAML::Value << e.drift_sigma_m;
+  out << YAML::EndMap;
+}
+
 }  // namespace
 
 std::string ScenarioToYaml(const scenario::Scenario& s, const std::string& yaml_path, const std::string& header) {
@@ -135,6 +156,7 @@ std::string ScenarioToYaml(const scenario::Scenario& s, const std::string& yaml_
   }
   out << YAML::Key << "sensor" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "range_m" << YAML::Value
       << s.sensor.range_m << YAML::Key << "fov_rad" << YAML::Value << s.sensor.fov_rad << YAML::EndMap;
+  if (s.upstream_errors.any()) UpstreamErrors(out, s.upstream_errors);
   out << YAML::Key << "time_limit_s" << YAML::Value << s.time_limit_s;
   out << YAML::Key << "seed" << YAML::Value << s.seed;
   Strings(out, "ignored_dynamic_obstacles", s.ignored_dynamic_obstacles);

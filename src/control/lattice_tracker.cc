@@ -38,6 +38,7 @@ void LatticeTracker::DoReset(const ControllerContext& context) {
       config_.supervisor, &*checker_,
       [this](const Pose2& start, const std::vector<Obstacle>& obstacles) { return planner_->Plan(start, obstacles); },
       context.real_time);
+  supervisor_->SetSensor(context.scenario->sensor, context.sensor_mount);
   tracker_.emplace(config_.tracker, context.vehicle, period_s_);
   governor_.emplace(config_.governor, context.vehicle, config_.collision, context.scenario->sensor, context.sensor_mount);
 }

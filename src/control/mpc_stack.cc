@@ -72,6 +72,7 @@ void MpcStack::DoReset(const ControllerContext& context) {
     return planner_->Plan(start, obstacles);
   };
   supervisor_.emplace(config_.supervisor, &*checker_, std::move(plan), context.real_time);
+  supervisor_->SetSensor(context.scenario->sensor, context.sensor_mount);
   mpc::SpeedProfile speed = config_.speed;
   speed.arrival_mps = kArrivalSpeedShare * goal.max_speed_mps;
   mpc_ = std::make_unique<mpc::CorridorMpcTracker>(*context.map, config_.mpc, config_.corridor, speed);

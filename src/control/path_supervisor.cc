@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 #include <optional>
+#include <set>
+#include <string>
 
 #include "control/stopping.h"
 
@@ -12,21 +14,52 @@ PathSupervisor::PathSupervisor(const PathSupervisorConfig& config, collision::Co
                                PlannerWorker::PlanFn plan, bool real_time)
     : config_(config), checker_(checker), worker_(std::move(plan), config.planner_latency, real_time) {}
 
-bool PathSupervisor::Remember(const std::vector<Obstacle>& perceived) {
-  bool changed = false;
+void PathSupervisor::SetSensor(const scenario::SensorCone& cone, const perception::SensorMount& mount) {
+  sensor_.emplace(cone, mount);
+}
+
+std::string PathSupervisor::Remember(double t_s, const Pose2& car, const std::vector<Obstacle>& perceived) {
+  constexpr int kMeanWindow = 20;
+  std::string why;
+  std::set<std::string> reported;
   for (const Obstacle& o : perceived) {
+    reported.insert(o.id);
+    Track& track = tracks_[o.id];
+    track.expected_unseen_since_s = -1.0;
+    track.reports = std::min(track.reports + 1, kMeanWindow);
+    track.mean += (o.pose.position() - track.mean) / track.reports;   // the report itself when it is the first
     auto it = known_.find(o.id);
-    if (it == known_.end() || (it->second.pose.position() - o.pose.position()).norm() > config_.moved_threshold_m) {
-      known_[o.id] = o;
-      changed = true;
+    if (it == known_.end() || (it->second.pose.position() - track.mean).norm() > config_.moved_threshold_m) {
+      Obstacle remembered = o;
+      remembered.pose.x_m = track.mean.x();
+      remembered.pose.y_m = track.mean.y();
+      known_[o.id] = remembered;
+      if (why.empty()) why = "new obstacle seen";
     }
   }
-  if (changed) {
+  auto publish = [&] {
     known_list_.clear();
     for (const auto& [id, o] : known_) known_list_.push_back(o);
     checker_->SetObstacles(known_list_);
+  };
+  if (!why.empty()) publish();
+  if (sensor_) {
+    bool forgot = false;
+    const Pose2 sensor = perception::SensorPose(car, sensor_->second);
+    for (const Obstacle& o : perception::Perceive(sensor, sensor_->first, known_list_)) {
+      if (reported.count(o.id) != 0) continue;
+      Track& track = tracks_[o.id];
+      if (track.expected_unseen_since_s < 0.0) track.expected_unseen_since_s = t_s;
+      if (t_s - track.expected_unseen_since_s >= config_.forget_after_s) {
+        known_.erase(o.id);
+        tracks_.erase(o.id);
+        forgot = true;
+        if (why.empty()) why = "obstacle " + o.id + " no longer seen";
+      }
+    }
+    if (forgot) publish();
   }
-  return changed;
+  return why;
 }
 
 std::pair<double, int> PathSupervisor::Nearest(const Vec2& p) const {
@@ -116,7 +149,10 @@ PathSupervisor::Update PathSupervisor::Step(double t_s, const plant::Measurement
   Update u;
   taken_latency_s_.reset();
   // A plan in flight did not know of an obstacle seen now: it is replanned for once the worker is free.
-  if (Remember(perceived)) pending_new_obstacle_ = true;
+  if (std::string change = Remember(t_s, m.pose, perceived); !change.empty()) {
+    pending_new_obstacle_ = true;
+    obstacle_change_ = std::move(change);
+  }
   TakeDueResult(t_s, m.pose.position(), &u);
   const bool interval_passed = t_s - last_plan_t_s_ >= config_.min_replan_interval_s;
   const auto [distance, nearest] = path_.empty() ? std::pair<double, int>{0.0, 0} : Nearest(m.pose.position());
@@ -126,7 +162,7 @@ PathSupervisor::Update PathSupervisor::Step(double t_s, const plant::Measurement
     if (plans_ == 0) why = "first plan";
     else if (interval_passed || pending_new_obstacle_) why = "no path yet";
   } else if (pending_new_obstacle_) {
-    why = "new obstacle seen";
+    why = obstacle_change_;
   } else if (strayed && interval_passed) {
     why = "strayed " + std::to_string(distance) + " m from the path";
   }

@@ -29,6 +29,14 @@
 // a report more than `moved_threshold_m` from the remembered pose counts as new; a stray replan waits
 // `min_replan_interval_s` after the last replan so a car that cannot follow a path does not replan
 // every tick.
+// Imperfect perception (issue 16, item 3; perception/upstream_errors.h): the remembered position of an
+// obstacle is the running mean of its reports (the last `kMeanWindow` weigh most), so position noise
+// does not read as a moved obstacle every tick; with exact reports the mean is the report, bit for bit.
+// And an obstacle is forgotten once the sensor (SetSensor) should have seen it for `forget_after_s`
+// (inside the cone at the car's pose, not hidden by another remembered obstacle: perception.h's
+// rules) and nothing reported it: a false detection, or an item that was never where it was reported,
+// stops blocking the road shortly after it is gone, while a detection missed for a tick or two, or an
+// item out of view, stays remembered.
 #pragma once
 
 #include <functional>
@@ -41,6 +49,7 @@
 #include "common/obstacle.h"
 #include "control/controller.h"
 #include "control/planner_worker.h"
+#include "perception/perception.h"
 #include "planning/plan_result.h"
 #include "plant/plant.h"
 
@@ -53,6 +62,7 @@ struct PathSupervisorConfig {
   double check_horizon_m = 80.0;
   double improvement_threshold_m = 1.0;
   double replan_lead_m = 3.0;
+  double forget_after_s = 0.5;       // see the header; only with a sensor (SetSensor)
   PlannerLatency planner_latency;    // when a plan's result arrives in simulated time (planner_worker.h)
 };
 
@@ -75,6 +85,10 @@ class PathSupervisor {
     double plan_latency_s = 0.0;     // that plan's latency (PlannerWorker::Result::latency_s)
   };
 
+  // The sensor the reports come from (the car's cone and mount): with it, obstacles the sensor should
+  // see and does not are forgotten (see the header); without it, none is.
+  void SetSensor(const scenario::SensorCone& cone, const perception::SensorMount& mount);
+
   // One control tick: takes in `perceived`, hands over a plan that is due, asks for one if needed.
   Update Step(double t_s, const plant::Measurement& m, const std::vector<Obstacle>& perceived);
 
@@ -85,7 +99,9 @@ class PathSupervisor {
   std::optional<double> taken_latency_s() const { return taken_latency_s_; }
 
  private:
-  bool Remember(const std::vector<Obstacle>& perceived);
+  // Takes in this tick's reports at the car's pose `car`: why the remembered obstacles changed ("" if
+  // they did not).
+  std::string Remember(double t_s, const Pose2& car, const std::vector<Obstacle>& perceived);
   // The car's distance from the path and the index of the path point nearest it.
   std::pair<double, int> Nearest(const Vec2& p) const;
   bool AheadIsFree(int from_index) const;
@@ -111,8 +127,15 @@ class PathSupervisor {
 
   PathSupervisorConfig config_;
   collision::CollisionChecker* checker_;
+  struct Track {
+    Vec2 mean = Vec2::Zero();        // of the reports
+    int reports = 0;
+    double expected_unseen_since_s = -1.0;   // since when the sensor should see it and nothing reports it
+  };
   std::map<std::string, Obstacle> known_;
+  std::map<std::string, Track> tracks_;
   std::vector<Obstacle> known_list_;
+  std::optional<std::pair<scenario::SensorCone, perception::SensorMount>> sensor_;
   std::vector<planning::PathPoint> path_;
   double last_plan_t_s_ = -1e9;
   int plans_ = 0;
@@ -120,6 +143,7 @@ class PathSupervisor {
   Request request_;                  // the plan in flight, if worker_.busy()
   std::string pending_why_;          // a reason to replan that came while one was in flight
   bool pending_new_obstacle_ = false;
+  std::string obstacle_change_;      // why the obstacles changed, for the replan's message
   PlannerWorker worker_;             // last: its thread stops before the state above goes
 };
 

@@ -1,3 +1,3 @@
 autopath_module(perception
-  SOURCES perception.cc
+  SOURCES perception.cc upstream_errors.cc
   PUBLIC_DEPS autopath::common autopath::scenario)

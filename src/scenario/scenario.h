@@ -99,6 +99,33 @@ struct SensorCone {
   double fov_rad = 2.0;                     // full opening angle
 };
 
+// A false detection the scenario scripts (world frame): reported while the sensor cone holds it, from
+// `t_s` for `lifetime_s`, as a barrel-like cylinder `size_m` across.
+struct ScriptedFalseDetection {
+  Vec2 position = Vec2::Zero();
+  double t_s = 0.0;
+  double lifetime_s = 1.0;
+  double size_m = 0.6;
+};
+
+// Errors between the world and what the stack is told (issue 16, item 3; perception/upstream_errors.h
+// says how each is drawn). All zero: perfect perception and localisation, the paper's simulator.
+struct UpstreamErrors {
+  double detection_sigma_m = 0.0;           // Gaussian noise on each detection's position, x and y, per tick
+  double miss_probability = 0.0;            // per seen obstacle per tick
+  double false_rate_hz = 0.0;               // random false detections started per second (Poisson)
+  double false_size_m = 0.6;                // their diameter
+  double false_lifetime_s = 1.0;
+  std::vector<ScriptedFalseDetection> scripted_false_detections;
+  double detection_latency_s = 0.0;         // detections reach the stack this late
+  double drift_sigma_m = 0.0;               // localisation bias: a random walk, this std after 1 s (per sqrt(s)), x and y
+
+  bool any() const {
+    return detection_sigma_m > 0.0 || miss_probability > 0.0 || false_rate_hz > 0.0 ||
+           !scripted_false_detections.empty() || detection_latency_s > 0.0 || drift_sigma_m > 0.0;
+  }
+};
+
 struct Scenario {
   std::string name;                         // the file's stem, e.g. "paper_a"
   std::string source_path;                  // the file it was loaded from
@@ -110,6 +137,7 @@ struct Scenario {
   Goal goal;
   std::vector<Obstacle> obstacles;
   SensorCone sensor;
+  UpstreamErrors upstream_errors;
   double time_limit_s = 60.0;
   std::uint64_t seed = 0;
   // What a CommonRoad import could not honour (issue 13, item 4). Moving items are not modelled yet: the

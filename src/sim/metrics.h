@@ -63,6 +63,10 @@ struct RunMetrics {
   // rolls or pitches the body past VehicleParams' body angles could show one.
   int contact_clearance_disagreements = 0;
   double max_road_departure_m = 0.0;   // 0 if the footprint never left the drivable area
+  // What the scenario's upstream errors did (perception/upstream_errors.h): all 0 without them.
+  int missed_detections = 0;
+  int false_detections = 0;
+  double max_localisation_error_m = 0.0;
   std::vector<LimitViolation> limit_violations;  // in the order first exceeded
   double max_long_accel_mps2 = 0.0;
   double max_long_jerk_mps3 = 0.0;

@@ -10,6 +10,7 @@
 #include "common/cpu_time.h"
 #include "control/command_limits.h"
 #include "control/lane_follower.h"
+#include "perception/upstream_errors.h"
 #include "study/statistics.h"
 
 namespace autopath::sim {
@@ -123,6 +124,8 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
   const bool real_time = plant.clock() == plant::ClockKind::kWallClock;
   controller.Reset({&sc, setup.map, setup.vehicle, setup.sensor_mount, real_time});
   control::ControlledStop stop(setup.stop, setup.vehicle, dt, sc.sensor, setup.sensor_mount);
+  // The stack (the controller and the controlled stop) sees the world only through this (see the header).
+  perception::UpstreamErrorModel upstream(sc.upstream_errors, sc.seed, dt);
   std::optional<std::string> stop_reason;
   std::vector<Pose2> stop_path;                 // the last path the controller followed
   std::map<std::string, Obstacle> remembered;   // every obstacle perceived so far, by id
@@ -158,7 +161,10 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
     }
     rec.touching = rec.clearance_m <= 0.0 || plant_contact;
     contact_steps = contacts;
-    rec.perceived = perception::Perceive(perception::SensorPose(m.pose, setup.sensor_mount), sc.sensor, sc.obstacles);
+    plant::Measurement told = m;
+    told.pose = upstream.Localise(m.pose);
+    rec.perceived = upstream.Detect(t, perception::Perceive(perception::SensorPose(m.pose, setup.sensor_mount), sc.sensor, sc.obstacles),
+                                    perception::SensorPose(told.pose, setup.sensor_mount), sc.sensor);
     for (const Obstacle& o : rec.perceived) remembered[o.id] = o;
     if (!rec.perceived.empty()) {
       known.clear();
@@ -173,7 +179,7 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
     control::TickOutput out;
     if (!stale) {
       const double cpu0 = ThreadCpuSeconds();
-      out = controller.Tick({t, m, rec.perceived});
+      out = controller.Tick({t, told, rec.perceived});
       rec.tick_cpu_s = ThreadCpuSeconds() - cpu0;
       if (!out.stop_path.empty()) stop_path = out.stop_path;
     }
@@ -184,11 +190,12 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
     if (!stop_reason && (stale || !out.status.ok())) {
       stop_reason = stale ? "measurement stale by " + std::to_string(t - m.stamp_s) + " s"
                           : "controller failed: " + out.status.message;
-      stop.Begin(stop_path.empty() ? LaneStopPath(*setup.map, m.pose, sc.goal.pose.position()) : stop_path, last_command, m);
+      stop.Begin(stop_path.empty() ? LaneStopPath(*setup.map, told.pose, sc.goal.pose.position()) : stop_path, last_command,
+                 told);
       emergency_counted = false;
     }
     if (stop_reason) {
-      plant::Measurement judged = m;
+      plant::Measurement judged = told;
       judged.speed_mps = speed_estimate;
       out.command = stop.Next(judged, known);
       out.status.message = "controlled stop: " + *stop_reason;
@@ -241,6 +248,9 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
   const TickRecord& last = result.log.empty() ? TickRecord{} : result.log.back();
   metrics.ticks = static_cast<int>(result.log.size());
   metrics.sim_time_s = last.t_s;
+  metrics.missed_detections = upstream.counts().missed_detections;
+  metrics.false_detections = upstream.counts().false_detections;
+  metrics.max_localisation_error_m = upstream.counts().max_localisation_error_m;
   metrics.final_goal_distance_m = (last.measurement.pose.position() - sc.goal.pose.position()).norm();
   SummariseTiming(result.log, metrics);
   metrics.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -156,5 +156,47 @@ TEST(PathSupervisor, KeepsTheLastPathWhileItIsClearThenGivesUp) {
   EXPECT_EQ(u.message, "replanned (no path yet)");
 }
 
+// Imperfect perception (issue 16, item 3): noisy reports are averaged, not read as a moved obstacle
+// every tick; a report that stops while the sensor should see it is forgotten after forget_after_s; an
+// obstacle out of the cone is kept however long it is not reported.
+TEST(PathSupervisor, AveragesNoisyReportsAndForgetsWhatTheSensorShouldSeeAndDoesNot) {
+  Fixture f;
+  f.supervisor.SetSensor({40.0, 2.0}, {});
+  f.supervisor.Step(0.0, At(0, 0), {});
+  double t = 0.05;
+  // Reports 0.15 m either side of (20, 0) and one barrel at (-20, 0), behind, as it was seen once.
+  PathSupervisor::Update u = f.supervisor.Step(t, At(0, 0), {Barrel("ghost", 20.15, 0), Barrel("behind", -20, 0)});
+  EXPECT_EQ(u.message, "replanned (new obstacle seen)");
+  const int calls = f.planner.calls;
+  for (int k = 0; k < 10; ++k) {
+    t += 0.05;
+    u = f.supervisor.Step(t, At(0, 0), {Barrel("ghost", k % 2 == 0 ? 19.85 : 20.15, 0)});
+    EXPECT_FALSE(u.replanned) << k;
+  }
+  EXPECT_EQ(f.planner.calls, calls);
+  ASSERT_EQ(f.supervisor.known_obstacles().size(), 2u);
+  // The mean of the reports stayed within moved_threshold_m of the first: what was planned with holds.
+  EXPECT_EQ(f.supervisor.known_obstacles()[1].pose.x_m, 20.15);
+  // The ghost is no longer reported: remembered for forget_after_s (0.5 s), then forgotten.
+  const double gone = t + 0.05;
+  for (; t < gone + 0.45; t += 0.05) {
+    u = f.supervisor.Step(t + 0.05, At(0, 0), {});
+    ASSERT_EQ(f.supervisor.known_obstacles().size(), 2u) << t;
+  }
+  u = f.supervisor.Step(gone + 0.55, At(0, 0), {});
+  ASSERT_EQ(f.supervisor.known_obstacles().size(), 1u);
+  EXPECT_EQ(f.supervisor.known_obstacles()[0].id, "behind");
+  EXPECT_EQ(f.checker.obstacles().size(), 1u);
+  EXPECT_EQ(u.message, "kept the path (obstacle ghost no longer seen): still clear, and no shorter one");
+}
+
+TEST(PathSupervisor, WithoutASensorNothingIsForgotten) {
+  Fixture f;
+  f.supervisor.Step(0.0, At(0, 0), {});
+  f.supervisor.Step(0.05, At(0, 0), {Barrel("b", 20, 3)});
+  for (int k = 2; k < 100; ++k) f.supervisor.Step(0.05 * k, At(0, 0), {});
+  EXPECT_EQ(f.supervisor.known_obstacles().size(), 1u);
+}
+
 }  // namespace
 }  // namespace autopath::control

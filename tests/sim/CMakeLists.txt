@@ -17,3 +17,6 @@ autopath_test(kashiwanoha_test SOURCES kashiwanoha_test.cc DEPS autopath::sim au
 
 autopath_test(commonroad_closed_loop_test SOURCES commonroad_closed_loop_test.cc DEPS autopath::sim autopath::controller_config
   LABELS closed_loop)
+
+autopath_test(upstream_errors_closed_loop_test SOURCES upstream_errors_closed_loop_test.cc DEPS autopath::sim
+  autopath::controller_config LABELS closed_loop)
