@@ -122,7 +122,12 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
 
   plant.Reset({sc.start, sc.start_speed_mps, 0.0});
   const bool real_time = plant.clock() == plant::ClockKind::kWallClock;
-  controller.Reset({&sc, setup.map, setup.vehicle, setup.sensor_mount, real_time});
+  // The stack's copy of the scenario holds no obstacle and no error model: it learns the world only
+  // through perception and the upstream errors below (issue 16, item 3).
+  scenario::Scenario told_scenario = sc;
+  told_scenario.obstacles.clear();
+  told_scenario.upstream_errors = {};
+  controller.Reset({&told_scenario, setup.map, setup.vehicle, setup.sensor_mount, real_time});
   control::ControlledStop stop(setup.stop, setup.vehicle, dt, sc.sensor, setup.sensor_mount);
   // The stack (the controller and the controlled stop) sees the world only through this (see the header).
   perception::UpstreamErrorModel upstream(sc.upstream_errors, sc.seed, dt);
