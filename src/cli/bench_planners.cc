@@ -19,7 +19,7 @@
 #include "common/input_error.h"
 #include "common/output_file.h"
 #include "config/scenario_loader.h"
-#include "config/yaml_reader.h"
+#include "common/text_file.h"
 #include "map/lanelet2_loader.h"
 #include "map/map_index.h"
 #include "planning/lattice_builder.h"
@@ -373,7 +373,7 @@ void PrintMapContents(const map::RoadMap& map) {
 }
 
 int BenchMap(const MapArgs& args) {
-  const std::string text = config::ReadTextFile(args.file);
+  const std::string text = ReadTextFile(args.file);
   map::Lanelet2Options options;
   options.projection = scenario::MapProjectionNames().at(args.projection);
   options.origin_lat_deg = args.origin_lat_deg;

@@ -21,6 +21,7 @@
 #include "render/recorder_args.h"
 #include "sim/run_output.h"
 #include "sim/runner.h"
+#include "sim/video_observer.h"
 #include "sim/world.h"
 #include "study/perturbation.h"
 
@@ -73,11 +74,11 @@ int Run(const RunArgs& args) {
   std::unique_ptr<plant::Plant> plant = MakePlant(args.plant, world.scenario());
   std::unique_ptr<control::Controller> controller = control::MakeController(controller_config);
   const sim::RunSetup setup = world.Setup(controller_config, plant.get());
-  std::unique_ptr<render::VideoRecorder> recorder;
+  std::unique_ptr<sim::VideoObserver> recorder;
   std::vector<sim::TickObserver*> observers;
   if (args.video.any()) {
-    recorder = std::make_unique<render::VideoRecorder>(*plant, world.scenario(), world.map(), setup.sensor_mount,
-                                                       render::ToRecorderOptions(args.video));
+    recorder = std::make_unique<sim::VideoObserver>(*plant, world.scenario(), world.map(), setup.sensor_mount,
+                                                    render::ToRecorderOptions(args.video));
     observers.push_back(recorder.get());
   }
   const sim::RunResult result = sim::RunClosedLoop(setup, *plant, *controller, observers);
@@ -88,7 +89,7 @@ int Run(const RunArgs& args) {
   std::printf("%s: %s (%s) after %.1f s; %d collisions; min clearance %.2f m; wall %.2f s (%.0fx real time); wrote %s\n",
               sc.name.c_str(), m.success() ? "success" : "FAILED", m.end_reason.c_str(), m.sim_time_s, m.collisions,
               m.min_obstacle_distance_m, m.wall_time_s, m.wall_time_s > 0 ? m.sim_time_s / m.wall_time_s : 0.0, out.c_str());
-  if (recorder && !recorder->error().empty()) return 1;  // the recorder has said why on stderr
+  if (recorder && !recorder->recorder().error().empty()) return 1;  // the recorder has said why on stderr
   return m.success() ? 0 : 1;
 }
 

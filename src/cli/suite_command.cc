@@ -12,6 +12,7 @@
 #include "cli/command.h"
 #include "common/input_error.h"
 #include "common/output_file.h"
+#include "config/suite_loader.h"
 #include "suite/report_page.h"
 #include "suite/suite.h"
 #include "suite/suite_diff.h"
@@ -62,7 +63,7 @@ void AddSuiteCommand(CLI::App& app, CommandFn* run) {
   r->add_option("--baseline", a->baseline, "a previous run's output folder to diff against (exit 1 on a regression)");
   r->callback([a, run] {
     *run = [a] {
-      const suite::Suite s = suite::LoadSuite(a->suite);
+      const suite::Suite s = config::LoadSuite(a->suite);
       suite::RunOptions o;
       o.program = Self();
       o.out_dir = a->out.empty() ? "renders/suites/" + s.name : a->out;
@@ -96,7 +97,7 @@ void AddSuiteCommand(CLI::App& app, CommandFn* run) {
   l->add_option("suite", *listed, "suite file")->required();
   l->callback([listed, run] {
     *run = [listed] {
-      const suite::Suite s = suite::LoadSuite(*listed);
+      const suite::Suite s = config::LoadSuite(*listed);
       for (const suite::Case& c : s.cases) {
         std::string line = c.id + ":  autopath";
         for (const std::string& arg : suite::CaseArguments(c, "renders/suites/" + s.name + "/" + c.id, "")) line += " " + arg;
@@ -114,7 +115,7 @@ void AddSuiteCommand(CLI::App& app, CommandFn* run) {
   x->add_option("index", e->index, "the case's index in the suite")->required();
   x->add_option("--video", e->video, "video policy")->check(CLI::IsMember({"none", "failed", "all"}));
   x->callback([e, run] {
-    *run = [e] { return suite::ExecCase(Self(), e->suite, e->out, e->index, kVideo.at(e->video)); };
+    *run = [e] { return suite::ExecCase(Self(), config::LoadSuite(e->suite), e->out, e->index, kVideo.at(e->video)); };
   });
 }
 

@@ -14,3 +14,7 @@ autopath_module(mpc_config
 autopath_module(controller_config
   SOURCES controller_loader.cc
   PUBLIC_DEPS autopath::config autopath::mpc_config autopath::control)
+# The regression suite reader (owned with src/suite): its own target so config does not pull in the suite module.
+autopath_module(suite_config
+  SOURCES suite_loader.cc
+  PUBLIC_DEPS autopath::config autopath::suite)

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 
+#include "common/text_file.h"
 #include "config/mpc_config_loader.h"
 #include "config/yaml_reader.h"
 

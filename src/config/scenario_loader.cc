@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "common/polygon.h"
+#include "common/text_file.h"
 #include "commonroad/commonroad_scenario.h"
 #include "config/yaml_reader.h"
 

@@ -1,9 +1,9 @@
 #include "config/yaml_reader.h"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
+
+#include "common/text_file.h"
 
 namespace autopath::config {
 namespace {
@@ -32,15 +32,6 @@ std::string Range::Describe() const {
   if (has_min) return (min_open ? "> " : ">= ") + FormatNumber(min);
   if (has_max) return (max_open ? "< " : "<= ") + FormatNumber(max);
   return "finite";
-}
-
-std::string ReadTextFile(const std::string& path) {
-  if (std::filesystem::is_directory(path)) throw InputError(path, 0, "", "is a directory, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "", "cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
 }
 
 YamlMap YamlMap::LoadFile(const std::string& path) { return LoadString(ReadTextFile(path), path); }

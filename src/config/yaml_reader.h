@@ -23,9 +23,6 @@
 
 namespace autopath::config {
 
-// The whole of a text file; throws InputError when it cannot be read.
-std::string ReadTextFile(const std::string& path);
-
 // An interval a number must lie in; open or closed at each end.
 struct Range {
   double min = -std::numeric_limits<double>::infinity();

@@ -19,9 +19,9 @@
 // or a speed above 100 m/s; after that the model is frozen (the clock still runs) until Reset.
 // Deterministic: the same configuration, obstacles and calls give bit-identical trajectories.
 //
-// model() and data() are for the renderer (read only); positions in data() are current after every
-// AdvanceTo and Reset. The mjModel/mjData types are forward-declared: this header does not include
-// mujoco.h.
+// model() and data() (also offered through Plant::mujoco_scene()) are for the renderer (read only);
+// positions in data() are current after every AdvanceTo and Reset. The mjModel/mjData types are
+// forward-declared (plant/plant.h): this header does not include mujoco.h.
 #pragma once
 
 #include <array>
@@ -32,11 +32,6 @@
 #include "common/obstacle.h"
 #include "plant/plant.h"
 #include "plant/vehicle_model_config.h"
-
-struct mjModel_;
-struct mjData_;
-typedef struct mjModel_ mjModel;
-typedef struct mjData_ mjData;
 
 namespace autopath::plant {
 
@@ -80,7 +75,7 @@ class MujocoPlant final : public Plant {
   // compliance steer); Measurement::steer_rad is the servo's angle, as the car's sensor reads it.
   double road_wheel_steer_rad() const;
   // Ground truth for evaluation, not a sensor: physics steps since Reset in which any part of the car
-  // touched an obstacle (a contact in MuJoCo's solution).
+  // touched an obstacle (a contact in MuJoCo's solution). Also offered as Plant::obstacle_contacts().
   std::int64_t obstacle_contact_steps() const;
   // The chassis pose (as Measure reports it) at the first step of the latest run of contact steps; the
   // start pose before any.
@@ -98,6 +93,10 @@ class MujocoPlant final : public Plant {
   ClockKind DoClock() const override { return ClockKind::kSimulated; }
   std::string DoName() const override { return "mujoco"; }
   void DoRefuse(const std::string& reason) override;
+  std::optional<ObstacleContacts> DoObstacleContacts() const override {
+    return ObstacleContacts{obstacle_contact_steps(), obstacle_contact_pose()};
+  }
+  std::optional<MujocoScene> DoMujocoScene() const override { return MujocoScene{model(), data()}; }
 
   std::unique_ptr<Impl> impl_;
 };

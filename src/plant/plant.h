@@ -14,13 +14,26 @@
 // driver override, a diverged simulation). Once faulted a plant stays faulted until Reset; it keeps
 // answering calls without throwing.
 //
+// Capabilities only some plants have are offered here too, each as an optional answer (nullopt from a
+// plant without it), so that callers (the runner's collision count, the video) ask the interface
+// instead of casting to a plant type: obstacle_contacts() (ground truth a simulator knows) and
+// mujoco_scene() (the MuJoCo model and state, for a renderer to draw).
+//
 // The public calls are non-virtual: they check their arguments and forward to the Do...() overrides.
 #pragma once
 
 #include <array>
+#include <cstdint>
+#include <optional>
 #include <string>
 
 #include "common/geometry.h"
+
+// MuJoCo's model and state types, forward-declared: this header does not include mujoco.h.
+struct mjModel_;
+struct mjData_;
+typedef struct mjModel_ mjModel;
+typedef struct mjData_ mjData;
 
 namespace autopath::plant {
 
@@ -63,6 +76,19 @@ struct PlantStatus {
 
 enum class ClockKind { kSimulated, kWallClock };
 
+// Ground truth for evaluation, not a sensor (no controller sees it): what touched an obstacle.
+struct ObstacleContacts {
+  std::int64_t steps = 0;        // physics steps since Reset in which any part of the car touched an obstacle
+  Pose2 pose;                    // the car's pose (as Measure reports it) at the first step of the latest run
+                                 // of contact steps; the start pose before any
+};
+
+// A simulated MuJoCo scene, read only: its positions are current after every AdvanceTo and Reset.
+struct MujocoScene {
+  const mjModel* model = nullptr;
+  const mjData* data = nullptr;
+};
+
 class Plant {
  public:
   virtual ~Plant() = default;
@@ -87,6 +113,10 @@ class Plant {
   ClockKind clock() const { return DoClock(); }
   // Human-readable name for logs ("mujoco", "bicycle", "dbw").
   std::string name() const { return DoName(); }
+  // The obstacle contacts of a plant that simulates them (the MuJoCo plant); nullopt otherwise.
+  std::optional<ObstacleContacts> obstacle_contacts() const { return DoObstacleContacts(); }
+  // The MuJoCo scene a plant simulates (the MuJoCo plant); nullopt otherwise.
+  std::optional<MujocoScene> mujoco_scene() const { return DoMujocoScene(); }
 
  protected:
   Plant() = default;
@@ -102,6 +132,9 @@ class Plant {
   virtual std::string DoName() const = 0;
   // Called instead of DoApply when a command is refused; the plant records the fault.
   virtual void DoRefuse(const std::string& reason) = 0;
+  // The optional capabilities: none unless a plant overrides them.
+  virtual std::optional<ObstacleContacts> DoObstacleContacts() const { return std::nullopt; }
+  virtual std::optional<MujocoScene> DoMujocoScene() const { return std::nullopt; }
 };
 
 }  // namespace autopath::plant

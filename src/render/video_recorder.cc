@@ -7,11 +7,12 @@
 #include <cstdio>
 #include <exception>
 #include <optional>
+#include <utility>
 
 #include "common/input_error.h"
+#include "common/output_file.h"
 #include "plant/mujoco_plant.h"
 #include "render/frame_clock.h"
-#include "common/output_file.h"
 #include "render/png_writer.h"
 #include "render/renderer.h"
 #include "render/road_overlay.h"
@@ -55,8 +56,6 @@ Snapshot ParseSnapshot(const std::string& text, const std::string& flag) {
 }
 
 struct VideoRecorder::Impl {
-  const scenario::Scenario* scenario = nullptr;
-  perception::SensorMount mount;
   RecorderOptions options;
 
   // The scene drawn: the MuJoCo plant's own, or one loaded for display only.
@@ -71,13 +70,6 @@ struct VideoRecorder::Impl {
   std::unique_ptr<VideoWriter> writer;
   std::optional<FrameClock> clock;
   Overlay road;                       // asphalt and lane lines, the same every frame
-  // Each tick's drawing and the values its text shows.
-  struct TickDrawing {
-    Overlay overlay;
-    double speed_mps = 0.0;
-    double steer_rad = 0.0;
-    std::string status;
-  };
   TickDrawing prev_drawing, cur_drawing;
   double prev_t = 0.0;
   bool have_prev = false;
@@ -97,42 +89,19 @@ struct VideoRecorder::Impl {
   }
 
   // The state at the current tick, into cur_qpos.
-  void TakeState(const sim::TickRecord& record) {
+  void TakeState(const Pose2& pose) {
     if (sim_data != nullptr) {
       cur_qpos.assign(sim_data->qpos, sim_data->qpos + model->nq);
       return;
     }
     // Display only: the settled car at rest, moved to the measured pose.
     cur_qpos.assign(display_scene->data()->qpos, display_scene->data()->qpos + model->nq);
-    const Pose2& pose = record.measurement.pose;
     cur_qpos[chassis_qpos] = pose.x_m;
     cur_qpos[chassis_qpos + 1] = pose.y_m;
     cur_qpos[chassis_qpos + 3] = std::cos(0.5 * pose.yaw_rad);
     cur_qpos[chassis_qpos + 4] = 0.0;
     cur_qpos[chassis_qpos + 5] = 0.0;
     cur_qpos[chassis_qpos + 6] = std::sin(0.5 * pose.yaw_rad);
-  }
-
-  TickDrawing Drawing(const sim::TickRecord& record, const control::TickOutput& output) const {
-    TickDrawing drawing;
-    drawing.speed_mps = record.measurement.speed_mps;
-    drawing.steer_rad = record.measurement.steer_rad;
-    drawing.status = record.status;
-    Overlay& overlay = drawing.overlay;
-    const control::Visuals& v = output.visuals;
-    overlay.regions.push_back(SensorConeRegion(perception::SensorPose(record.measurement.pose, mount),
-                                               scenario->sensor.range_m, scenario->sensor.fov_rad));
-    if (v.corridor_left.size() >= 2 && v.corridor_right.size() >= 2) {
-      overlay.regions.push_back(CorridorRegion(v.corridor_left, v.corridor_right));
-    }
-    if (v.path.size() >= 2) overlay.polylines.push_back(PlannedPath(v.path));
-    if (!v.boundary_points_left.empty()) {
-      overlay.points.push_back(BoundaryPoints(v.boundary_points_left, BoundarySide::kLeft));
-    }
-    if (!v.boundary_points_right.empty()) {
-      overlay.points.push_back(BoundaryPoints(v.boundary_points_right, BoundarySide::kRight));
-    }
-    return drawing;
   }
 
   // Renders the state at time t_s (prev_t < t_s <= the current tick's time, or the current state).
@@ -183,21 +152,19 @@ struct VideoRecorder::Impl {
   }
 };
 
-VideoRecorder::VideoRecorder(const plant::Plant& plant, const scenario::Scenario& scenario, const map::RoadMap& map,
-                             const perception::SensorMount& mount, const RecorderOptions& options)
+VideoRecorder::VideoRecorder(const plant::Plant& plant, const std::vector<Obstacle>& obstacles,
+                             const map::RoadMap& map, const RecorderOptions& options)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
-  m.scenario = &scenario;
-  m.mount = mount;
   m.options = options;
   std::string error;
   if (!options.video_path.empty() && !options.video.IsValid(&error)) throw InputError("", 0, "--fps", error);
 
-  if (const auto* mujoco = dynamic_cast<const plant::MujocoPlant*>(&plant)) {
-    m.model = mujoco->model();
-    m.sim_data = mujoco->data();
+  if (const std::optional<plant::MujocoScene> scene = plant.mujoco_scene()) {
+    m.model = scene->model;
+    m.sim_data = scene->data;
   } else {
-    m.display_scene = std::make_unique<plant::MujocoPlant>(plant::MujocoPlantConfig{}, scenario.obstacles);
+    m.display_scene = std::make_unique<plant::MujocoPlant>(plant::MujocoPlantConfig{}, obstacles);
     m.model = m.display_scene->model();
     const int joint = mj_name2id(m.model, mjOBJ_JOINT, kChassisJoint);
     if (joint < 0) throw std::runtime_error(std::string("video: the car model has no joint '") + kChassisJoint + "'");
@@ -223,24 +190,24 @@ VideoRecorder::VideoRecorder(const plant::Plant& plant, const scenario::Scenario
 
 VideoRecorder::~VideoRecorder() = default;
 
-void VideoRecorder::OnTick(const sim::TickRecord& record, const control::TickOutput& output) {
+void VideoRecorder::Tick(double t_s, const Pose2& pose, TickDrawing drawing) {
   Impl& m = *impl_;
   if (!m.renderer) return;
   try {
-    m.TakeState(record);
-    m.cur_drawing = m.Drawing(record, output);
-    m.Emit(record.t_s);
+    m.TakeState(pose);
+    m.cur_drawing = std::move(drawing);
+    m.Emit(t_s);
   } catch (const std::exception& e) {
     m.Stop(e.what());
     return;
   }
   m.prev_qpos = m.cur_qpos;
   m.prev_drawing = m.cur_drawing;
-  m.prev_t = record.t_s;
+  m.prev_t = t_s;
   m.have_prev = true;
 }
 
-void VideoRecorder::OnFinish(const sim::RunMetrics& metrics) {
+void VideoRecorder::Finish(double end_time_s) {
   Impl& m = *impl_;
   if (!m.renderer) return;
   if (m.writer) {
@@ -254,12 +221,13 @@ void VideoRecorder::OnFinish(const sim::RunMetrics& metrics) {
     if (m.snapshot_taken[i]) continue;
     char text[200];
     std::snprintf(text, sizeof text, "snapshot %s at %.3f s not taken: the run ended at %.3f s",
-                  m.options.snapshots[i].path.c_str(), m.options.snapshots[i].t_s, metrics.sim_time_s);
+                  m.options.snapshots[i].path.c_str(), m.options.snapshots[i].t_s, end_time_s);
     m.Report(text);
   }
 }
 
 const std::string& VideoRecorder::error() const { return impl_->error; }
+bool VideoRecorder::recording() const { return impl_->renderer != nullptr; }
 int VideoRecorder::frames_written() const { return impl_->writer ? impl_->writer->frames_written() : 0; }
 
 }  // namespace autopath::render

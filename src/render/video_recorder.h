@@ -1,8 +1,10 @@
-// The runner's video observer: `autopath run ... --video FILE --snapshot T:FILE.png`. Each control
-// tick it takes the car's state, and for every video frame that has fallen due since the last tick
-// it renders the scene at the frame's own time with the road (asphalt, lane lines), the stack's
-// drawing (the reference or planned path black, corridor green, boundary points magenta and blue),
-// the sensor cone (cyan) and the status text, and encodes it.
+// The video of a run: `autopath run ... --video FILE --snapshot T:FILE.png`. At each control tick it
+// is given the time, the car's state and the tick's drawing (the reference or planned path black,
+// corridor green, boundary points magenta and blue, the sensor cone cyan, and the status text's
+// values), and for every video frame that has fallen due since the previous tick it renders the scene
+// at the frame's own time with the road (asphalt, lane lines) and that drawing, and encodes it.
+// sim::VideoObserver (sim/video_observer.h) feeds it from the closed loop; this class knows nothing of
+// the runner or the controller, so render stays below them.
 //
 // Smooth video at any controller rate: frames between two ticks show the state interpolated
 // between them (mj_differentiatePos / mj_integratePos on the recorder's own mjData), so a 20 Hz
@@ -13,22 +15,23 @@
 // simulation's mjData is only read. A render or encode failure stops the recording (error() says
 // why, once on stderr) and the run goes on.
 //
-// With the MuJoCo plant it draws the plant's own scene and state. With any other plant (the
-// bicycle model, the car) it loads the same scene for display only and puts the Bolt at the
-// measured pose each tick (no suspension or wheel motion).
+// With a plant that simulates a MuJoCo scene (plant::Plant::mujoco_scene(): the MuJoCo plant) it draws
+// the plant's own scene and state. With any other plant (the bicycle model, the car) it loads the same
+// scene for display only and puts the Bolt at the measured pose each tick (no suspension or wheel
+// motion).
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "common/geometry.h"
+#include "common/obstacle.h"
 #include "map/road_map.h"
-#include "perception/perception.h"
 #include "plant/plant.h"
+#include "render/overlay.h"
 #include "render/render_options.h"
 #include "render/video_writer.h"
-#include "scenario/scenario.h"
-#include "sim/runner.h"
 
 namespace autopath::render {
 
@@ -49,22 +52,40 @@ struct RecorderOptions {
   std::vector<Snapshot> snapshots;
 };
 
-class VideoRecorder final : public sim::TickObserver {
+// What one control tick adds to the frames besides the scene's state: the stack's drawing and the
+// values the status text shows (the status: the controller's message, or the stop's reason).
+struct TickDrawing {
+  Overlay overlay;
+  double speed_mps = 0.0;
+  double steer_rad = 0.0;
+  std::string status;
+};
+
+class VideoRecorder {
  public:
   // Opens the video file. Throws InputError for bad options or paths, std::runtime_error if the
-  // renderer or encoder cannot start. `plant`, `scenario` and `map` must outlive the recorder.
-  VideoRecorder(const plant::Plant& plant, const scenario::Scenario& scenario, const map::RoadMap& map,
-                const perception::SensorMount& mount, const RecorderOptions& options);
-  ~VideoRecorder() override;
+  // renderer or encoder cannot start. `plant` and `map` must outlive the recorder; `obstacles` are
+  // the scenario's, for a display-only scene.
+  VideoRecorder(const plant::Plant& plant, const std::vector<Obstacle>& obstacles, const map::RoadMap& map,
+                const RecorderOptions& options);
+  ~VideoRecorder();
+  VideoRecorder(const VideoRecorder&) = delete;
+  VideoRecorder& operator=(const VideoRecorder&) = delete;
 
-  void OnTick(const sim::TickRecord& record, const control::TickOutput& output) override;
-  // Writes the pending frames, closes the video and renames it onto its target.
-  void OnFinish(const sim::RunMetrics& metrics) override;
+  // The tick at `t_s` (after the previous one): the plant's state now (a display-only scene puts the
+  // car at `pose`, the measured rear-axle pose) and the tick's drawing. Renders and encodes the frames
+  // and snapshots due since the previous tick.
+  void Tick(double t_s, const Pose2& pose, TickDrawing drawing);
+  // Writes the pending frames, closes the video and renames it onto its target; reports a snapshot
+  // that a run ending at `end_time_s` never reached.
+  void Finish(double end_time_s);
 
   // Empty while all is well; otherwise what went wrong (a failed frame, a snapshot time the run
   // never reached).
   const std::string& error() const;
   int frames_written() const;
+  // False once a failure has stopped the recording: further ticks are ignored.
+  bool recording() const;
 
  private:
   struct Impl;

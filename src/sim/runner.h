@@ -86,11 +86,11 @@ struct RunSetup {
   // How far the footprint at a rear-axle pose is outside the drivable area (0 on the road); required.
   std::function<double(const Pose2&)> road_departure_m;
   // Optional ground truth from a simulated plant: a counter of physics steps with the car touching an
-  // obstacle (MujocoPlant::obstacle_contact_steps). A tick in which it grew counts as touching too, so
+  // obstacle (plant::Plant::obstacle_contacts). A tick in which it grew counts as touching too, so
   // a graze the planar footprint misses (a rolled body, a mirror) is still a collision.
   std::function<std::int64_t()> plant_contact_steps;
   // Optional, with plant_contact_steps: the car's rear-axle pose when its latest contact began
-  // (MujocoPlant::obstacle_contact_pose).
+  // (plant::ObstacleContacts::pose).
   std::function<Pose2()> plant_contact_pose;
 };
 

@@ -3,11 +3,10 @@
 #include <algorithm>
 
 #include "common/footprint.h"
+#include "common/text_file.h"
 #include "commonroad/lanelet_network.h"
-#include "config/yaml_reader.h"
 #include "map/lanelet2_loader.h"
 #include "map/procedural_map.h"
-#include "plant/mujoco_plant.h"
 
 namespace autopath::sim {
 
@@ -15,14 +14,14 @@ map::RoadMap BuildMap(const scenario::Scenario& scenario) {
   if (scenario.road) return map::BuildProceduralMap(*scenario.road);
   const scenario::MapFile& file = *scenario.map;
   if (file.format == scenario::MapFile::Format::kCommonRoad) {
-    return commonroad::LoadLaneletNetwork(config::ReadTextFile(file.path), file.path);
+    return commonroad::LoadLaneletNetwork(ReadTextFile(file.path), file.path);
   }
   map::Lanelet2Options options;
   options.projection = file.projection;
   options.origin_lat_deg = file.origin_lat_deg;
   options.origin_lon_deg = file.origin_lon_deg;
   options.mgrs_grid = file.mgrs_grid;
-  return map::LoadLanelet2Map(config::ReadTextFile(file.path), file.path, options);
+  return map::LoadLanelet2Map(ReadTextFile(file.path), file.path, options);
 }
 
 collision::CollisionChecker GroundTruthCollision(const scenario::Scenario& scenario, const VehicleParams& vehicle) {
@@ -53,9 +52,9 @@ RunSetup World::Setup(double control_period_s, const plant::Plant* plant) const 
     return worst;
   };
   // Only the simulator knows what really touched: evaluation ground truth, not something a controller sees.
-  if (const auto* mujoco = dynamic_cast<const plant::MujocoPlant*>(plant)) {
-    setup.plant_contact_steps = [mujoco] { return mujoco->obstacle_contact_steps(); };
-    setup.plant_contact_pose = [mujoco] { return mujoco->obstacle_contact_pose(); };
+  if (plant != nullptr && plant->obstacle_contacts()) {
+    setup.plant_contact_steps = [plant] { return plant->obstacle_contacts()->steps; };
+    setup.plant_contact_pose = [plant] { return plant->obstacle_contacts()->pose; };
   }
   return setup;
 }

@@ -42,8 +42,9 @@ class World {
   static constexpr double kOutlineSpacingM = 0.25;
 
   // A run setup over this world at `control_period_s`; it refers to the world, which must outlive it.
-  // With a MuJoCo plant, the plant's obstacle contacts count as touching too (RunSetup::plant_contact_steps,
-  // plant_contact_pose); `plant` must then outlive the setup.
+  // With a plant that knows its obstacle contacts (Plant::obstacle_contacts: the MuJoCo plant), they
+  // count as touching too (RunSetup::plant_contact_steps, plant_contact_pose); `plant` must then outlive
+  // the setup.
   RunSetup Setup(double control_period_s, const plant::Plant* plant = nullptr) const;
   // The same for a controller stack: its rate and its command latency.
   RunSetup Setup(const control::ControllerConfig& stack, const plant::Plant* plant = nullptr) const;

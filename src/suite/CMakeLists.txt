@@ -3,4 +3,4 @@
 autopath_module(suite
   SOURCES suite.cc process.cc case_runner.cc run_charts.cc summary.cc suite_diff.cc report_page.cc suite_runner.cc
   PUBLIC_DEPS autopath::sim nlohmann_json::nlohmann_json
-  PRIVATE_DEPS autopath::config autopath::plot autopath::study pugixml::pugixml)
+  PRIVATE_DEPS autopath::plot autopath::study pugixml::pugixml)

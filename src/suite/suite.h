@@ -1,7 +1,7 @@
 // A regression suite (issue 15): which scenarios, controller stacks, plants and seeds to run, and what
-// each case must show. Loaded strictly from `suites/*.yaml` (schema: suites/README.md) through the
-// config layer's reader, so a suite file is refused exactly like a scenario file: one InputError naming
-// the file, the line and the key path.
+// each case must show. Loaded strictly from `suites/*.yaml` (schema: suites/README.md) by the config
+// layer (config/suite_loader.h), so a suite file is refused exactly like a scenario file: one InputError
+// naming the file, the line and the key path.
 //
 // Each entry of `cases` is a cross product: every scenario (files and globs, relative to the suite
 // file's folder, like a scenario's map path) x controller x plant x seed is one Case. A Case is run as
@@ -62,11 +62,6 @@ struct Suite {
   std::string description;
   std::vector<Case> cases;         // in file order, then scenario, controller, plant, seed
 };
-
-// Throws InputError (file:line: key) on any error: the file's schema, a glob or file that names no
-// scenario, a plant that does not exist, a metric that metrics.json does not have, a duplicate case.
-// Scenario files are not parsed here (the case's run does that, and reports it as that case's error).
-Suite LoadSuite(const std::string& path);
 
 // The arguments after the program's name that run `c`, writing into `out_dir`, with a video at `video`
 // when not empty: `run SCENARIO --controller C --plant P --seed S --out DIR [--perturb-...] [--video F]`.

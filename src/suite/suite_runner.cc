@@ -207,11 +207,9 @@ int RunSuite(const Suite& suite, const RunOptions& o) {
   return summary["failed"].get<int>() == 0 && !regressed ? 0 : 1;
 }
 
-int ExecCase(const std::string& program, const std::string& suite_file, const std::string& out_dir, int index,
-             VideoPolicy video) {
-  const Suite suite = LoadSuite(suite_file);
+int ExecCase(const std::string& program, const Suite& suite, const std::string& out_dir, int index, VideoPolicy video) {
   if (index < 0 || index >= static_cast<int>(suite.cases.size())) {
-    throw InputError(suite_file, 0, "index", "must be in [0, " + std::to_string(suite.cases.size() - 1) + "], got " +
+    throw InputError(suite.file, 0, "index", "must be in [0, " + std::to_string(suite.cases.size() - 1) + "], got " +
                                                  std::to_string(index));
   }
   const Case& c = suite.cases[index];

@@ -32,11 +32,10 @@ struct RunOptions {
 // baseline without summary.json) and when an output cannot be written.
 int RunSuite(const Suite& suite, const RunOptions& options);
 
-// A Slurm task's work: case `index` of the suite file `suite_file` into DIR/ID. Returns 0 whatever the
-// case's outcome (that is in DIR/ID/case.json); throws InputError for an index out of range. The task
-// reads the suite file again rather than a copy of the cases, since loading is deterministic; so do not
-// edit a suite file while its array is queued (its tasks would run the edited cases).
-int ExecCase(const std::string& program, const std::string& suite_file, const std::string& out_dir, int index,
-             VideoPolicy video);
+// A Slurm task's work: case `index` of `suite` into DIR/ID. Returns 0 whatever the case's outcome (that
+// is in DIR/ID/case.json); throws InputError for an index out of range. The task (`autopath suite
+// exec`) reads the suite file again rather than a copy of the cases, since loading is deterministic; so
+// do not edit a suite file while its array is queued (its tasks would run the edited cases).
+int ExecCase(const std::string& program, const Suite& suite, const std::string& out_dir, int index, VideoPolicy video);
 
 }  // namespace autopath::suite

@@ -11,9 +11,9 @@
 
 #include "common/input_error.h"
 #include "common/polygon.h"
+#include "common/text_file.h"
 #include "commonroad/commonroad_scenario.h"
 #include "commonroad/lanelet_network.h"
-#include "config/yaml_reader.h"
 
 namespace autopath::commonroad {
 namespace {
@@ -34,7 +34,7 @@ struct Loaded {
 
 Loaded Load(const std::string& path, std::optional<std::string> problem = std::nullopt) {
   Loaded l;
-  l.text = config::ReadTextFile(path);
+  l.text = ReadTextFile(path);
   l.map = LoadLaneletNetwork(l.text, path);
   ScenarioOptions options;
   options.planning_problem = std::move(problem);

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "common/text_file.h"
 #include "config/controller_loader.h"
-#include "config/yaml_reader.h"
 #include "map/lanelet2_loader.h"
 #include "map/map_index.h"
 #include "planning/hybrid_planner.h"
@@ -30,7 +30,7 @@ using testing::MapRoute;
 
 struct MapWorld {
   MapWorld(const std::string& file, const map::Lanelet2Options& options)
-      : map(map::LoadLanelet2Map(config::ReadTextFile(file), file, options)), index(map), checker(vehicle, {}) {
+      : map(map::LoadLanelet2Map(ReadTextFile(file), file, options)), index(map), checker(vehicle, {}) {
     stack = config::LoadControllerConfig(std::string(AUTOPATH_SOURCE_DIR) + "/controllers/autopath.yaml").corridor_mpc;
     graph = BuildLattice(map, vehicle, stack.lattice);
   }

@@ -18,13 +18,13 @@ add_dependencies(render_test autopath_video_kill_helper)
 
 autopath_test(render_recorder_test
   SOURCES video_recorder_test.cc
-  DEPS autopath_render_test_support autopath::render_recorder autopath::controller_config
+  DEPS autopath_render_test_support autopath::sim_video autopath::controller_config
   LABELS render)
 target_compile_definitions(render_recorder_test PRIVATE AUTOPATH_CLI="$<TARGET_FILE:autopath>")
 add_dependencies(render_recorder_test autopath)
 
 # Rendered + encoded frames per second (not a test): build/<dir>/tests/render/autopath_bench_render
 add_executable(autopath_bench_render render_bench.cc)
-target_link_libraries(autopath_bench_render PRIVATE autopath::render_recorder autopath::controller_config
+target_link_libraries(autopath_bench_render PRIVATE autopath::render_recorder autopath::sim autopath::controller_config
   mujoco::mujoco benchmark::benchmark autopath::warnings)
 target_compile_definitions(autopath_bench_render PRIVATE AUTOPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,5 +1,5 @@
-// The recorder in the closed loop: short runs of the demo road (lane follower, MuJoCo and bicycle
-// plants) at small frame sizes.
+// The recorder in the closed loop (through sim::VideoObserver): short runs of the demo road (lane
+// follower, MuJoCo and bicycle plants) at small frame sizes.
 #include "render/video_recorder.h"
 
 #include <gmock/gmock.h>
@@ -20,6 +20,7 @@
 #include "plant/bicycle_plant.h"
 #include "plant/mujoco_plant.h"
 #include "render/recorder_args.h"
+#include "sim/video_observer.h"
 #include "sim/world.h"
 #include "video_decode.h"
 
@@ -64,15 +65,15 @@ struct DemoRun {
     setup.control_period_s = 1.0 / controller_config.rate_hz;
     setup.clearance_m = [this](const Pose2& p) { return truth.Distance(p).distance_m; };
     setup.road_departure_m = [](const Pose2&) { return 0.0; };  // the video does not depend on it
-    std::unique_ptr<VideoRecorder> recorder;
+    std::unique_ptr<sim::VideoObserver> recorder;
     std::vector<sim::TickObserver*> observers;
     if (recording != nullptr) {
-      recorder = std::make_unique<VideoRecorder>(plant, sc, map, setup.sensor_mount, *recording);
+      recorder = std::make_unique<sim::VideoObserver>(plant, sc, map, setup.sensor_mount, *recording);
       observers.push_back(recorder.get());
     }
     sim::RunResult result = sim::RunClosedLoop(setup, plant, *controller, observers);
-    if (recorder && recorder_error != nullptr) *recorder_error = recorder->error();
-    if (recorder && frames != nullptr) *frames = recorder->frames_written();
+    if (recorder && recorder_error != nullptr) *recorder_error = recorder->recorder().error();
+    if (recorder && frames != nullptr) *frames = recorder->recorder().frames_written();
     return result;
   }
 

@@ -8,7 +8,7 @@
 #include <limits>
 
 #include "common/input_error.h"
-#include "config/yaml_reader.h"
+#include "common/text_file.h"
 
 namespace autopath::sim {
 namespace {
@@ -31,7 +31,7 @@ TEST(RunOutput, WritesMetricsAndTrajectoryWithNoTemporaryLeft) {
   r.log = {t, t};
   WriteRunOutputs(dir.string(), r);
 
-  const nlohmann::json j = nlohmann::json::parse(config::ReadTextFile((dir / "metrics.json").string()));
+  const nlohmann::json j = nlohmann::json::parse(ReadTextFile((dir / "metrics.json").string()));
   for (const char* key : {"reached_goal", "collisions", "min_obstacle_distance_m", "max_long_accel_mps2",
                           "max_long_jerk_mps3", "max_lat_accel_mps2", "max_steering_angle_rad",
                           "max_steering_rate_radps", "max_road_departure_m", "limit_violations",

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "config/suite_loader.h"
 #include "suite/case_runner.h"
 #include "suite/process.h"
 #include "suite/report_page.h"
@@ -36,7 +37,7 @@ std::string LoadError(const std::string& yaml) {
   const fs::path d = TempDir("load");
   const fs::path f = Write(d / "s.yaml", yaml);
   try {
-    LoadSuite(f.string());
+    config::LoadSuite(f.string());
   } catch (const InputError& e) {
     fs::remove_all(d);
     return e.what();
@@ -56,7 +57,7 @@ TEST(SuiteLoad, ExpandsTheCrossProductWithGlobsAndRanges) {
                                               "    seed_range: {from: 3, to: 5}\n"
                                               "    perturb: {obstacles_sigma_m: 0.5}\n"
                                               "    metrics: {min_obstacle_distance_m: {min: 0.2}, sim_time_s: {max: 40}}\n");
-  const Suite s = LoadSuite(f.string());
+  const Suite s = config::LoadSuite(f.string());
   EXPECT_EQ(s.name, "nightly");
   ASSERT_EQ(s.cases.size(), 2u * 2u * 2u * 3u);
   EXPECT_EQ(s.cases.front().id, "paper_a-autopath-bicycle-s3");

@@ -1,0 +1,82 @@
+# The include rules of the README's module order, over the include lines of src/ (issue 14, item 3):
+#   cmake -DSOURCE_DIR=<tree> -P check_layering.cmake
+# Reads the order from README.md (the table between <!-- layers --> and <!-- /layers -->: a row per
+# layer, lowest first) and fails, naming each file and include, when
+#  - a module includes a module of its own layer or a higher one (a folder of src/ is a module);
+#  - a folder of src/ is not in the table, or is in it twice;
+#  - a file outside src/config includes yaml-cpp or the config layer's YAML reader (config/yaml_reader.h);
+#  - a file outside src/plant and src/render includes MuJoCo;
+#  - a file casts to MujocoPlant (what the plant can do is offered through plant::Plant).
+# A CMake script, not Python: CMake is what every build already has.
+if(NOT SOURCE_DIR)
+  message(FATAL_ERROR "give -DSOURCE_DIR=<the source tree>")
+endif()
+
+file(READ "${SOURCE_DIR}/README.md" readme)
+string(FIND "${readme}" "<!-- layers -->" begin)
+string(FIND "${readme}" "<!-- /layers -->" end)
+if(begin LESS 0 OR end LESS begin)
+  message(FATAL_ERROR "README.md: no module order between <!-- layers --> and <!-- /layers -->")
+endif()
+math(EXPR length "${end} - ${begin}")
+string(SUBSTRING "${readme}" ${begin} ${length} table)
+string(REGEX MATCHALL "\n\\|[ ]*[0-9]+[ ]*\\|[^\n]*" rows "${table}")
+set(errors "")
+foreach(row IN LISTS rows)
+  string(REGEX MATCH "\\|[ ]*([0-9]+)[ ]*\\|" _ "${row}")
+  set(layer ${CMAKE_MATCH_1})
+  string(REGEX MATCHALL "`[a-z_]+`" names "${row}")
+  foreach(name IN LISTS names)
+    string(REPLACE "`" "" name "${name}")
+    if(DEFINED layer_of_${name})
+      list(APPEND errors "README.md: module ${name} is in the order twice")
+    endif()
+    set(layer_of_${name} ${layer})
+  endforeach()
+endforeach()
+
+file(GLOB modules RELATIVE "${SOURCE_DIR}/src" "${SOURCE_DIR}/src/*")
+foreach(module IN LISTS modules)
+  if(IS_DIRECTORY "${SOURCE_DIR}/src/${module}" AND NOT DEFINED layer_of_${module})
+    list(APPEND errors "README.md: src/${module} is not in the module order")
+  endif()
+endforeach()
+
+file(GLOB_RECURSE sources RELATIVE "${SOURCE_DIR}" "${SOURCE_DIR}/src/*.h" "${SOURCE_DIR}/src/*.cc")
+list(SORT sources)
+foreach(file IN LISTS sources)
+  string(REGEX MATCH "^src/([a-z_]+)/" _ "${file}")
+  set(module ${CMAKE_MATCH_1})
+  if(NOT DEFINED layer_of_${module})
+    continue()
+  endif()
+  file(STRINGS "${SOURCE_DIR}/${file}" includes REGEX "^[ ]*#[ ]*include")
+  foreach(line IN LISTS includes)
+    if(line MATCHES "#[ ]*include[ ]*\"([a-z_]+)/")
+      set(to ${CMAKE_MATCH_1})
+      if(DEFINED layer_of_${to} AND NOT to STREQUAL module AND NOT layer_of_${to} LESS layer_of_${module})
+        list(APPEND errors "${file}: ${line}: ${module} (layer ${layer_of_${module}}) may include only lower layers, ${to} is layer ${layer_of_${to}}")
+      endif()
+    endif()
+    if(NOT module STREQUAL "config" AND (line MATCHES "<yaml-cpp/" OR line MATCHES "\"config/yaml_reader.h\""))
+      list(APPEND errors "${file}: ${line}: only src/config reads YAML")
+    endif()
+    if(NOT module STREQUAL "plant" AND NOT module STREQUAL "render" AND line MATCHES "<mujoco/")
+      list(APPEND errors "${file}: ${line}: only the MuJoCo plant and the renderer include MuJoCo")
+    endif()
+  endforeach()
+  file(STRINGS "${SOURCE_DIR}/${file}" casts REGEX "dynamic_cast<[^>]*MujocoPlant")
+  if(casts)
+    list(APPEND errors "${file}: casts to MujocoPlant: ask plant::Plant (obstacle_contacts, mujoco_scene)")
+  endif()
+endforeach()
+
+list(LENGTH sources checked)
+if(errors)
+  list(LENGTH errors count)
+  foreach(error IN LISTS errors)
+    message(NOTICE "${error}")  # one line each, unwrapped
+  endforeach()
+  message(FATAL_ERROR "layering: ${count} violations in ${checked} files")
+endif()
+message(STATUS "layering: ${checked} files of src/ keep the README's module order")
