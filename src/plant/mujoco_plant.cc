@@ -10,12 +10,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <map>
 #include <string_view>
 #include <regex>
 #include <sstream>
 
 #include "common/input_error.h"
 #include "common/markup.h"
+#include "common/text_file.h"
 #include "plant/ackermann.h"
 #include "plant/longitudinal_controller.h"
 #include "plant/mujoco_errors.h"
@@ -151,7 +153,24 @@ void ObstacleBody(std::ostringstream& os, const Obstacle& o, std::size_t index) 
   os << "    </body>\n";
 }
 
-std::string Quote(const std::string& s) { return "\"" + EscapeMarkup(s) + "\""; }
+// `text` with each {{name}} replaced by its value; a name without a value is an InputError at its line
+// of `file`.
+std::string FillTemplate(const std::string& text, const std::string& file,
+                         const std::map<std::string, std::string>& values) {
+  std::string out;
+  std::size_t from = 0;
+  for (std::size_t open = text.find("{{"); open != std::string::npos; open = text.find("{{", from)) {
+    const std::size_t close = text.find("}}", open);
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + open, '\n'));
+    if (close == std::string::npos) throw InputError(file, line, "", "'{{' without '}}'");
+    const std::string name = text.substr(open + 2, close - open - 2);
+    const auto it = values.find(name);
+    if (it == values.end()) throw InputError(file, line, name, "the plant has no value for this placeholder");
+    out.append(text, from, open - from).append(it->second);
+    from = close + 2;
+  }
+  return out.append(text, from);
+}
 
 // MuJoCo's messages name the line in the included file as "Line number=N" (XML syntax errors) or
 // "line N" / "line = N" (model errors); the former is the more precise, so it is tried first.
@@ -173,6 +192,7 @@ bool MujocoPlantConfig::IsValid(std::string* error) const {
     if (error) *error = "Invalid configuration. MujocoPlantConfig::" + field + " = " + value + ". Violated constraint: " + rule;
     return false;
   };
+  if (scene_file.empty()) return fail("scene_file", "''", "not empty");
   if (car_file.empty()) return fail("car_file", "''", "not empty");
   if (items_file.empty()) return fail("items_file", "''", "not empty");
   if (!(std::isfinite(settle_time_s) && settle_time_s >= 0.0 && settle_time_s <= 10.0)) {
@@ -186,31 +206,19 @@ bool MujocoPlantConfig::IsValid(std::string* error) const {
 
 std::string BuildSceneXml(const MujocoPlantConfig& config, const std::vector<Obstacle>& obstacles) {
   const std::filesystem::path dir(config.model_dir);
-  std::ostringstream os;
-  os << "<mujoco model=\"autopath_scene\">\n";
-  os << "  <include file=" << Quote((dir / config.car_file).string()) << "/>\n";
-  os << "  <include file=" << Quote((dir / config.items_file).string()) << "/>\n";
-  os << "  <asset>\n"
-        "    <texture name=\"scene_sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"0.6 0.75 0.95\" "
-        "rgb2=\"0.15 0.2 0.3\" width=\"256\" height=\"256\"/>\n"
-        "    <texture name=\"scene_ground\" type=\"2d\" builtin=\"checker\" rgb1=\"0.33 0.34 0.35\" "
-        "rgb2=\"0.3 0.31 0.32\" width=\"256\" height=\"256\"/>\n"
-        "    <material name=\"scene_ground\" texture=\"scene_ground\" texrepeat=\"1 1\" texuniform=\"true\" "
-        "reflectance=\"0.05\"/>\n";
+  std::ostringstream assets, bodies;
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     CheckObstacle(obstacles[i], i);
-    if (obstacles[i].kind == ObstacleKind::kPolygon) PolygonMeshes(os, obstacles[i], i);
+    if (obstacles[i].kind == ObstacleKind::kPolygon) PolygonMeshes(assets, obstacles[i], i);
   }
-  os << "  </asset>\n";
-  os << "  <worldbody>\n"
-        "    <light name=\"sun\" directional=\"true\" pos=\"0 0 50\" dir=\"-0.3 -0.2 -1\" diffuse=\"0.8 0.8 0.8\" "
-        "specular=\"0.2 0.2 0.2\" castshadow=\"true\"/>\n";
-  // The floor meets the body (bit 1) and the tyres (bit 2); obstacles meet only the body.
-  os << "    <geom name=\"floor\" type=\"plane\" size=\"" << Vec3(config.floor_half_size_m, config.floor_half_size_m, 1.0)
-     << "\" contype=\"1\" conaffinity=\"3\" condim=\"3\" friction=\"1 0.005 0.0001\" material=\"scene_ground\"/>\n";
-  for (std::size_t i = 0; i < obstacles.size(); ++i) ObstacleBody(os, obstacles[i], i);
-  os << "  </worldbody>\n</mujoco>\n";
-  return os.str();
+  for (std::size_t i = 0; i < obstacles.size(); ++i) ObstacleBody(bodies, obstacles[i], i);
+  const std::string scene = (dir / config.scene_file).string();
+  return FillTemplate(ReadTextFile(scene), scene,
+                      {{"car_file", EscapeMarkup((dir / config.car_file).string())},
+                       {"items_file", EscapeMarkup((dir / config.items_file).string())},
+                       {"obstacle_assets", assets.str()},
+                       {"floor_size", Vec3(config.floor_half_size_m, config.floor_half_size_m, 1.0)},
+                       {"obstacle_bodies", bodies.str()}});
 }
 
 struct MujocoPlant::Impl {
@@ -294,7 +302,7 @@ struct MujocoPlant::Impl {
 void MujocoPlant::Impl::Load(const std::vector<Obstacle>& obstacles) {
   InstallMujocoErrorHandlers();
   const std::filesystem::path dir(config.model_dir);
-  for (const std::string& f : {config.car_file, config.items_file}) {
+  for (const std::string& f : {config.scene_file, config.car_file, config.items_file}) {
     const std::filesystem::path p = dir / f;
     if (!std::filesystem::is_regular_file(p)) throw InputError(p.string(), 0, "", "model file not found");
     std::ifstream in(p);

@@ -12,8 +12,9 @@
 //     previous step's contact solution (a 2 ms lag), applied at the contact point; rolling
 //     resistance as a torque on each spin joint; aero drag at the chassis;
 //  4. mj_step2 (constraint solve, Euler integration); the wheels' normal loads are read back.
-// The scene is built in memory (a generated MJCF in an mjVFS that includes the car and the items
-// files): a floor plane, the car, and a static body per obstacle.
+// The scene is built in memory: the template models/scene.xml (a floor plane, the sky, the light, and
+// includes of the car and the items files) filled in with the obstacles' assets and one static body
+// per obstacle, loaded from an mjVFS.
 //
 // Faults: a non-finite state, MuJoCo's bad-acceleration reset, a MuJoCo error, the car rolled over,
 // or a speed above 100 m/s; after that the model is frozen (the clock still runs) until Reset.
@@ -40,7 +41,8 @@ std::string DefaultModelDir();
 
 struct MujocoPlantConfig {
   VehicleModelConfig model;
-  std::string model_dir = DefaultModelDir();  // holds car_file and items_file
+  std::string model_dir = DefaultModelDir();  // holds scene_file, car_file and items_file
+  std::string scene_file = "scene.xml";        // the scene's template (models/scene.xml says what it holds)
   std::string car_file = "bolt_euv.xml";
   std::string items_file = "items.xml";
   // Reset lets the car settle on its suspension (at rest, brakes held) for this long before it
@@ -51,7 +53,8 @@ struct MujocoPlantConfig {
   bool IsValid(std::string* error) const;
 };
 
-// The scene's MJCF text (for inspection and tests). Throws InputError for an invalid obstacle.
+// The scene's MJCF text (for inspection and tests): the template filled in. Throws InputError for an
+// invalid obstacle, and for a template that cannot be read or names a placeholder the plant does not fill.
 std::string BuildSceneXml(const MujocoPlantConfig& config, const std::vector<Obstacle>& obstacles);
 
 class MujocoPlant final : public Plant {

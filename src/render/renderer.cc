@@ -123,6 +123,9 @@ struct Renderer::Impl {
     if (osmesa != nullptr) OSMesaDestroyContext(osmesa);
   }
 
+  void MakeContext();
+  void MakeScene();
+
   void MakeCurrent() {
     if (OSMesaGetCurrentContext() != osmesa &&
         !OSMesaMakeCurrent(osmesa, osmesa_buffer.data(), GL_UNSIGNED_BYTE, options.width, options.height)) {
@@ -339,17 +342,14 @@ struct Renderer::Impl {
   }
 };
 
-Renderer::Renderer(const mjModel* model, const RenderOptions& options) : impl_(std::make_unique<Impl>()) {
-  Impl& m = *impl_;
-  if (model == nullptr) throw std::invalid_argument("render: no model");
-  std::string error;
-  if (!options.IsValid(&error)) throw InputError("", 0, "render", error);
-  m.options = options;
+namespace {
 
-  // The layout: viewports in OpenGL's convention (origin bottom left).
+// The cameras of the layout and their viewports, in OpenGL's convention (origin bottom left).
+std::vector<View> LayoutViews(const mjModel* model, const RenderOptions& options) {
   const int w = options.width, h = options.height;
   std::vector<CameraSpec> specs = {options.camera};
   if (options.layout != Layout::kSingle) specs.push_back(options.second_camera);
+  std::vector<View> views;
   for (size_t i = 0; i < specs.size(); ++i) {
     View view;
     view.spec = specs[i];
@@ -360,35 +360,37 @@ Renderer::Renderer(const mjModel* model, const RenderOptions& options) : impl_(s
                          "the model has no body named '" + view.spec.body + "'");
       }
     }
-    m.views.push_back(view);
+    views.push_back(view);
   }
   switch (options.layout) {
     case Layout::kSingle:
-      m.views[0].rect = {0, 0, w, h};
+      views[0].rect = {0, 0, w, h};
       break;
     case Layout::kPictureInPicture: {
-      m.views[0].rect = {0, 0, w, h};
+      views[0].rect = {0, 0, w, h};
       const int iw = std::max(8, static_cast<int>(options.inset_fraction * w));
       const int ih = std::max(8, static_cast<int>(options.inset_fraction * h));
       const int margin = std::max(2, h / 60);
-      m.views[1].rect = {w - iw - margin, h - ih - margin, iw, ih};
+      views[1].rect = {w - iw - margin, h - ih - margin, iw, ih};
       break;
     }
     case Layout::kSideBySide:
-      m.views[0].rect = {0, 0, w / 2, h};
-      m.views[1].rect = {w / 2, 0, w - w / 2, h};
+      views[0].rect = {0, 0, w / 2, h};
+      views[1].rect = {w / 2, 0, w - w / 2, h};
       break;
   }
+  return views;
+}
 
-  plant::InstallMujocoErrorHandlers();  // MuJoCo errors throw plant::MujocoError (DEPENDENCIES trap 4)
-  m.model.reset(mj_copyModel(nullptr, model));
-  if (!m.model) throw std::runtime_error("render: mj_copyModel failed");
-  mjModel* rm = m.model.get();
-  rm->vis.global.offwidth = w;
-  rm->vis.global.offheight = h;
+// The renderer's own copy of the model, with the offscreen size, field of view and quality asked for.
+std::unique_ptr<mjModel, ModelDeleter> RenderModel(const mjModel* model, const RenderOptions& options) {
+  std::unique_ptr<mjModel, ModelDeleter> copy(mj_copyModel(nullptr, model));
+  if (!copy) throw std::runtime_error("render: mj_copyModel failed");
+  mjModel* rm = copy.get();
+  rm->vis.global.offwidth = options.width;
+  rm->vis.global.offheight = options.height;
   rm->vis.global.fovy = static_cast<float>(options.fovy_deg);
-  const bool full = options.quality == Quality::kFull;
-  rm->vis.quality.offsamples = full ? kFullSamples : 0;
+  rm->vis.quality.offsamples = options.quality == Quality::kFull ? kFullSamples : 0;
   rm->vis.quality.shadowsize = kFullShadowSize;
   // MuJoCo draws a plane as a grid of size[2]-spaced quads (up to hundreds a side), lit per vertex:
   // with only directional lights a coarse grid looks the same and costs a third less a frame.
@@ -399,29 +401,36 @@ Renderer::Renderer(const mjModel* model, const RenderOptions& options) : impl_(s
     mjtNum* size = rm->geom_size + 3 * g;
     size[2] = std::max(size[2], std::max(size[0], size[1]) / kPlaneGridQuads);
   }
+  return copy;
+}
 
+}  // namespace
+
+// The OSMesa context and MuJoCo's offscreen rendering context on it, checked to be what was asked for.
+void Renderer::Impl::MakeContext() {
+  const int w = options.width, h = options.height;
   // RGBA, 24-bit depth, 8-bit stencil (the region fill needs it), 8-bit accumulation.
-  m.osmesa = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
-  if (m.osmesa == nullptr) throw std::runtime_error("render: OSMesaCreateContextExt failed");
-  m.osmesa_buffer.assign(static_cast<size_t>(w) * h * 4, 0);
-  if (!OSMesaMakeCurrent(m.osmesa, m.osmesa_buffer.data(), GL_UNSIGNED_BYTE, w, h)) {
+  osmesa = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
+  if (osmesa == nullptr) throw std::runtime_error("render: OSMesaCreateContextExt failed");
+  osmesa_buffer.assign(static_cast<size_t>(w) * h * 4, 0);
+  if (!OSMesaMakeCurrent(osmesa, osmesa_buffer.data(), GL_UNSIGNED_BYTE, w, h)) {
     throw std::runtime_error("render: OSMesaMakeCurrent failed");
   }
-  mjr_defaultContext(&m.con);
-  mjr_makeContext(rm, &m.con, FontScaleFor(h));
-  m.context_made = true;
-  mjr_setBuffer(mjFB_OFFSCREEN, &m.con);
-  if (m.con.currentBuffer != mjFB_OFFSCREEN || m.con.offWidth < w || m.con.offHeight < h) {
-    throw std::runtime_error("render: MuJoCo's offscreen buffer is " + std::to_string(m.con.offWidth) + "x" +
-                             std::to_string(m.con.offHeight) + ", not the " + std::to_string(w) + "x" +
+  mjr_defaultContext(&con);
+  mjr_makeContext(model.get(), &con, FontScaleFor(h));
+  context_made = true;
+  mjr_setBuffer(mjFB_OFFSCREEN, &con);
+  if (con.currentBuffer != mjFB_OFFSCREEN || con.offWidth < w || con.offHeight < h) {
+    throw std::runtime_error("render: MuJoCo's offscreen buffer is " + std::to_string(con.offWidth) + "x" +
+                             std::to_string(con.offHeight) + ", not the " + std::to_string(w) + "x" +
                              std::to_string(h) + " asked for");
   }
-  if (!full) {
+  if (options.quality != Quality::kFull) {
     // MuJoCo samples textures trilinearly; on llvmpipe that is most of a textured ground's cost
     // (seen: 42 ms a 1280x720 frame against 19 ms with one mip level sampled bilinearly).
-    for (int t = 0; t < m.con.ntexture; ++t) {
-      const bool cube = m.con.textureType[t] == mjTEXTURE_SKYBOX;
-      glBindTexture(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D, m.con.texture[t]);
+    for (int t = 0; t < con.ntexture; ++t) {
+      const bool cube = con.textureType[t] == mjTEXTURE_SKYBOX;
+      glBindTexture(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D, con.texture[t]);
       glTexParameteri(cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
                       cube ? GL_LINEAR : GL_LINEAR_MIPMAP_NEAREST);
     }
@@ -429,20 +438,37 @@ Renderer::Renderer(const mjModel* model, const RenderOptions& options) : impl_(s
   GLint stencil_bits = 0;
   glGetIntegerv(GL_STENCIL_BITS, &stencil_bits);
   if (stencil_bits < 1) throw std::runtime_error("render: the offscreen framebuffer has no stencil");
+}
 
-  mjv_defaultScene(&m.scn);
+// The scene, with room for the model's geoms, MuJoCo's decor and the overlay, and its flags.
+void Renderer::Impl::MakeScene() {
+  const mjModel* rm = model.get();
+  const bool full = options.quality == Quality::kFull;
+  mjv_defaultScene(&scn);
   const int model_geoms = rm->ngeom + rm->nsite + kDecorGeomsPerBody * rm->nbody + kDecorGeomsExtra;
-  mjv_makeScene(rm, &m.scn, model_geoms + options.max_overlay_geoms);
-  m.scene_made = true;
-  m.scn.flags[mjRND_SHADOW] = full;
-  m.scn.flags[mjRND_REFLECTION] = full;
-  m.scn.flags[mjRND_HAZE] = full;
-  m.scn.flags[mjRND_SKYBOX] = 1;
-  mjv_defaultOption(&m.opt);
+  mjv_makeScene(rm, &scn, model_geoms + options.max_overlay_geoms);
+  scene_made = true;
+  scn.flags[mjRND_SHADOW] = full;
+  scn.flags[mjRND_REFLECTION] = full;
+  scn.flags[mjRND_HAZE] = full;
+  scn.flags[mjRND_SKYBOX] = 1;
+  mjv_defaultOption(&opt);
+}
 
-  m.frame.width = w;
-  m.frame.height = h;
-  m.frame.rgb.assign(static_cast<size_t>(w) * h * 3, 0);
+Renderer::Renderer(const mjModel* model, const RenderOptions& options) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  if (model == nullptr) throw std::invalid_argument("render: no model");
+  std::string error;
+  if (!options.IsValid(&error)) throw InputError("", 0, "render", error);
+  m.options = options;
+  m.views = LayoutViews(model, options);
+  plant::InstallMujocoErrorHandlers();  // MuJoCo errors throw plant::MujocoError (DEPENDENCIES trap 4)
+  m.model = RenderModel(model, options);
+  m.MakeContext();
+  m.MakeScene();
+  m.frame.width = options.width;
+  m.frame.height = options.height;
+  m.frame.rgb.assign(static_cast<size_t>(options.width) * options.height * 3, 0);
   m.bottom_up.assign(m.frame.rgb.size(), 0);
 }
 

@@ -98,6 +98,162 @@ TickDynamics DynamicsAt(const TickRecord& now, const TickRecord* prev, const Tic
   return d;
 }
 
+namespace {
+
+// One run's loop: what it carries from tick to tick, and the steps of a tick. RunClosedLoop (below)
+// reads as the loop itself: sense, decide, record, end or advance.
+class ClosedLoop {
+ public:
+  ClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Controller& controller, RunMetrics& metrics)
+      : setup_(setup),
+        sc_(*setup.scenario),
+        dt_(setup.control_period_s),
+        plant_(plant),
+        controller_(controller),
+        metrics_(metrics),
+        real_time_(plant.clock() == plant::ClockKind::kWallClock),
+        stop_(setup.stop, setup.vehicle, dt_, sc_.sensor, setup.sensor_mount),
+        speed_estimate_(sc_.start_speed_mps) {}
+
+  bool real_time() const { return real_time_; }
+
+  // The tick's measurement and what is judged of it: the clearance (at the plant's contact too), the
+  // road departure, touching, and what perception sees (remembered for the stop).
+  TickRecord Sense(double t) {
+    TickRecord rec;
+    rec.t_s = t;
+    rec.measurement = plant_.Measure();
+    const plant::Measurement& m = rec.measurement;
+    rec.clearance_m = setup_.clearance_m(m.pose);
+    rec.road_departure_m = setup_.road_departure_m(m.pose);
+    const std::int64_t contacts = setup_.plant_contact_steps ? setup_.plant_contact_steps() : 0;
+    const bool plant_contact = contacts > contact_steps_;
+    if (plant_contact && setup_.plant_contact_pose) {
+      const double at_contact = setup_.clearance_m(setup_.plant_contact_pose());
+      rec.clearance_m = std::min(rec.clearance_m, at_contact);
+      if (at_contact > kContactClearanceTolerance_m) ++metrics_.contact_clearance_disagreements;
+    }
+    rec.touching = rec.clearance_m <= 0.0 || plant_contact;
+    contact_steps_ = contacts;
+    rec.perceived = perception::Perceive(perception::SensorPose(m.pose, setup_.sensor_mount), sc_.sensor, sc_.obstacles);
+    for (const Obstacle& o : rec.perceived) remembered_[o.id] = o;
+    if (!rec.perceived.empty()) {
+      known_.clear();
+      for (const auto& [id, o] : remembered_) known_.push_back(o);
+    }
+    return rec;
+  }
+
+  // The tick's command into `rec`: the controller's (rate-limited while it takes the car back from the
+  // stop), or the minimum-risk stop's once the controller has failed or the measurement is stale.
+  control::TickOutput Decide(double t, TickRecord& rec) {
+    const plant::Measurement& m = rec.measurement;
+    const bool stale = t - m.stamp_s > setup_.stale_after_s;
+    speed_estimate_ = stale ? std::max(0.0, speed_estimate_ + last_command_.accel_mps2 * dt_) : m.speed_mps;
+    control::TickOutput out;
+    if (!stale) {
+      const double cpu0 = ThreadCpuSeconds();
+      out = controller_.Tick({t, m, rec.perceived});
+      rec.tick_cpu_s = ThreadCpuSeconds() - cpu0;
+      if (!out.stop_path.empty()) stop_path_ = out.stop_path;
+    }
+    if (stop_reason_ && !stale && out.status.ok()) {  // resume
+      stop_reason_.reset();
+      handing_back_ = true;
+    }
+    if (!stop_reason_ && (stale || !out.status.ok())) {
+      stop_reason_ = stale ? "measurement stale by " + std::to_string(t - m.stamp_s) + " s"
+                           : "controller failed: " + out.status.message;
+      stop_.Begin(stop_path_.empty() ? LaneStopPath(*setup_.map, m.pose, sc_.goal.pose.position()) : stop_path_,
+                  last_command_, m);
+      emergency_counted_ = false;
+    }
+    if (stop_reason_) {
+      Stop(t, m, out, rec);
+    } else if (handing_back_) {
+      const plant::Command limited =
+          control::LimitCommand(out.command, last_command_, m.speed_mps, setup_.vehicle, dt_,
+                                {-setup_.vehicle.max_long_accel_mps2, setup_.vehicle.max_long_accel_mps2});
+      handing_back_ = limited.accel_mps2 != out.command.accel_mps2 || limited.steer_rad != out.command.steer_rad;
+      out.command = limited;
+    }
+    if (!rec.stopping && !real_time_) rec.command_latency_s = std::min(setup_.command_latency.Of(rec.tick_cpu_s), dt_);
+    out.command.stamp_s = t;
+    rec.command = out.command;
+    rec.status = out.status.message;
+    rec.solve_time_s = out.solve_time_s;
+    rec.plan_latency_s = out.plan_latency_s;
+    return out;
+  }
+
+  // Whether the stop has held the car still for stop_hold_s; if so, the run's end is in the metrics.
+  bool StoppedForGood(double t) {
+    if (!stop_reason_ || standstill_since_s_ < 0.0 || t - standstill_since_s_ < setup_.stop_hold_s) return false;
+    metrics_.end_reason = "stopped: " + *stop_reason_;
+    metrics_.stop_margin_m = stop_.room_m();
+    return true;
+  }
+
+  // Sends the tick's command (at its latency) and advances the plant to the next tick.
+  void Advance(double t, const TickRecord& rec, const plant::Command& command) {
+    if (rec.command_latency_s > 0.0) plant_.AdvanceTo(t + rec.command_latency_s);
+    plant_.Apply(command);
+    last_command_ = command;
+    plant_.AdvanceTo(t + dt_);
+  }
+
+ private:
+  // The stop has the car: its command, judged on the dead-reckoned speed when the measurement is stale.
+  void Stop(double t, const plant::Measurement& m, control::TickOutput& out, TickRecord& rec) {
+    plant::Measurement judged = m;
+    judged.speed_mps = speed_estimate_;
+    out.command = stop_.Next(judged, known_);
+    out.status.message = "controlled stop: " + *stop_reason_;
+    rec.stopping = true;
+    if (stop_.emergency() && !emergency_counted_) {
+      ++metrics_.emergency_stops;
+      emergency_counted_ = true;
+    }
+    if (!control::ControlledStop::Stopped(judged)) standstill_since_s_ = -1.0;
+    else if (standstill_since_s_ < 0.0) standstill_since_s_ = t;
+  }
+
+  const RunSetup& setup_;
+  const scenario::Scenario& sc_;
+  const double dt_;
+  plant::Plant& plant_;
+  control::Controller& controller_;
+  RunMetrics& metrics_;
+  const bool real_time_;
+  control::ControlledStop stop_;
+  std::optional<std::string> stop_reason_;
+  std::vector<Pose2> stop_path_;                 // the last path the controller followed
+  std::map<std::string, Obstacle> remembered_;   // every obstacle perceived so far, by id
+  std::vector<Obstacle> known_;
+  double standstill_since_s_ = -1.0;             // under the stop
+  bool emergency_counted_ = false;               // this stop's emergency is in the metrics
+  bool handing_back_ = false;                    // the controller's commands are still rate-limited
+  plant::Command last_command_{0.0, 0.0, 0.0};
+  // The speed the stop is judged by: measured while measurements are fresh, else dead-reckoned from the
+  // commands sent, so a stop with a silent sensor still ends.
+  double speed_estimate_;
+  std::int64_t contact_steps_ = 0;
+};
+
+// The metrics' labels: what ran, on what, with which seed.
+void Label(RunMetrics& metrics, const scenario::Scenario& sc, const control::Controller& controller,
+           const plant::Plant& plant) {
+  metrics.scenario = sc.name;
+  metrics.controller = controller.name();
+  metrics.plant = plant.name();
+  metrics.seed = sc.seed;
+  metrics.planning_problem = sc.planning_problem;
+  metrics.ignored_dynamic_obstacles = sc.ignored_dynamic_obstacles;
+  metrics.notes = sc.notes;
+}
+
+}  // namespace
+
 RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Controller& controller,
                         const std::vector<TickObserver*>& observers) {
   if (setup.scenario == nullptr || setup.map == nullptr || !setup.clearance_m || !setup.road_departure_m ||
@@ -111,30 +267,10 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
 
   RunResult result;
   RunMetrics& metrics = result.metrics;
-  metrics.scenario = sc.name;
-  metrics.controller = controller.name();
-  metrics.plant = plant.name();
-  metrics.seed = sc.seed;
-  metrics.planning_problem = sc.planning_problem;
-  metrics.ignored_dynamic_obstacles = sc.ignored_dynamic_obstacles;
-  metrics.notes = sc.notes;
-
+  Label(metrics, sc, controller, plant);
   plant.Reset({sc.start, sc.start_speed_mps, 0.0});
-  const bool real_time = plant.clock() == plant::ClockKind::kWallClock;
-  controller.Reset({&sc, setup.map, setup.vehicle, setup.sensor_mount, real_time});
-  control::ControlledStop stop(setup.stop, setup.vehicle, dt, sc.sensor, setup.sensor_mount);
-  std::optional<std::string> stop_reason;
-  std::vector<Pose2> stop_path;                 // the last path the controller followed
-  std::map<std::string, Obstacle> remembered;   // every obstacle perceived so far, by id
-  std::vector<Obstacle> known;
-  double standstill_since_s = -1.0;             // under the stop
-  bool emergency_counted = false;               // this stop's emergency is in the metrics
-  bool handing_back = false;                    // the controller's commands are still rate-limited
-  plant::Command last_command{0.0, 0.0, 0.0};
-  // The speed the stop is judged by: measured while measurements are fresh, else dead-reckoned from the
-  // commands sent, so a stop with a silent sensor still ends.
-  double speed_estimate = sc.start_speed_mps;
-  std::int64_t contact_steps = 0;
+  ClosedLoop loop(setup, plant, controller, metrics);
+  controller.Reset({&sc, setup.map, setup.vehicle, setup.sensor_mount, loop.real_time()});
 
   for (long tick = 0;; ++tick) {
     const double t = static_cast<double>(tick) * dt;
@@ -143,74 +279,11 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
       metrics.end_reason = "plant fault: " + status.reason;
       break;
     }
-    TickRecord rec;
-    rec.t_s = t;
-    rec.measurement = plant.Measure();
+    TickRecord rec = loop.Sense(t);
     const plant::Measurement& m = rec.measurement;
-    rec.clearance_m = setup.clearance_m(m.pose);
-    rec.road_departure_m = setup.road_departure_m(m.pose);
-    const std::int64_t contacts = setup.plant_contact_steps ? setup.plant_contact_steps() : 0;
-    const bool plant_contact = contacts > contact_steps;
-    if (plant_contact && setup.plant_contact_pose) {
-      const double at_contact = setup.clearance_m(setup.plant_contact_pose());
-      rec.clearance_m = std::min(rec.clearance_m, at_contact);
-      if (at_contact > kContactClearanceTolerance_m) ++metrics.contact_clearance_disagreements;
-    }
-    rec.touching = rec.clearance_m <= 0.0 || plant_contact;
-    contact_steps = contacts;
-    rec.perceived = perception::Perceive(perception::SensorPose(m.pose, setup.sensor_mount), sc.sensor, sc.obstacles);
-    for (const Obstacle& o : rec.perceived) remembered[o.id] = o;
-    if (!rec.perceived.empty()) {
-      known.clear();
-      for (const auto& [id, o] : remembered) known.push_back(o);
-    }
-
     const bool reached = scenario::GoalReached(sc.goal, m.pose, m.speed_mps, t, setup.vehicle.rear_axle_to_centre_m());
     const bool out_of_time = t >= sc.time_limit_s;
-
-    const bool stale = t - m.stamp_s > setup.stale_after_s;
-    speed_estimate = stale ? std::max(0.0, speed_estimate + last_command.accel_mps2 * dt) : m.speed_mps;
-    control::TickOutput out;
-    if (!stale) {
-      const double cpu0 = ThreadCpuSeconds();
-      out = controller.Tick({t, m, rec.perceived});
-      rec.tick_cpu_s = ThreadCpuSeconds() - cpu0;
-      if (!out.stop_path.empty()) stop_path = out.stop_path;
-    }
-    if (stop_reason && !stale && out.status.ok()) {  // resume
-      stop_reason.reset();
-      handing_back = true;
-    }
-    if (!stop_reason && (stale || !out.status.ok())) {
-      stop_reason = stale ? "measurement stale by " + std::to_string(t - m.stamp_s) + " s"
-                          : "controller failed: " + out.status.message;
-      stop.Begin(stop_path.empty() ? LaneStopPath(*setup.map, m.pose, sc.goal.pose.position()) : stop_path, last_command, m);
-      emergency_counted = false;
-    }
-    if (stop_reason) {
-      plant::Measurement judged = m;
-      judged.speed_mps = speed_estimate;
-      out.command = stop.Next(judged, known);
-      out.status.message = "controlled stop: " + *stop_reason;
-      rec.stopping = true;
-      if (stop.emergency() && !emergency_counted) {
-        ++metrics.emergency_stops;
-        emergency_counted = true;
-      }
-      if (!control::ControlledStop::Stopped(judged)) standstill_since_s = -1.0;
-      else if (standstill_since_s < 0.0) standstill_since_s = t;
-    } else if (handing_back) {
-      const plant::Command limited = control::LimitCommand(out.command, last_command, m.speed_mps, setup.vehicle, dt,
-                                                           {-setup.vehicle.max_long_accel_mps2, setup.vehicle.max_long_accel_mps2});
-      handing_back = limited.accel_mps2 != out.command.accel_mps2 || limited.steer_rad != out.command.steer_rad;
-      out.command = limited;
-    }
-    if (!rec.stopping && !real_time) rec.command_latency_s = std::min(setup.command_latency.Of(rec.tick_cpu_s), dt);
-    out.command.stamp_s = t;
-    rec.command = out.command;
-    rec.status = out.status.message;
-    rec.solve_time_s = out.solve_time_s;
-    rec.plan_latency_s = out.plan_latency_s;
+    const control::TickOutput out = loop.Decide(t, rec);
 
     result.log.push_back(rec);
     const std::size_t n = result.log.size();
@@ -227,15 +300,8 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
       metrics.end_reason = "time limit of " + std::to_string(sc.time_limit_s) + " s reached";
       break;
     }
-    if (stop_reason && standstill_since_s >= 0.0 && t - standstill_since_s >= setup.stop_hold_s) {
-      metrics.end_reason = "stopped: " + *stop_reason;
-      metrics.stop_margin_m = stop.room_m();
-      break;
-    }
-    if (rec.command_latency_s > 0.0) plant.AdvanceTo(t + rec.command_latency_s);
-    plant.Apply(out.command);
-    last_command = out.command;
-    plant.AdvanceTo(t + dt);
+    if (loop.StoppedForGood(t)) break;
+    loop.Advance(t, result.log.back(), out.command);
   }
 
   const TickRecord& last = result.log.empty() ? TickRecord{} : result.log.back();

@@ -351,6 +351,7 @@ TEST(MujocoScene, MalformedModelIsAnInputErrorNotACrash) {
   const fs::path dir = fs::path(::testing::TempDir()) / "autopath_plant_malformed";
   fs::create_directories(dir);
   fs::copy_file(fs::path(DefaultModelDir()) / "items.xml", dir / "items.xml", fs::copy_options::overwrite_existing);
+  fs::copy_file(fs::path(DefaultModelDir()) / "scene.xml", dir / "scene.xml", fs::copy_options::overwrite_existing);
   {
     std::ofstream out(dir / "bolt_euv.xml");
     out << "<mujoco model=\"broken\">\n  <worldbody>\n    <body name=\"chassis\">\n  </worldbody>\n</mujoco>\n";
