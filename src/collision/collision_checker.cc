@@ -5,12 +5,13 @@
 #include <stdexcept>
 #include <utility>
 
+#include "common/invalid_config.h"
+
 namespace autopath::collision {
 
 bool CollisionConfig::IsValid(std::string* error) const {
   auto fail = [&](const std::string& m) {
-    if (error) *error = "Invalid configuration. " + m;
-    return false;
+    return InvalidConfig(error, m);
   };
   if (!(safety_margin_m >= 0.0 && safety_margin_m < 5.0)) {
     return fail("CollisionConfig::safety_margin_m = " + std::to_string(safety_margin_m) + ". Violated constraint: 0 <= x < 5");

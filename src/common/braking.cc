@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/invalid_config.h"
+
 namespace autopath {
 namespace {
 
@@ -31,8 +33,7 @@ bool Advance(double& v, double& d, double a, double jerk, double t) {
 
 bool BrakeLimits::IsValid(std::string* error) const {
   const auto fail = [error](const std::string& what) {
-    *error = "Invalid configuration. BrakeLimits::" + what;
-    return false;
+    return InvalidConfig(error, "BrakeLimits::" + what);
   };
   if (!(decel_mps2 > 0.0)) return fail("decel_mps2 = " + std::to_string(decel_mps2) + ". Violated constraint: x > 0");
   if (!(jerk_mps3 > 0.0)) return fail("jerk_mps3 = " + std::to_string(jerk_mps3) + ". Violated constraint: x > 0");

@@ -11,40 +11,39 @@
 namespace autopath::config {
 namespace {
 
+// Each reader reads its section's keys (types, enums, which keys a mode needs) and leaves every rule on
+// the values to the config's own IsValid (CheckValid, config/yaml_reader.h), which holds the ranges.
+
 control::PathTrackerConfig ReadTracker(YamlMap m) {
   control::PathTrackerConfig c;
-  c.lookahead_min_m = m.GetDouble("lookahead_min_m", Range::Closed(0.5, 30.0));
-  c.lookahead_time_s = m.GetDouble("lookahead_time_s", Range::Closed(0.0, 5.0));
-  c.cruise_speed_mps = m.GetDouble("cruise_speed_mps", Range{0.0, 40.0, true, false});
-  c.speed_gain_1ps = m.GetDouble("speed_gain_1ps", Range{0.0, 10.0, true, false});
-  c.max_accel_mps2 = m.GetDouble("max_accel_mps2", Range{0.0, 3.0, true, false});
-  c.stop_decel_mps2 = m.GetDouble("stop_decel_mps2", Range{0.0, 3.0, true, false});
-  c.max_decel_mps2 = m.GetDouble("max_decel_mps2", Range{0.0, 3.0, true, false});
-  c.max_lat_accel_mps2 = m.GetDouble("max_lat_accel_mps2", Range{0.0, 3.0, true, false});
-  c.stop_offset_m = m.GetDouble("stop_offset_m", Range::Closed(0.0, 5.0));
-  if (c.stop_decel_mps2 > c.max_decel_mps2) m.Fail("stop_decel_mps2", "must not exceed max_decel_mps2");
-  m.Finish();
-  return c;
-}
-
-// Runs a module's own IsValid check on what was read, reporting a violation at `m`'s line.
-template <typename C>
-void CheckValid(const C& config, const YamlMap& m) {
-  std::string error;
-  if (!config.IsValid(&error)) throw InputError(m.file(), m.line(), m.path(), error);
-}
-
-planning::LatticeConfig ReadLattice(YamlMap m) {
-  planning::LatticeConfig c;
-  c.lane_change_lengths_m = m.GetDoubleList("lane_change_lengths_m", Range::Closed(5.0, 200.0));
-  c.lane_change_penalty_m = m.GetDouble("lane_change_penalty_m", Range::Closed(0.0, 1000.0));
-  c.turn_radius_margin = m.GetDouble("turn_radius_margin", Range::Closed(1.0, 10.0));
-  c.curve_step_m = m.GetDouble("curve_step_m", Range::Closed(0.1, 5.0));
+  c.lookahead_min_m = m.GetDouble("lookahead_min_m");
+  c.lookahead_time_s = m.GetDouble("lookahead_time_s");
+  c.cruise_speed_mps = m.GetDouble("cruise_speed_mps");
+  c.speed_gain_1ps = m.GetDouble("speed_gain_1ps");
+  c.max_accel_mps2 = m.GetDouble("max_accel_mps2");
+  c.stop_decel_mps2 = m.GetDouble("stop_decel_mps2");
+  c.max_decel_mps2 = m.GetDouble("max_decel_mps2");
+  c.max_lat_accel_mps2 = m.GetDouble("max_lat_accel_mps2");
+  c.stop_offset_m = m.GetDouble("stop_offset_m");
   m.Finish();
   CheckValid(c, m);
   return c;
 }
 
+planning::LatticeConfig ReadLattice(YamlMap m) {
+  planning::LatticeConfig c;
+  c.lane_change_lengths_m = m.GetDoubleList("lane_change_lengths_m");
+  c.lane_change_penalty_m = m.GetDouble("lane_change_penalty_m");
+  c.turn_radius_margin = m.GetDouble("turn_radius_margin");
+  c.curve_step_m = m.GetDouble("curve_step_m");
+  m.Finish();
+  CheckValid(c, m);
+  return c;
+}
+
+// LatticePlannerConfig's and HybridPlannerConfig's IsValid do not hold these ranges yet (issue 14,
+// item 4: the planners' configs are being reshaped with the planner interface, item 1); until then the
+// file's ranges stay here, and IsValid runs after them.
 planning::LatticePlannerConfig ReadPlanner(YamlMap m) {
   planning::LatticePlannerConfig c;
   c.time_budget_s = m.GetDouble("time_budget_s", Range{0.0, 60.0, true, false});
@@ -55,10 +54,12 @@ planning::LatticePlannerConfig ReadPlanner(YamlMap m) {
   return c;
 }
 
+// The file's margin is at most 2 m (CollisionConfig allows up to 5 m: the stacks add their preferred
+// margin on top of it, control/tiered_planner.h).
 collision::CollisionConfig ReadCollision(YamlMap m) {
   collision::CollisionConfig c;
   c.safety_margin_m = m.GetDouble("safety_margin_m", Range::Closed(0.0, 2.0));
-  c.edge_resolution_m = m.GetDouble("edge_resolution_m", Range{0.0, 2.0, true, false});
+  c.edge_resolution_m = m.GetDouble("edge_resolution_m");
   m.Finish();
   CheckValid(c, m);
   return c;
@@ -71,12 +72,11 @@ control::PlannerLatency ReadPlannerLatency(YamlMap m) {
   c.mode = m.GetEnum("mode", std::map<std::string, Mode>{
                                  {"zero", Mode::kZero}, {"fixed", Mode::kFixed}, {"modelled", Mode::kModelled},
                                  {"measured", Mode::kMeasured}});
-  const Range seconds = Range::Closed(0.0, 60.0);
-  if (c.mode == Mode::kFixed) c.fixed_s = m.GetDouble("fixed_s", seconds);
+  if (c.mode == Mode::kFixed) c.fixed_s = m.GetDouble("fixed_s");
   if (c.mode == Mode::kModelled) {
-    c.base_s = m.GetDouble("base_s", seconds);
-    c.per_check_s = m.GetDouble("per_check_s", Range::Closed(0.0, 1.0));
-    c.per_expansion_s = m.GetDouble("per_expansion_s", Range::Closed(0.0, 1.0));
+    c.base_s = m.GetDouble("base_s");
+    c.per_check_s = m.GetDouble("per_check_s");
+    c.per_expansion_s = m.GetDouble("per_expansion_s");
   }
   m.Finish();
   CheckValid(c, m);
@@ -95,22 +95,25 @@ control::CommandLatency ReadCommandLatency(YamlMap m) {
 
 control::PathSupervisorConfig ReadSupervisor(YamlMap m) {
   control::PathSupervisorConfig c;
-  c.stray_threshold_m = m.GetDouble("stray_threshold_m", Range{0.0, 20.0, true, false});
-  c.moved_threshold_m = m.GetDouble("moved_threshold_m", Range{0.0, 10.0, true, false});
-  c.min_replan_interval_s = m.GetDouble("min_replan_interval_s", Range::Closed(0.0, 60.0));
-  c.check_horizon_m = m.GetDouble("check_horizon_m", Range{0.0, 1000.0, true, false});
-  c.improvement_threshold_m = m.GetDouble("improvement_threshold_m", Range::Closed(0.0, 1000.0));
-  c.replan_lead_m = m.GetDouble("replan_lead_m", Range::Closed(0.0, 100.0));
+  c.stray_threshold_m = m.GetDouble("stray_threshold_m");
+  c.moved_threshold_m = m.GetDouble("moved_threshold_m");
+  c.min_replan_interval_s = m.GetDouble("min_replan_interval_s");
+  c.check_horizon_m = m.GetDouble("check_horizon_m");
+  c.improvement_threshold_m = m.GetDouble("improvement_threshold_m");
+  c.replan_lead_m = m.GetDouble("replan_lead_m");
   c.planner_latency = ReadPlannerLatency(m.Child("planner_latency"));
   m.Finish();
+  CheckValid(c, m);
   return c;
 }
 
+// The file's keys are flat (decel_mps2, jerk_mps3, margin_m); a broken rule on the brake is reported
+// at the section.
 control::StopGovernorConfig ReadGovernor(YamlMap m) {
   control::StopGovernorConfig c;
-  c.brake.decel_mps2 = m.GetDouble("decel_mps2", Range{0.0, 3.0, true, false});
-  c.brake.jerk_mps3 = m.GetDouble("jerk_mps3", Range{0.0, 10.0, true, false});
-  c.margin_m = m.GetDouble("margin_m", Range::Closed(0.0, 20.0));
+  c.brake.decel_mps2 = m.GetDouble("decel_mps2");
+  c.brake.jerk_mps3 = m.GetDouble("jerk_mps3");
+  c.margin_m = m.GetDouble("margin_m");
   m.Finish();
   CheckValid(c, m);
   return c;
@@ -118,21 +121,22 @@ control::StopGovernorConfig ReadGovernor(YamlMap m) {
 
 planning::FocusedSamplerConfig ReadSampler(YamlMap m) {
   planning::FocusedSamplerConfig c;
-  c.sigma_long_m = m.GetDouble("sigma_long_m", Range{0.0, 50.0, true, false});
-  c.sigma_lat_m = m.GetDouble("sigma_lat_m", Range{0.0, 20.0, true, false});
-  c.sigma_yaw_rad = m.GetDouble("sigma_yaw_rad", Range{0.0, M_PI, true, false});
-  c.uniform_max_heading_rad = m.GetDouble("uniform_max_heading_rad", Range::Closed(0.0, M_PI));
+  c.sigma_long_m = m.GetDouble("sigma_long_m");
+  c.sigma_lat_m = m.GetDouble("sigma_lat_m");
+  c.sigma_yaw_rad = m.GetDouble("sigma_yaw_rad");
+  c.uniform_max_heading_rad = m.GetDouble("uniform_max_heading_rad");
   c.retract = m.GetBool("retract");
-  c.probe_m = m.GetDouble("probe_m", Range{0.0, 20.0, true, false});
-  c.retract_max_shift_m = m.GetDouble("retract_max_shift_m", Range::Closed(0.0, 10.0));
-  c.retract_clearance_m = m.GetDouble("retract_clearance_m", Range{0.0, 5.0, true, false});
-  c.retract_min_step_m = m.GetDouble("retract_min_step_m", Range{0.0, 1.0, true, false});
+  c.probe_m = m.GetDouble("probe_m");
+  c.retract_max_shift_m = m.GetDouble("retract_max_shift_m");
+  c.retract_clearance_m = m.GetDouble("retract_clearance_m");
+  c.retract_min_step_m = m.GetDouble("retract_min_step_m");
   m.Finish();
   CheckValid(c, m);
   return c;
 }
 
-// The planner's seed is not read: the stack seeds it with the scenario's seed.
+// The planner's seed is not read: the stack seeds it with the scenario's seed. (The ranges: see
+// ReadPlanner.)
 planning::HybridPlannerConfig ReadHybridPlanner(YamlMap m) {
   planning::HybridPlannerConfig c;
   c.time_budget_s = m.GetDouble("time_budget_s", Range{0.0, 60.0, true, false});
@@ -159,16 +163,17 @@ planning::HybridPlannerConfig ReadHybridPlanner(YamlMap m) {
 
 mpc::SpeedProfile ReadSpeedProfile(YamlMap m) {
   mpc::SpeedProfile c;
-  c.cruise_mps = m.GetDouble("cruise_mps", Range{0.0, 40.0, true, false});
-  c.lat_accel_fraction = m.GetDouble("lat_accel_fraction", Range{0.0, 1.0, true, false});
-  c.stop_decel_mps2 = m.GetDouble("stop_decel_mps2", Range{0.0, 3.0, true, false});
-  c.steer_rate_fraction = m.GetDoubleOr("steer_rate_fraction", c.steer_rate_fraction, Range{0.0, 1.0, true, false});
-  c.steer_window_m = m.GetDoubleOr("steer_window_m", c.steer_window_m, Range{0.0, 20.0, true, false});
-  c.arrival_distance_m = m.GetDoubleOr("arrival_distance_m", c.arrival_distance_m, Range::Closed(0.0, 50.0));
-  c.narrow_mps = m.GetDoubleOr("narrow_mps", c.narrow_mps, Range{0.0, 40.0, true, false});
-  c.narrow_room_m = m.GetDoubleOr("narrow_room_m", c.narrow_room_m, Range::Closed(0.0, 2.0));
-  c.open_room_m = m.GetDoubleOr("open_room_m", c.open_room_m, Range{c.narrow_room_m, 5.0, true, false});
+  c.cruise_mps = m.GetDouble("cruise_mps");
+  c.lat_accel_fraction = m.GetDouble("lat_accel_fraction");
+  c.stop_decel_mps2 = m.GetDouble("stop_decel_mps2");
+  c.steer_rate_fraction = m.GetDoubleOr("steer_rate_fraction", c.steer_rate_fraction);
+  c.steer_window_m = m.GetDoubleOr("steer_window_m", c.steer_window_m);
+  c.arrival_distance_m = m.GetDoubleOr("arrival_distance_m", c.arrival_distance_m);
+  c.narrow_mps = m.GetDoubleOr("narrow_mps", c.narrow_mps);
+  c.narrow_room_m = m.GetDoubleOr("narrow_room_m", c.narrow_room_m);
+  c.open_room_m = m.GetDoubleOr("open_room_m", c.open_room_m);
   m.Finish();
+  CheckValid(c, m);
   return c;
 }
 

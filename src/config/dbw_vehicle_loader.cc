@@ -2,6 +2,7 @@
 
 #include <map>
 
+#include "common/invalid_config.h"
 #include "config/yaml_reader.h"
 #include "dbw/messages.h"
 
@@ -10,8 +11,8 @@ namespace {
 
 dbw::PiecewiseLinear ReadCurve(YamlMap& m, const std::string& value_key) {
   dbw::PiecewiseLinear c;
-  c.x = m.GetDoubleList("pedal", Range::Closed(0.0, 1.0));
-  c.y = m.GetDoubleList(value_key, Range::Closed(-20.0, 20.0));
+  c.x = m.GetDoubleList("pedal");
+  c.y = m.GetDoubleList(value_key);
   m.Finish();
   if (c.x.size() != c.y.size()) m.Fail(value_key, "must have as many values as 'pedal' has points");
   if (c.x.size() < 2) m.Fail("pedal", "needs at least 2 points");
@@ -29,35 +30,69 @@ const std::map<std::string, std::uint32_t>& ReportNames() {
   return names;
 }
 
+// Where each field of DbwVehicleConfig is in the file (its keys are grouped, the struct's fields are
+// flat): the key path of the longest field name that begins the field an IsValid message names.
+std::string KeyPathOf(const std::string& field) {
+  static const std::map<std::string, std::string> kKeys = {
+      {"steering_ratio", "steering.ratio"},
+      {"steering_sign", "steering.sign"},
+      {"max_road_wheel_rad", "steering.max_road_wheel_rad"},
+      {"max_road_wheel_rate_radps", "steering.max_road_wheel_rate_radps"},
+      {"max_accel_mps2", "longitudinal.max_accel_mps2"},
+      {"max_decel_mps2", "longitudinal.max_decel_mps2"},
+      {"max_accel_pedal", "longitudinal.max_accel_pedal"},
+      {"max_brake_pedal", "longitudinal.max_brake_pedal"},
+      {"accel_pedal_to_mps2", "longitudinal.accel_pedal"},
+      {"accel_pedal_to_mps2.pedal", "longitudinal.accel_pedal.pedal"},
+      {"accel_pedal_to_mps2.values", "longitudinal.accel_pedal.accel_mps2"},
+      {"brake_pedal_to_decel_mps2", "longitudinal.brake_pedal"},
+      {"brake_pedal_to_decel_mps2.pedal", "longitudinal.brake_pedal.pedal"},
+      {"brake_pedal_to_decel_mps2.values", "longitudinal.brake_pedal.decel_mps2"},
+      {"speed_kp_per_s", "longitudinal.speed_feedback.kp_per_s"},
+      {"speed_ki_per_s2", "longitudinal.speed_feedback.ki_per_s2"},
+      {"max_feedback_mps2", "longitudinal.speed_feedback.max_correction_mps2"},
+      {"standstill_speed_mps", "longitudinal.standstill.speed_mps"},
+      {"standstill_brake_pedal", "longitudinal.standstill.brake_pedal"},
+      {"reports", "protocol.reports"},
+      {"command_period_s", "protocol.command_period_s"},
+      {"min_frame_gap_s", "protocol.min_frame_gap_s"},
+      {"timeout_periods", "protocol.timeout_periods"},
+      {"enable_timeout_s", "protocol.enable_timeout_s"}};
+  std::string best;
+  for (const auto& [name, key] : kKeys) {
+    if (field.rfind(name, 0) == 0 && name.size() > best.size()) best = name;
+  }
+  return best.empty() ? "" : kKeys.at(best);
+}
+
 dbw::DbwVehicleConfig Read(YamlMap root) {
   dbw::DbwVehicleConfig c;
   c.name = root.GetString("name");
 
   YamlMap steering = root.Child("steering");
-  c.steering_ratio = steering.GetDouble("ratio", Range::Closed(1.0, 40.0));
-  c.steering_sign = steering.GetInt("sign", Range::Closed(-1, 1));
-  if (c.steering_sign == 0.0) steering.Fail("sign", "must be +1 or -1, got 0");
-  c.max_road_wheel_rad = steering.GetDouble("max_road_wheel_rad", {0.0, 1.2, true, false});
-  c.max_road_wheel_rate_radps = steering.GetDouble("max_road_wheel_rate_radps", {0.0, 5.0, true, false});
+  c.steering_ratio = steering.GetDouble("ratio");
+  c.steering_sign = steering.GetInt("sign");
+  c.max_road_wheel_rad = steering.GetDouble("max_road_wheel_rad");
+  c.max_road_wheel_rate_radps = steering.GetDouble("max_road_wheel_rate_radps");
   steering.Finish();
 
   YamlMap lon = root.Child("longitudinal");
-  c.max_accel_mps2 = lon.GetDouble("max_accel_mps2", {0.0, 10.0, true, false});
-  c.max_decel_mps2 = lon.GetDouble("max_decel_mps2", {0.0, 10.0, true, false});
-  c.max_accel_pedal = lon.GetDouble("max_accel_pedal", {0.0, 1.0, true, false});
-  c.max_brake_pedal = lon.GetDouble("max_brake_pedal", {0.0, 1.0, true, false});
+  c.max_accel_mps2 = lon.GetDouble("max_accel_mps2");
+  c.max_decel_mps2 = lon.GetDouble("max_decel_mps2");
+  c.max_accel_pedal = lon.GetDouble("max_accel_pedal");
+  c.max_brake_pedal = lon.GetDouble("max_brake_pedal");
   YamlMap accel = lon.Child("accel_pedal");
   c.accel_pedal_to_mps2 = ReadCurve(accel, "accel_mps2");
   YamlMap brake = lon.Child("brake_pedal");
   c.brake_pedal_to_decel_mps2 = ReadCurve(brake, "decel_mps2");
   YamlMap fb = lon.Child("speed_feedback");
-  c.speed_kp_per_s = fb.GetDouble("kp_per_s", Range::Closed(0.0, 10.0));
-  c.speed_ki_per_s2 = fb.GetDouble("ki_per_s2", Range::Closed(0.0, 10.0));
-  c.max_feedback_mps2 = fb.GetDouble("max_correction_mps2", Range::Closed(0.0, 5.0));
+  c.speed_kp_per_s = fb.GetDouble("kp_per_s");
+  c.speed_ki_per_s2 = fb.GetDouble("ki_per_s2");
+  c.max_feedback_mps2 = fb.GetDouble("max_correction_mps2");
   fb.Finish();
   YamlMap still = lon.Child("standstill");
-  c.standstill_speed_mps = still.GetDouble("speed_mps", Range::Closed(0.0, 1.0));
-  c.standstill_brake_pedal = still.GetDouble("brake_pedal", Range::Closed(0.0, 1.0));
+  c.standstill_speed_mps = still.GetDouble("speed_mps");
+  c.standstill_brake_pedal = still.GetDouble("brake_pedal");
   still.Finish();
   lon.Finish();
 
@@ -66,25 +101,16 @@ dbw::DbwVehicleConfig Read(YamlMap root) {
       "status_path", {{"global_rpt_2", dbw::StatusPath::kGlobalRpt2}, {"global_rpt", dbw::StatusPath::kGlobalRpt}});
   c.reports = proto.GetEnumList<std::uint32_t>("reports", ReportNames());
   c.sanity_check_required = proto.GetBool("sanity_check_required");
-  c.command_period_s = proto.GetDouble("command_period_s", {0.0, 0.1, true, false});
-  c.min_frame_gap_s = proto.GetDouble("min_frame_gap_s", Range::Closed(0.0, 0.005));
-  c.timeout_periods = proto.GetInt("timeout_periods", Range::Closed(2, 10));
-  c.enable_timeout_s = proto.GetDouble("enable_timeout_s", {0.0, 10.0, true, false});
+  c.command_period_s = proto.GetDouble("command_period_s");
+  c.min_frame_gap_s = proto.GetDouble("min_frame_gap_s");
+  c.timeout_periods = proto.GetInt("timeout_periods");
+  c.enable_timeout_s = proto.GetDouble("enable_timeout_s");
   proto.Finish();
   root.Finish();
 
-  // Cross-field rules: report each at the mapping its first key path names.
+  // The config's own rules (its ranges among them), reported at the key of the field that broke one.
   std::string error;
-  if (!c.IsValid(&error)) {
-    const std::string key = error.substr(error.find("::") + 2, error.find(" = ") - error.find("::") - 2);
-    YamlMap& at = key.rfind("accel_pedal", 0) == 0 ? accel
-                  : key.rfind("brake_pedal", 0) == 0 ? brake
-                  : key == "reports" || key == "min_frame_gap_s" || key == "enable_timeout_s" ? proto
-                  : key.rfind("standstill", 0) == 0 ? still
-                  : key.rfind("max_road_wheel", 0) == 0 ? steering
-                  : lon;
-    at.Fail(key, error);
-  }
+  if (!c.IsValid(&error)) root.FailAtPath(KeyPathOf(InvalidField(error)), error);
   return c;
 }
 

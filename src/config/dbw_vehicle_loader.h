@@ -1,8 +1,8 @@
 // Reads a drive-by-wire vehicle file (e.g. models/vehicles/bolt_euv_2022_dbw.yaml) into
 // dbw::DbwVehicleConfig with the strict reader: an unknown, missing or duplicate key, a wrong type or an
-// out-of-range value throws autopath::InputError naming the file, the line and the key path. Cross-field
-// rules (monotone calibration curves, reports the status path needs) are DbwVehicleConfig::IsValid's,
-// reported at the key they concern.
+// out-of-range value throws autopath::InputError naming the file, the line and the key path. Every rule
+// on the values (the ranges, monotone calibration curves, reports the status path needs) is
+// DbwVehicleConfig::IsValid's; the loader reports a broken one at the key of the field it names.
 //
 // Schema (every key required; units in the names):
 //   name: string

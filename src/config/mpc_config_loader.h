@@ -1,6 +1,7 @@
 // Strict readers of the corridor and MPC sections of a controller stack file (controllers/*.yaml):
-// every key required, no unknown key, each number in its range, the MPC's limits no looser than the
-// vehicle's Table II limits. Throw autopath::InputError naming file, line and key path. The
+// every key required, no unknown key, each number in its range (the ranges are the configs' own
+// IsValid rules: MpcConfig, CorridorConfig), the MPC's limits no looser than the vehicle's Table II
+// limits. Throw autopath::InputError naming file, line and key path. The
 // wheelbase and the rear-axle-to-centre offset come from the vehicle, not from the file.
 //
 // mpc:       horizon, step_m, scp_iterations, stop_when_converged, converged_tol_m, buffer_m, margin_m,

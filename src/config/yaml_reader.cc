@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/invalid_config.h"
 #include "common/text_file.h"
 
 namespace autopath::config {
@@ -14,25 +15,18 @@ std::string FormatNumber(double v) {
   return s.str();
 }
 
+// The node at the dotted key path `path` below `node` ("weights.accel"), if there is one. (Recursive,
+// since assigning a YAML::Node assigns the node it refers to.)
+std::optional<YAML::Node> Find(const YAML::Node& node, const std::string& path) {
+  const std::size_t dot = path.find('.');
+  if (!node.IsMap()) return std::nullopt;
+  const YAML::Node child = node[path.substr(0, dot)];
+  if (!child) return std::nullopt;
+  if (dot == std::string::npos) return child;
+  return Find(child, path.substr(dot + 1));
+}
+
 }  // namespace
-
-bool Range::Contains(double v) const {
-  if (std::isnan(v)) return false;
-  if (min_open ? !(v > min) : !(v >= min)) return false;
-  if (max_open ? !(v < max) : !(v <= max)) return false;
-  return true;
-}
-
-std::string Range::Describe() const {
-  const bool has_min = std::isfinite(min), has_max = std::isfinite(max);
-  if (has_min && has_max) {
-    return std::string("in ") + (min_open ? "(" : "[") + FormatNumber(min) + ", " + FormatNumber(max) +
-           (max_open ? ")" : "]");
-  }
-  if (has_min) return (min_open ? "> " : ">= ") + FormatNumber(min);
-  if (has_max) return (max_open ? "< " : "<= ") + FormatNumber(max);
-  return "finite";
-}
 
 YamlMap YamlMap::LoadFile(const std::string& path) { return LoadString(ReadTextFile(path), path); }
 
@@ -76,6 +70,14 @@ void YamlMap::Fail(const std::string& key, const std::string& message) const {
   const YAML::Node value = c[key];
   FailAt(value ? LineOf(value) : line(), KeyPath(key), message);
 }
+
+void YamlMap::FailAtPath(const std::string& key_path, const std::string& message) const {
+  const std::optional<YAML::Node> value = key_path.empty() ? std::nullopt : Find(node_, key_path);
+  if (value) FailAt(LineOf(*value), KeyPath(key_path), message);
+  FailAt(line(), path_, message);
+}
+
+void YamlMap::FailInvalid(const std::string& message) const { FailAtPath(InvalidField(message), message); }
 
 void YamlMap::FailValue(const std::string& key, const std::string& message) const { Fail(key, message); }
 

@@ -20,25 +20,9 @@
 #include <vector>
 
 #include "common/input_error.h"
+#include "common/range.h"
 
 namespace autopath::config {
-
-// An interval a number must lie in; open or closed at each end.
-struct Range {
-  double min = -std::numeric_limits<double>::infinity();
-  double max = std::numeric_limits<double>::infinity();
-  bool min_open = false;
-  bool max_open = false;
-
-  static Range Positive() { return {0.0, std::numeric_limits<double>::infinity(), true, false}; }
-  static Range NonNegative() { return {0.0, std::numeric_limits<double>::infinity(), false, false}; }
-  static Range Closed(double lo, double hi) { return {lo, hi, false, false}; }
-  static Range AtLeast(double lo) { return {lo, std::numeric_limits<double>::infinity(), false, false}; }
-  static Range Any() { return {}; }
-
-  bool Contains(double v) const;
-  std::string Describe() const;  // "in [0, 1]", "> 0", ...
-};
 
 class YamlMap {
  public:
@@ -106,6 +90,13 @@ class YamlMap {
 
   // Throws InputError at this mapping's key / line. For cross-field rules a loader checks itself.
   [[noreturn]] void Fail(const std::string& key, const std::string& message) const;
+  // Throws InputError at the key of the dotted key path `key_path` below this mapping (that key's line;
+  // "weights.accel"), or at this mapping when there is no such key.
+  [[noreturn]] void FailAtPath(const std::string& key_path, const std::string& message) const;
+  // FailAtPath at the field a config's IsValid message names (common/invalid_config.h), for a config
+  // whose fields are named as the file's keys; a field that is no key of the file (a value the loader
+  // derived, not read) is reported at this mapping.
+  [[noreturn]] void FailInvalid(const std::string& message) const;
   const std::string& file() const { return *file_; }
   const std::string& path() const { return path_; }  // key path of this mapping, "" at the root
   int line() const;
@@ -135,5 +126,13 @@ class YamlMap {
   std::string path_;
   std::set<std::string> read_;
 };
+
+// Runs a config's own IsValid on what a loader read from `m`: IsValid holds the config's rules (one
+// source for every range), and this adds the file, line and key path of the value that broke one.
+template <typename C>
+void CheckValid(const C& config, const YamlMap& m) {
+  std::string error;
+  if (!config.IsValid(&error)) m.FailInvalid(error);
+}
 
 }  // namespace autopath::config

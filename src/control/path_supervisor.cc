@@ -3,14 +3,31 @@
 #include <algorithm>
 #include <limits>
 #include <optional>
+#include <stdexcept>
 
+#include "common/invalid_config.h"
 #include "control/stopping.h"
 
 namespace autopath::control {
 
+bool PathSupervisorConfig::IsValid(std::string* error) const {
+  auto in = [error](const char* field, double value, const Range& range) {
+    return InRange(error, "PathSupervisorConfig", field, value, range);
+  };
+  return in("stray_threshold_m", stray_threshold_m, Range::OpenClosed(0.0, 20.0)) &&
+         in("moved_threshold_m", moved_threshold_m, Range::OpenClosed(0.0, 10.0)) &&
+         in("min_replan_interval_s", min_replan_interval_s, Range::Closed(0.0, 60.0)) &&
+         in("check_horizon_m", check_horizon_m, Range::OpenClosed(0.0, 1000.0)) &&
+         in("improvement_threshold_m", improvement_threshold_m, Range::Closed(0.0, 1000.0)) &&
+         in("replan_lead_m", replan_lead_m, Range::Closed(0.0, 100.0)) && planner_latency.IsValid(error);
+}
+
 PathSupervisor::PathSupervisor(const PathSupervisorConfig& config, collision::CollisionChecker* checker,
                                PlannerWorker::PlanFn plan, bool real_time)
-    : config_(config), checker_(checker), worker_(std::move(plan), config.planner_latency, real_time) {}
+    : config_(config), checker_(checker), worker_(std::move(plan), config.planner_latency, real_time) {
+  std::string error;
+  if (!config.IsValid(&error)) throw std::invalid_argument("PathSupervisor: " + error);
+}
 
 bool PathSupervisor::Remember(const std::vector<Obstacle>& perceived) {
   bool changed = false;

@@ -54,6 +54,9 @@ struct PathSupervisorConfig {
   double improvement_threshold_m = 1.0;
   double replan_lead_m = 3.0;
   PlannerLatency planner_latency;    // when a plan's result arrives in simulated time (planner_worker.h)
+
+  // Ceres style (common/invalid_config.h): every rule on the fields, the ranges of controllers/*.yaml.
+  bool IsValid(std::string* error) const;
 };
 
 class PathSupervisor {
@@ -61,7 +64,7 @@ class PathSupervisor {
   // `checker` is the supervisor's own (the control thread's): it holds the remembered obstacles for
   // the checks of the path ahead, and must outlive the supervisor. `plan` runs on the worker with the
   // remembered obstacles at submit time (planner_worker.h); `real_time`: the stack runs on the wall
-  // clock. Throws std::invalid_argument for an invalid latency.
+  // clock. Throws std::invalid_argument for an invalid config.
   PathSupervisor(const PathSupervisorConfig& config, collision::CollisionChecker* checker, PlannerWorker::PlanFn plan,
                  bool real_time = false);
 

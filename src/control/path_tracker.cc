@@ -1,16 +1,34 @@
 #include "control/path_tracker.h"
 
-#include "control/command_limits.h"
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
+#include "common/invalid_config.h"
+#include "control/command_limits.h"
+
 namespace autopath::control {
+
+bool PathTrackerConfig::IsValid(std::string* error) const {
+  auto in = [error](const char* field, double value, const Range& range) {
+    return InRange(error, "PathTrackerConfig", field, value, range);
+  };
+  const Range accel = Range::OpenClosed(0.0, 3.0);
+  return in("lookahead_min_m", lookahead_min_m, Range::Closed(0.5, 30.0)) &&
+         in("lookahead_time_s", lookahead_time_s, Range::Closed(0.0, 5.0)) &&
+         in("cruise_speed_mps", cruise_speed_mps, Range::OpenClosed(0.0, 40.0)) &&
+         in("speed_gain_1ps", speed_gain_1ps, Range::OpenClosed(0.0, 10.0)) &&
+         in("max_accel_mps2", max_accel_mps2, accel) && in("max_decel_mps2", max_decel_mps2, accel) &&
+         in("stop_decel_mps2", stop_decel_mps2, Range::OpenClosed(0.0, max_decel_mps2)) &&
+         in("max_lat_accel_mps2", max_lat_accel_mps2, accel) &&
+         in("stop_offset_m", stop_offset_m, Range::Closed(0.0, 5.0));
+}
 
 PathTracker::PathTracker(const PathTrackerConfig& config, const VehicleParams& vehicle, double period_s)
     : config_(config), vehicle_(vehicle), period_s_(period_s) {
+  std::string error;
+  if (!config.IsValid(&error)) throw std::invalid_argument("PathTracker: " + error);
   if (!(period_s > 0.0)) throw std::invalid_argument("PathTracker: period must be > 0");
 }
 

@@ -12,6 +12,7 @@
 // A stop point (SetStop; the stop governor, control/stop_governor.h) caps the speed reference too.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "common/braking.h"
@@ -31,6 +32,9 @@ struct PathTrackerConfig {
   double max_decel_mps2 = 2.5;         // never brake harder than this (except in a controlled stop)
   double max_lat_accel_mps2 = 2.5;
   double stop_offset_m = 0.3;          // stop this far before the path's end
+
+  // Ceres style (common/invalid_config.h): every rule on the fields, the ranges of controllers/*.yaml.
+  bool IsValid(std::string* error) const;
 };
 
 struct TrackedPath {

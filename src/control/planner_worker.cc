@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "common/cpu_time.h"
+#include "common/invalid_config.h"
 
 namespace autopath::control {
 
@@ -30,15 +31,12 @@ double PlannerLatency::Least() const {
 }
 
 bool PlannerLatency::IsValid(std::string* error) const {
-  const auto bad = [&](const std::string& what) {
-    if (error != nullptr) *error = "Invalid planner latency: " + what + ". Violated constraint: 0 <= x <= 60";
-    return false;
+  auto in = [error](const char* field, double value, const Range& range) {
+    return InRange(error, "PlannerLatency", field, value, range);
   };
-  for (const auto& [name, value] : {std::pair{"fixed_s", fixed_s}, std::pair{"base_s", base_s},
-                                    std::pair{"per_check_s", per_check_s}, std::pair{"per_expansion_s", per_expansion_s}}) {
-    if (!(value >= 0.0 && value <= 60.0)) return bad(std::string(name) + " = " + std::to_string(value));
-  }
-  return true;
+  const Range seconds = Range::Closed(0.0, 60.0), per_item = Range::Closed(0.0, 1.0);
+  return in("fixed_s", fixed_s, seconds) && in("base_s", base_s, seconds) && in("per_check_s", per_check_s, per_item) &&
+         in("per_expansion_s", per_expansion_s, per_item);
 }
 
 PlannerWorker::PlannerWorker(PlanFn plan, const PlannerLatency& latency, bool real_time)

@@ -2,16 +2,16 @@
 
 #include <stdexcept>
 
+#include "common/invalid_config.h"
+
 namespace autopath::control {
 
 bool StopGovernorConfig::IsValid(std::string* error) const {
   if (!brake.IsValid(error)) return false;
-  if (!(margin_m >= 0.0)) {
-    *error = "Invalid configuration. StopGovernorConfig::margin_m = " + std::to_string(margin_m) +
-             ". Violated constraint: x >= 0";
-    return false;
-  }
-  return true;
+  // The governor brakes at comfort levels (a harder stop is the minimum-risk stop's): tighter than BrakeLimits.
+  return InRange(error, "StopGovernorConfig", "brake.decel_mps2", brake.decel_mps2, Range::OpenClosed(0.0, 3.0)) &&
+         InRange(error, "StopGovernorConfig", "brake.jerk_mps3", brake.jerk_mps3, Range::OpenClosed(0.0, 10.0)) &&
+         InRange(error, "StopGovernorConfig", "margin_m", margin_m, Range::Closed(0.0, 20.0));
 }
 
 namespace {

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "common/invalid_config.h"
 #include "control/command_limits.h"
 
 namespace autopath::control {
@@ -21,8 +22,7 @@ const StopConfig& Checked(const StopConfig& config, double period_s) {
 
 bool StopConfig::IsValid(std::string* error) const {
   const auto fail = [error](const std::string& what) {
-    *error = "Invalid configuration. StopConfig::" + what;
-    return false;
+    return InvalidConfig(error, "StopConfig::" + what);
   };
   if (!comfort.IsValid(error) || !emergency.IsValid(error) || !collision.IsValid(error)) return false;
   if (emergency.decel_mps2 < comfort.decel_mps2) return fail("emergency.decel_mps2 = " + std::to_string(emergency.decel_mps2) + ". Violated constraint: x >= comfort.decel_mps2");

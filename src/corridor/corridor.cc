@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <sstream>
 #include <stdexcept>
+
+#include "common/invalid_config.h"
 
 namespace autopath::corridor {
 namespace {
@@ -13,15 +14,6 @@ double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(
 
 // Boundary ids: lane * 2 + (0 left, 1 right).
 int BoundaryId(int lane, Side side) { return 2 * lane + (side == Side::kLeft ? 0 : 1); }
-
-bool Fail(std::string* error, const std::string& field, double value, const std::string& rule) {
-  if (error != nullptr) {
-    std::ostringstream os;
-    os << "Invalid configuration. CorridorConfig::" << field << " = " << value << ". Violated constraint: " << rule;
-    *error = os.str();
-  }
-  return false;
-}
 
 // The vector from the footprint's nearest point to `b`, and how deep `b` lies inside the footprint
 // (> 0 inside, 0 outside).
@@ -51,23 +43,18 @@ void Densify(const Vec2& a, const Vec2& b, double spacing, std::vector<Vec2>* ou
 
 }  // namespace
 
+// The ranges controllers/*.yaml is held to (config/mpc_config_loader.h reads it through this).
 bool CorridorConfig::IsValid(std::string* error) const {
-  if (!(search_radius_m > 0.0 && std::isfinite(search_radius_m))) {
-    return Fail(error, "search_radius_m", search_radius_m, "finite and > 0");
-  }
-  if (!(lane_window_m >= 0.0 && std::isfinite(lane_window_m))) return Fail(error, "lane_window_m", lane_window_m, ">= 0");
-  if (!(off_centre_m > 0.0 && std::isfinite(off_centre_m))) return Fail(error, "off_centre_m", off_centre_m, "> 0");
-  if (!(crossed_line_distance_m >= 0.0 && crossed_line_distance_m < search_radius_m)) {
-    return Fail(error, "crossed_line_distance_m", crossed_line_distance_m, ">= 0 and < search_radius_m");
-  }
-  if (!(boundary_spacing_m > 0.0 && std::isfinite(boundary_spacing_m))) {
-    return Fail(error, "boundary_spacing_m", boundary_spacing_m, "> 0");
-  }
-  if (circle_points < 3) return Fail(error, "circle_points", circle_points, ">= 3");
-  if (!(box_edge_spacing_m > 0.0 && std::isfinite(box_edge_spacing_m))) {
-    return Fail(error, "box_edge_spacing_m", box_edge_spacing_m, "> 0");
-  }
-  return true;
+  auto in = [error](const char* field, double value, const Range& range) {
+    return InRange(error, "CorridorConfig", field, value, range);
+  };
+  return in("search_radius_m", search_radius_m, Range::OpenClosed(0.0, 100.0)) &&
+         in("lane_window_m", lane_window_m, Range::Closed(0.0, 100.0)) &&
+         in("off_centre_m", off_centre_m, Range::OpenClosed(0.0, 5.0)) &&
+         in("crossed_line_distance_m", crossed_line_distance_m, Range{0.0, search_radius_m, false, true}) &&
+         in("boundary_spacing_m", boundary_spacing_m, Range::OpenClosed(0.0, 10.0)) &&
+         in("circle_points", circle_points, Range::Closed(3, 256)) &&
+         in("box_edge_spacing_m", box_edge_spacing_m, Range::OpenClosed(0.0, 10.0));
 }
 
 Corridor::Corridor(const map::RoadMap& map, const map::MapIndex& index, const CorridorConfig& config,

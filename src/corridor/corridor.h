@@ -80,7 +80,8 @@ struct CorridorConfig {
   int circle_points = 16;                // points on a barrel's or cone's circle
   double box_edge_spacing_m = 0.5;       // points along a box's edges, besides its corners
 
-  // Ceres style: false and "Invalid configuration. CorridorConfig::x = v. Violated constraint: ...".
+  // Ceres style (common/invalid_config.h): false and "Invalid configuration. CorridorConfig::x = v.
+  // Violated constraint: ...". Every rule on the fields is here, the ranges of controllers/*.yaml included.
   bool IsValid(std::string* error) const;
 };
 

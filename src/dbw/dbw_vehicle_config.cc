@@ -2,20 +2,19 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
+#include "common/invalid_config.h"
 #include "dbw/messages.h"
 
 namespace autopath::dbw {
 namespace {
 
 bool Fail(std::string* error, const std::string& key, double value, const std::string& rule) {
-  if (error != nullptr) {
-    std::ostringstream s;
-    s << "Invalid configuration. DbwVehicleConfig::" << key << " = " << value << ". Violated constraint: " << rule;
-    *error = s.str();
-  }
-  return false;
+  return InvalidConfig(error, "DbwVehicleConfig", key, value, rule);
+}
+
+bool In(std::string* error, const std::string& key, double value, const Range& range) {
+  return InRange(error, "DbwVehicleConfig", key, value, range);
 }
 
 bool StrictlyIncreasing(const std::vector<double>& v) {
@@ -33,6 +32,9 @@ bool CurveValid(const PiecewiseLinear& c, const std::string& key, std::string* e
   if (c.x.back() > 1.0) return Fail(error, key + ".pedal[last]", c.x.back(), "pedal points lie in [0, 1]");
   if (!StrictlyIncreasing(c.x)) return Fail(error, key + ".pedal", 0, "pedal points strictly increasing");
   if (!StrictlyIncreasing(c.y)) return Fail(error, key + ".values", 0, "values strictly increasing");
+  for (const double y : c.y) {
+    if (!In(error, key + ".values", y, Range::Closed(-20.0, 20.0))) return false;
+  }
   return true;
 }
 
@@ -55,18 +57,20 @@ bool DbwVehicleConfig::Sends(std::uint32_t message_id) const {
   return std::find(reports.begin(), reports.end(), message_id) != reports.end();
 }
 
+// The ranges of models/vehicles/*_dbw.yaml (config/dbw_vehicle_loader.cc reads it through this).
 bool DbwVehicleConfig::IsValid(std::string* error) const {
-  if (!(steering_ratio > 0.0)) return Fail(error, "steering_ratio", steering_ratio, "> 0");
+  if (!In(error, "steering_ratio", steering_ratio, Range::Closed(1.0, 40.0))) return false;
   if (steering_sign != 1.0 && steering_sign != -1.0) return Fail(error, "steering_sign", steering_sign, "+1 or -1");
-  if (!(max_road_wheel_rad > 0.0)) return Fail(error, "max_road_wheel_rad", max_road_wheel_rad, "> 0");
+  if (!In(error, "max_road_wheel_rad", max_road_wheel_rad, Range::OpenClosed(0.0, 1.2))) return false;
   if (!(max_road_wheel_rad * steering_ratio <= 32.767)) {
     return Fail(error, "max_road_wheel_rad", max_road_wheel_rad, "* steering_ratio fits POSITION (<= 32.767 rad)");
   }
-  if (!(max_road_wheel_rate_radps > 0.0)) return Fail(error, "max_road_wheel_rate_radps", max_road_wheel_rate_radps, "> 0");
-  if (!(max_accel_mps2 > 0.0)) return Fail(error, "max_accel_mps2", max_accel_mps2, "> 0");
-  if (!(max_decel_mps2 > 0.0)) return Fail(error, "max_decel_mps2", max_decel_mps2, "> 0");
-  if (!(max_accel_pedal > 0.0 && max_accel_pedal <= 1.0)) return Fail(error, "max_accel_pedal", max_accel_pedal, "in (0, 1]");
-  if (!(max_brake_pedal > 0.0 && max_brake_pedal <= 1.0)) return Fail(error, "max_brake_pedal", max_brake_pedal, "in (0, 1]");
+  const Range pedal = Range::OpenClosed(0.0, 1.0), accel = Range::OpenClosed(0.0, 10.0), gain = Range::Closed(0.0, 10.0);
+  if (!In(error, "max_road_wheel_rate_radps", max_road_wheel_rate_radps, Range::OpenClosed(0.0, 5.0)) ||
+      !In(error, "max_accel_mps2", max_accel_mps2, accel) || !In(error, "max_decel_mps2", max_decel_mps2, accel) ||
+      !In(error, "max_accel_pedal", max_accel_pedal, pedal) || !In(error, "max_brake_pedal", max_brake_pedal, pedal)) {
+    return false;
+  }
   if (!CurveValid(accel_pedal_to_mps2, "accel_pedal_to_mps2", error)) return false;
   if (!CurveValid(brake_pedal_to_decel_mps2, "brake_pedal_to_decel_mps2", error)) return false;
   if (accel_pedal_to_mps2.y.front() > 0.0) {
@@ -75,12 +79,11 @@ bool DbwVehicleConfig::IsValid(std::string* error) const {
   if (brake_pedal_to_decel_mps2.y.front() != 0.0) {
     return Fail(error, "brake_pedal_to_decel_mps2.values[0]", brake_pedal_to_decel_mps2.y.front(), "== 0");
   }
-  if (!(speed_kp_per_s >= 0.0)) return Fail(error, "speed_kp_per_s", speed_kp_per_s, ">= 0");
-  if (!(speed_ki_per_s2 >= 0.0)) return Fail(error, "speed_ki_per_s2", speed_ki_per_s2, ">= 0");
-  if (!(max_feedback_mps2 >= 0.0)) return Fail(error, "max_feedback_mps2", max_feedback_mps2, ">= 0");
-  if (!(standstill_speed_mps >= 0.0)) return Fail(error, "standstill_speed_mps", standstill_speed_mps, ">= 0");
-  if (!(standstill_brake_pedal >= 0.0 && standstill_brake_pedal <= max_brake_pedal)) {
-    return Fail(error, "standstill_brake_pedal", standstill_brake_pedal, "in [0, max_brake_pedal]");
+  if (!In(error, "speed_kp_per_s", speed_kp_per_s, gain) || !In(error, "speed_ki_per_s2", speed_ki_per_s2, gain) ||
+      !In(error, "max_feedback_mps2", max_feedback_mps2, Range::Closed(0.0, 5.0)) ||
+      !In(error, "standstill_speed_mps", standstill_speed_mps, Range::Closed(0.0, 1.0)) ||
+      !In(error, "standstill_brake_pedal", standstill_brake_pedal, Range::Closed(0.0, max_brake_pedal))) {
+    return false;
   }
   for (const std::uint32_t needed : {id::kAccelRpt, id::kBrakeRpt, id::kSteeringRpt, id::kVehicleSpeedRpt}) {
     if (!Sends(needed)) return Fail(error, "reports", needed, "must include ACCEL_RPT, BRAKE_RPT, STEERING_RPT, VEHICLE_SPEED_RPT");
@@ -91,11 +94,17 @@ bool DbwVehicleConfig::IsValid(std::string* error) const {
     const MessageSpec* m = FindMessage(r);
     if (m == nullptr || m->direction != Direction::kFromPacmod) return Fail(error, "reports", r, "a report of the subset");
   }
-  if (!(command_period_s > 0.0 && command_period_s <= 0.1)) return Fail(error, "command_period_s", command_period_s, "in (0, 0.1]");
-  if (!(min_frame_gap_s >= 0.0 && 4.0 * min_frame_gap_s < command_period_s)) {
-    return Fail(error, "min_frame_gap_s", min_frame_gap_s, ">= 0 and 4 frames fit in one period");
+  if (!In(error, "command_period_s", command_period_s, Range::OpenClosed(0.0, 0.1)) ||
+      !In(error, "min_frame_gap_s", min_frame_gap_s, Range::Closed(0.0, 0.005))) {
+    return false;
   }
-  if (timeout_periods < 2) return Fail(error, "timeout_periods", timeout_periods, ">= 2");
+  if (!(4.0 * min_frame_gap_s < command_period_s)) {
+    return Fail(error, "min_frame_gap_s", min_frame_gap_s, "4 frames fit in one period");
+  }
+  if (!In(error, "timeout_periods", timeout_periods, Range::Closed(2, 10)) ||
+      !In(error, "enable_timeout_s", enable_timeout_s, Range::OpenClosed(0.0, 10.0))) {
+    return false;
+  }
   if (!(enable_timeout_s > 2.0 * command_period_s)) return Fail(error, "enable_timeout_s", enable_timeout_s, "> 2 periods");
   return true;
 }

@@ -58,7 +58,8 @@ struct MpcConfig {
   LinearSolver linear_solver = LinearSolver::kEigenLdlt;
   MpcWeights weights;
 
-  // Ceres style: false and "Invalid configuration. MpcConfig::x = v. Violated constraint: ...".
+  // Ceres style (common/invalid_config.h): false and "Invalid configuration. MpcConfig::x = v. Violated
+  // constraint: ...". Every rule on the fields is here, the ranges of controllers/*.yaml included.
   bool IsValid(std::string* error) const;
 };
 

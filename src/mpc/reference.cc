@@ -4,7 +4,24 @@
 #include <cmath>
 #include <limits>
 
+#include "common/invalid_config.h"
+
 namespace autopath::mpc {
+
+bool SpeedProfile::IsValid(std::string* error) const {
+  auto in = [error](const char* field, double value, const Range& range) {
+    return InRange(error, "SpeedProfile", field, value, range);
+  };
+  const Range speed = Range::OpenClosed(0.0, 40.0), fraction = Range::OpenClosed(0.0, 1.0);
+  return in("cruise_mps", cruise_mps, speed) && in("lat_accel_fraction", lat_accel_fraction, fraction) &&
+         in("stop_decel_mps2", stop_decel_mps2, Range::OpenClosed(0.0, 3.0)) &&
+         in("steer_rate_fraction", steer_rate_fraction, fraction) &&
+         in("steer_window_m", steer_window_m, Range::OpenClosed(0.0, 20.0)) &&
+         in("arrival_mps", arrival_mps, Range::Closed(0.0, 40.0)) &&
+         in("arrival_distance_m", arrival_distance_m, Range::Closed(0.0, 50.0)) &&
+         in("narrow_mps", narrow_mps, speed) && in("narrow_room_m", narrow_room_m, Range::Closed(0.0, 2.0)) &&
+         in("open_room_m", open_room_m, Range{narrow_room_m, 5.0, true, false});
+}
 
 std::vector<ReferencePoint> BuildReference(const corridor::Corridor& corridor, const Vec2& position,
                                            const SpeedProfile& speed, const MpcConfig& config,

@@ -39,6 +39,7 @@
 // the MuJoCo Bolt's tyres carried the body 0.4 m past the road edge.)
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "common/braking.h"
@@ -59,6 +60,9 @@ struct SpeedProfile {
   double narrow_mps = 3.0;           // the speed where the lateral room is narrow_room_m or less
   double narrow_room_m = 0.15;       // between the car's rectangle and the corridor's nearer side
   double open_room_m = 0.6;          // from this much room on, the lateral room caps nothing
+
+  // Ceres style (common/invalid_config.h): every rule on the fields, the ranges of controllers/*.yaml.
+  bool IsValid(std::string* error) const;
 };
 
 // `corridor` must have a path; `stop.s_m` is an arc length along it. Returns config.horizon points.

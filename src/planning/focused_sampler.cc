@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/invalid_config.h"
+
 namespace autopath::planning {
 namespace {
 
@@ -11,24 +13,19 @@ Pose2 Shifted(const Pose2& p, const Vec2& d) { return {p.x_m + d.x(), p.y_m + d.
 
 }  // namespace
 
+// The ranges controllers/*.yaml is held to (config/controller_loader.cc reads it through this).
 bool FocusedSamplerConfig::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& m) {
-    if (error) *error = "Invalid configuration. FocusedSamplerConfig::" + m;
-    return false;
+  auto in = [error](const char* field, double value, const Range& range) {
+    return InRange(error, "FocusedSamplerConfig", field, value, range);
   };
-  if (!(sigma_long_m > 0.0)) return fail("sigma_long_m = " + std::to_string(sigma_long_m) + ". Violated constraint: x > 0");
-  if (!(sigma_lat_m > 0.0)) return fail("sigma_lat_m = " + std::to_string(sigma_lat_m) + ". Violated constraint: x > 0");
-  if (!(sigma_yaw_rad > 0.0)) return fail("sigma_yaw_rad = " + std::to_string(sigma_yaw_rad) + ". Violated constraint: x > 0");
-  if (!(uniform_max_heading_rad > 0.0 && uniform_max_heading_rad < M_PI_2)) {
-    return fail("uniform_max_heading_rad = " + std::to_string(uniform_max_heading_rad) + ". Violated constraint: 0 < x < pi/2");
-  }
-  if (!(probe_m >= 0.0)) return fail("probe_m = " + std::to_string(probe_m) + ". Violated constraint: x >= 0");
-  if (!(retract_max_shift_m > 0.0)) return fail("retract_max_shift_m = " + std::to_string(retract_max_shift_m) + ". Violated constraint: x > 0");
-  if (!(retract_clearance_m > 0.0)) return fail("retract_clearance_m = " + std::to_string(retract_clearance_m) + ". Violated constraint: x > 0");
-  if (!(retract_min_step_m > 0.0 && retract_min_step_m <= 0.05)) {
-    return fail("retract_min_step_m = " + std::to_string(retract_min_step_m) + ". Violated constraint: 0 < x <= 0.05");
-  }
-  return true;
+  return in("sigma_long_m", sigma_long_m, Range::OpenClosed(0.0, 50.0)) &&
+         in("sigma_lat_m", sigma_lat_m, Range::OpenClosed(0.0, 20.0)) &&
+         in("sigma_yaw_rad", sigma_yaw_rad, Range{0.0, M_PI, true, true}) &&
+         in("uniform_max_heading_rad", uniform_max_heading_rad, Range{0.0, M_PI_2, true, true}) &&
+         in("probe_m", probe_m, Range::OpenClosed(0.0, 20.0)) &&
+         in("retract_max_shift_m", retract_max_shift_m, Range::OpenClosed(0.0, 10.0)) &&
+         in("retract_clearance_m", retract_clearance_m, Range::OpenClosed(0.0, 5.0)) &&
+         in("retract_min_step_m", retract_min_step_m, Range::OpenClosed(0.0, 0.05));
 }
 
 FocusedSampler::FocusedSampler(const MapRules& rules, const collision::CollisionChecker& checker,

@@ -14,6 +14,7 @@
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
 
+#include "common/invalid_config.h"
 #include "planning/drivable_curve.h"
 #include "planning/plan_diagnosis.h"
 
@@ -62,8 +63,7 @@ struct HybridPlanner::PlanState {
 
 bool HybridPlannerConfig::IsValid(std::string* error) const {
   auto fail = [&](const std::string& m) {
-    if (error) *error = "Invalid configuration. HybridPlannerConfig::" + m;
-    return false;
+    return InvalidConfig(error, "HybridPlannerConfig::" + m);
   };
   auto num = [](double v) { return FormatFigure(v); };
   if (!(time_budget_s > 0.0)) return fail("time_budget_s = " + num(time_budget_s) + ". Violated constraint: x > 0");

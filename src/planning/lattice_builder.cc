@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "common/invalid_config.h"
 #include "planning/drivable_curve.h"
 
 namespace autopath::planning {
@@ -116,15 +117,17 @@ void AddParkEdges(const RoadMap& map, const VehicleParams& vehicle, const Lattic
 
 bool LatticeConfig::IsValid(std::string* error) const {
   auto fail = [&](const std::string& m) {
-    if (error) *error = "Invalid configuration. LatticeConfig::" + m;
-    return false;
+    return InvalidConfig(error, "LatticeConfig::" + m);
   };
+  // The ranges controllers/*.yaml is held to (config/controller_loader.cc reads it through this).
   for (double l : lane_change_lengths_m) {
-    if (!(l > 0.0 && l <= 200.0)) return fail("lane_change_lengths_m has " + std::to_string(l) + ". Violated constraint: 0 < x <= 200");
+    if (!InRange(error, "LatticeConfig", "lane_change_lengths_m", l, Range::Closed(5.0, 200.0))) return false;
   }
-  if (!(lane_change_penalty_m >= 0.0)) return fail("lane_change_penalty_m = " + std::to_string(lane_change_penalty_m) + ". Violated constraint: x >= 0");
-  if (!(turn_radius_margin >= 1.0)) return fail("turn_radius_margin = " + std::to_string(turn_radius_margin) + ". Violated constraint: x >= 1");
-  if (!(curve_step_m > 0.0 && curve_step_m <= 5.0)) return fail("curve_step_m = " + std::to_string(curve_step_m) + ". Violated constraint: 0 < x <= 5");
+  if (!InRange(error, "LatticeConfig", "lane_change_penalty_m", lane_change_penalty_m, Range::Closed(0.0, 1000.0)) ||
+      !InRange(error, "LatticeConfig", "turn_radius_margin", turn_radius_margin, Range::Closed(1.0, 10.0)) ||
+      !InRange(error, "LatticeConfig", "curve_step_m", curve_step_m, Range::Closed(0.1, 5.0))) {
+    return false;
+  }
   for (double m : park_radius_margins) {
     if (!(m >= 1.0 && m <= 10.0)) return fail("park_radius_margins has " + std::to_string(m) + ". Violated constraint: 1 <= x <= 10");
   }

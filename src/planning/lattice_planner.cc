@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "common/invalid_config.h"
 #include "planning/drivable_curve.h"
 #include "planning/plan_diagnosis.h"
 
@@ -106,8 +107,7 @@ std::vector<std::pair<int, double>> DestinationNodes(const LatticeGraph& graph, 
 
 bool LatticePlannerConfig::IsValid(std::string* error) const {
   auto fail = [&](const std::string& m) {
-    if (error) *error = "Invalid configuration. LatticePlannerConfig::" + m;
-    return false;
+    return InvalidConfig(error, "LatticePlannerConfig::" + m);
   };
   if (!(time_budget_s > 0.0)) return fail("time_budget_s = " + std::to_string(time_budget_s) + ". Violated constraint: x > 0");
   if (!(connect_radius_m > 0.0)) return fail("connect_radius_m = " + std::to_string(connect_radius_m) + ". Violated constraint: x > 0");

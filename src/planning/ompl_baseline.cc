@@ -20,6 +20,8 @@
 #include <ompl/util/RandomNumbers.h>
 #include <stdexcept>
 
+#include "common/invalid_config.h"
+
 namespace autopath::planning {
 namespace {
 
@@ -149,8 +151,7 @@ const char* ToString(OmplPlanner planner) {
 
 bool OmplBaselineConfig::IsValid(std::string* error) const {
   auto fail = [error](const std::string& what) {
-    if (error) *error = "Invalid configuration. OmplBaselineConfig::" + what;
-    return false;
+    return InvalidConfig(error, "OmplBaselineConfig::" + what);
   };
   if (!(time_budget_s > 0.0) || !std::isfinite(time_budget_s)) {
     return fail(Fmt("time_budget_s = %g. Violated constraint: finite and > 0", time_budget_s));

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/invalid_config.h"
 #include "common/markup.h"
 #include "common/text_file.h"
 #include "plant/ackermann.h"
@@ -189,8 +190,7 @@ std::string DefaultModelDir() { return AUTOPATH_MODELS_DIR; }
 bool MujocoPlantConfig::IsValid(std::string* error) const {
   if (!model.IsValid(error)) return false;
   auto fail = [&](const std::string& field, const std::string& value, const std::string& rule) {
-    if (error) *error = "Invalid configuration. MujocoPlantConfig::" + field + " = " + value + ". Violated constraint: " + rule;
-    return false;
+    return InvalidConfig(error, "MujocoPlantConfig", field, value, rule);
   };
   if (scene_file.empty()) return fail("scene_file", "''", "not empty");
   if (car_file.empty()) return fail("car_file", "''", "not empty");

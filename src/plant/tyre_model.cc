@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "common/input_error.h"
+#include "common/invalid_config.h"
 
 namespace autopath::plant {
 namespace {
@@ -14,12 +14,7 @@ namespace {
 constexpr double kMaxSlip = 2.0;
 
 bool Fail(std::string* error, const std::string& field, double value, const std::string& rule) {
-  if (error) {
-    std::ostringstream os;
-    os << "Invalid configuration. TyreParams::" << field << " = " << value << ". Violated constraint: " << rule;
-    *error = os.str();
-  }
-  return false;
+  return InvalidConfig(error, "TyreParams", field, value, rule);
 }
 
 }  // namespace

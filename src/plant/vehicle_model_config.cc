@@ -1,9 +1,9 @@
 #include "plant/vehicle_model_config.h"
 
 #include <cmath>
-#include <sstream>
 
 #include "common/input_error.h"
+#include "common/invalid_config.h"
 
 namespace autopath::plant {
 namespace {
@@ -18,11 +18,7 @@ struct Checker {
     if (!ok || condition) return;
     ok = false;
     failed_key = key;
-    if (error) {
-      std::ostringstream os;
-      os << "Invalid configuration. " << key << " = " << value << ". Violated constraint: " << rule;
-      *error = os.str();
-    }
+    InvalidConfig(error, "VehicleModelConfig", key, value, rule);
   }
   void Positive(double v, const char* key) { Require(std::isfinite(v) && v > 0.0, key, v, "> 0"); }
 };

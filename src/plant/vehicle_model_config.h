@@ -36,7 +36,8 @@ struct VehicleModelConfig {
   // Index of the first time step at or after t_s (a time a hair past a step, from rounding, counts as it).
   std::int64_t StepAtOrAfter(double t_s) const;
 
-  // Ceres-style validation: false and "Invalid configuration. <field> = v. Violated constraint: ...".
+  // Ceres-style validation (common/invalid_config.h): false and "Invalid configuration.
+  // VehicleModelConfig::<field> = v. Violated constraint: ...".
   bool IsValid(std::string* error) const;
   // Throws autopath::InputError (key = the field) if IsValid fails.
   void Validate() const;

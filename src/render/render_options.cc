@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "common/input_error.h"
+#include "common/invalid_config.h"
 
 namespace autopath::render {
 namespace {
@@ -13,13 +14,9 @@ constexpr int kMaxSide = 8192;  // llvmpipe's renderbuffers go to 16384; 8192 ke
 
 template <typename T>
 bool Fail(std::string* error, const char* field, const T& value, const char* rule) {
-  if (error != nullptr) {
-    std::ostringstream out;
-    out << "Invalid configuration. RenderOptions::" << field << " = " << value
-        << ". Violated constraint: " << rule;
-    *error = out.str();
-  }
-  return false;
+  std::ostringstream out;
+  out << value;
+  return InvalidConfig(error, "RenderOptions", field, out.str(), rule);
 }
 
 bool CameraValid(const CameraSpec& c, const char* prefix, std::string* error) {

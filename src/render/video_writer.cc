@@ -19,6 +19,7 @@ extern "C" {
 #include <stdexcept>
 
 #include "common/input_error.h"
+#include "common/invalid_config.h"
 #include "common/output_file.h"
 
 namespace autopath::render {
@@ -26,12 +27,9 @@ namespace {
 
 template <typename T>
 bool Fail(std::string* error, const char* field, const T& value, const char* rule) {
-  if (error != nullptr) {
-    std::ostringstream out;
-    out << "Invalid configuration. VideoOptions::" << field << " = " << value << ". Violated constraint: " << rule;
-    *error = out.str();
-  }
-  return false;
+  std::ostringstream out;
+  out << value;
+  return InvalidConfig(error, "VideoOptions", field, out.str(), rule);
 }
 
 std::string AvError(int code) {

@@ -316,7 +316,7 @@ TEST_F(CorridorTest, RejectsShortPathsAndBadConfig) {
   bad.circle_points = 2;
   std::string error;
   EXPECT_FALSE(bad.IsValid(&error));
-  EXPECT_EQ(error, "Invalid configuration. CorridorConfig::circle_points = 2. Violated constraint: >= 3");
+  EXPECT_EQ(error, "Invalid configuration. CorridorConfig::circle_points = 2. Violated constraint: in [3, 256]");
   EXPECT_THROW(Corridor(map_, index_, bad), std::invalid_argument);
 }
 

@@ -85,7 +85,7 @@ TEST(MpcConfigLoader, RefusesMissingUnknownAndOutOfRangeKeys) {
   ExpectError(Replace(kMpc, "linear_solver: mumps", "linear_solver: ma27"), "mpc.linear_solver");
   ExpectError(Replace(kMpc, "  buffer_m: 0.25\n", "  buffer_m: 0.25\n  bufer_m: 1\n"), "mpc.bufer_m");
   ExpectError(Replace(kMpc, "steer_step: 400", "steer_step: 0"), "mpc.weights.steer_step");
-  ExpectError(Replace(kMpc, "max_speed_mps: 12.0", "max_speed_mps: 0.1"), "mpc.max_speed_mps: must be > min_speed_mps");
+  ExpectError(Replace(kMpc, "max_speed_mps: 12.0", "max_speed_mps: 0.1"), "mpc.max_speed_mps: Invalid configuration. MpcConfig::max_speed_mps = 0.1. Violated constraint: > min_speed_mps");
   ExpectError(Replace(kMpc, "circle_points: 12", "circle_points: 2"), "corridor.circle_points");
 }
 
