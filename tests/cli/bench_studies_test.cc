@@ -103,7 +103,10 @@ TEST(BenchScp, TwoScenariosTwoIterationCountsWriteRanksSolveTimesAndCharts) {
     double mean = 0.0;
     for (double v : t) mean += v / static_cast<double>(t.size());
     EXPECT_NEAR(pk["solve_time_ms"]["mean"].get<double>(), mean, 1e-9 * std::max(1.0, mean));
-    EXPECT_GE(pk["solve_time_ms"]["std"].get<double>(), 0.0);
+    double squares = 0.0;
+    for (double v : t) squares += (v - mean) * (v - mean);
+    const double std = t.size() > 1 ? std::sqrt(squares / static_cast<double>(t.size() - 1)) : 0.0;
+    EXPECT_NEAR(pk["solve_time_ms"]["std"].get<double>(), std, 1e-9 * std::max(1.0, std));  // the sample deviation
   }
   EXPECT_EQ(PngSize(dir / "scp_fig6_safety_ranks.png"), std::make_pair(1000, 600));
   EXPECT_EQ(PngSize(dir / "scp_fig7_solve_time.png"), std::make_pair(1000, 600));

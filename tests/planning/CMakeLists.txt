@@ -4,6 +4,7 @@ autopath_test(planning_test
   DEPS autopath::planning autopath::config)
 autopath_test(hybrid_planner_test SOURCES hybrid_planner_test.cc DEPS autopath::planning autopath::config)
 autopath_test(park_test SOURCES park_test.cc DEPS autopath::planning autopath::config)
+autopath_test(focused_sampler_test SOURCES focused_sampler_test.cc DEPS autopath::planning)
 
 # The bench command as a user runs it (needs the autopath program).
 autopath_test(bench_planners_test SOURCES bench_planners_test.cc DEPS nlohmann_json::nlohmann_json)

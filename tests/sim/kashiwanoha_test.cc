@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "../support/closed_loop.h"
+#include "config/controller_loader.h"
 #include "config/scenario_loader.h"
 
 namespace autopath::sim {
@@ -32,7 +33,11 @@ TEST(Kashiwanoha, AutopathStackTakesTheJunctionsRightTurnOnMujoco) {
 TEST(Kashiwanoha, AutopathStackPassesABarrelInItsLaneOnMujoco) {
   const RunMetrics m = Drive("kashiwanoha_barrel");
   ExpectArrivedOnTheRoad(m);
-  EXPECT_GT(m.min_obstacle_distance_m, 0.0);
+  // The MPC keeps its rectangle mpc.margin_m from the barrel's boundary points; the clearance is the
+  // footprint's less the body's sway (0.056 m on seeds 1-3 when this was written).
+  const double mpc_margin_m =
+      config::LoadControllerConfig(std::string(AUTOPATH_SOURCE_DIR) + "/controllers/autopath.yaml").corridor_mpc.mpc.margin_m;
+  EXPECT_GT(m.min_obstacle_distance_m, mpc_margin_m - VehicleParams{}.body_sway_m);
 }
 
 }  // namespace
