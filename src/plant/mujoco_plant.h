@@ -12,16 +12,17 @@
 //     previous step's contact solution (a 2 ms lag), applied at the contact point; rolling
 //     resistance as a torque on each spin joint; aero drag at the chassis;
 //  4. mj_step2 (constraint solve, Euler integration); the wheels' normal loads are read back.
-// The scene is built in memory (a generated MJCF in an mjVFS that includes the car and the items
-// files): a floor plane, the car, and a static body per obstacle.
+// The scene is built in memory: the template models/scene.xml (a floor plane, the sky, the light, and
+// includes of the car and the items files) filled in with the obstacles' assets and one static body
+// per obstacle, loaded from an mjVFS.
 //
 // Faults: a non-finite state, MuJoCo's bad-acceleration reset, a MuJoCo error, the car rolled over,
 // or a speed above 100 m/s; after that the model is frozen (the clock still runs) until Reset.
 // Deterministic: the same configuration, obstacles and calls give bit-identical trajectories.
 //
-// model() and data() are for the renderer (read only); positions in data() are current after every
-// AdvanceTo and Reset. The mjModel/mjData types are forward-declared: this header does not include
-// mujoco.h.
+// model() and data() (also offered through Plant::mujoco_scene()) are for the renderer (read only);
+// positions in data() are current after every AdvanceTo and Reset. The mjModel/mjData types are
+// forward-declared (plant/plant.h): this header does not include mujoco.h.
 #pragma once
 
 #include <array>
@@ -33,11 +34,6 @@
 #include "plant/plant.h"
 #include "plant/vehicle_model_config.h"
 
-struct mjModel_;
-struct mjData_;
-typedef struct mjModel_ mjModel;
-typedef struct mjData_ mjData;
-
 namespace autopath::plant {
 
 // The project's models/ folder, as configured at build time.
@@ -45,7 +41,8 @@ std::string DefaultModelDir();
 
 struct MujocoPlantConfig {
   VehicleModelConfig model;
-  std::string model_dir = DefaultModelDir();  // holds car_file and items_file
+  std::string model_dir = DefaultModelDir();  // holds scene_file, car_file and items_file
+  std::string scene_file = "scene.xml";        // the scene's template (models/scene.xml says what it holds)
   std::string car_file = "bolt_euv.xml";
   std::string items_file = "items.xml";
   // Reset lets the car settle on its suspension (at rest, brakes held) for this long before it
@@ -56,7 +53,8 @@ struct MujocoPlantConfig {
   bool IsValid(std::string* error) const;
 };
 
-// The scene's MJCF text (for inspection and tests). Throws InputError for an invalid obstacle.
+// The scene's MJCF text (for inspection and tests): the template filled in. Throws InputError for an
+// invalid obstacle, and for a template that cannot be read or names a placeholder the plant does not fill.
 std::string BuildSceneXml(const MujocoPlantConfig& config, const std::vector<Obstacle>& obstacles);
 
 class MujocoPlant final : public Plant {
@@ -80,7 +78,7 @@ class MujocoPlant final : public Plant {
   // compliance steer); Measurement::steer_rad is the servo's angle, as the car's sensor reads it.
   double road_wheel_steer_rad() const;
   // Ground truth for evaluation, not a sensor: physics steps since Reset in which any part of the car
-  // touched an obstacle (a contact in MuJoCo's solution).
+  // touched an obstacle (a contact in MuJoCo's solution). Also offered as Plant::obstacle_contacts().
   std::int64_t obstacle_contact_steps() const;
   // The chassis pose (as Measure reports it) at the first step of the latest run of contact steps; the
   // start pose before any.
@@ -98,6 +96,10 @@ class MujocoPlant final : public Plant {
   ClockKind DoClock() const override { return ClockKind::kSimulated; }
   std::string DoName() const override { return "mujoco"; }
   void DoRefuse(const std::string& reason) override;
+  std::optional<ObstacleContacts> DoObstacleContacts() const override {
+    return ObstacleContacts{obstacle_contact_steps(), obstacle_contact_pose()};
+  }
+  std::optional<MujocoScene> DoMujocoScene() const override { return MujocoScene{model(), data()}; }
 
   std::unique_ptr<Impl> impl_;
 };
