@@ -53,8 +53,8 @@ MpcStatus StatusOf(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
     case Ipopt::Solve_Succeeded:
     case Ipopt::Solved_To_Acceptable_Level: return MpcStatus::kSolved;
-    case Ipopt::Maximum_Iterations_Exceeded:
-    case Ipopt::Maximum_CpuTime_Exceeded: return MpcStatus::kMaxIterations;
+    case Ipopt::Maximum_Iterations_Exceeded: return MpcStatus::kMaxIterations;
+    case Ipopt::Maximum_CpuTime_Exceeded: return MpcStatus::kTimeLimit;
     case Ipopt::Infeasible_Problem_Detected:
     case Ipopt::Restoration_Failed: return MpcStatus::kInfeasible;
     default: return MpcStatus::kSolverFailure;
@@ -72,6 +72,7 @@ const char* ToString(MpcStatus status) {
   switch (status) {
     case MpcStatus::kSolved: return "solved";
     case MpcStatus::kMaxIterations: return "max_iterations";
+    case MpcStatus::kTimeLimit: return "time_limit";
     case MpcStatus::kInfeasible: return "infeasible";
     case MpcStatus::kSolverFailure: return "solver_failure";
     case MpcStatus::kInvalidInput: return "invalid_input";

@@ -92,9 +92,11 @@ struct ReferencePoint {
   bool track = false;
 };
 
-enum class MpcStatus { kSolved, kMaxIterations, kInfeasible, kSolverFailure, kInvalidInput };
+// kMaxIterations: Ipopt ran out of iterations (max_solver_iterations); kTimeLimit: out of CPU time
+// (max_solver_time_s; until issue 14 this was reported as kMaxIterations).
+enum class MpcStatus { kSolved, kMaxIterations, kTimeLimit, kInfeasible, kSolverFailure, kInvalidInput };
 
-// "solved", "max_iterations", "infeasible", "solver_failure", "invalid_input".
+// "solved", "max_iterations", "time_limit", "infeasible", "solver_failure", "invalid_input".
 const char* ToString(MpcStatus status);
 
 struct MpcIteration {

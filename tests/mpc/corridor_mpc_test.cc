@@ -52,6 +52,26 @@ TEST_F(CorridorMpcTest, TracksTheCentrelineOfAStraightLane) {
   }
 }
 
+// Ipopt's CPU-time limit and its iteration limit are told apart (issue 14, item 7): each ends the
+// first SCP iteration with its own status.
+TEST_F(CorridorMpcTest, ReportsTheCpuTimeLimitAndTheIterationLimitApart) {
+  SetPath(CentrelinePath(0, 120));
+  const MpcState start{{0.0, 1.75 + 0.4, 0.0}, 8.0, 0.0};
+  MpcConfig slow;
+  slow.max_solver_time_s = 1e-9;   // out of time at Ipopt's first check
+  CorridorMpc out_of_time(slow);
+  const MpcResult t = out_of_time.Solve(start, 0.0, Reference(start, slow), corridor_);
+  EXPECT_EQ(t.status, MpcStatus::kTimeLimit) << t.message;
+  EXPECT_STREQ(ToString(t.status), "time_limit");
+  EXPECT_EQ(t.message, "SCP iteration 1 ended in Maximum_CpuTime_Exceeded");
+  MpcConfig few;
+  few.max_solver_iterations = 1;
+  CorridorMpc out_of_iterations(few);
+  const MpcResult i = out_of_iterations.Solve(start, 0.0, Reference(start, few), corridor_);
+  EXPECT_EQ(i.status, MpcStatus::kMaxIterations) << i.message;
+  EXPECT_EQ(i.message, "SCP iteration 1 ended in Maximum_Iterations_Exceeded");
+}
+
 TEST_F(CorridorMpcTest, BarrelInTheLaneStaysOutsideTheBuffer) {
   const Obstacle barrel = testing::MakeBarrel(30.0, 2.2);
   SetPath(DetourPath(0, 120), {barrel});
