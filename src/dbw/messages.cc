@@ -1,6 +1,7 @@
 #include "dbw/messages.h"
 
 #include <cstring>
+#include <iterator>
 
 namespace autopath::dbw {
 namespace {
@@ -116,37 +117,165 @@ constexpr SignalSpec kWSteeringRptTimeout = Flag("STEERING_RPT_TIMEOUT", 19);
 constexpr SignalSpec kWGlobalCmdSanityFault = Flag("GLOBAL_CMD_SANITY_FAULT", 41);
 constexpr SignalSpec kWGlobalCmdTimeout = Flag("GLOBAL_CMD_TIMEOUT", 42);
 
-constexpr SignalSpec kAccelCmdSignals[] = {kEnable, kIgnoreOverrides, kClearOverride, kAccelPedal};
-constexpr SignalSpec kBrakeCmdSignals[] = {kEnable, kIgnoreOverrides, kClearOverride, kBrakePedal};
-constexpr SignalSpec kSteeringCmdSignals[] = {kEnable, kIgnoreOverrides, kClearOverride, kSteerPosition, kSteerRate};
-constexpr SignalSpec kGlobalCmdSignals[] = {kClearFaults, kSanityCheckRequired, kClearOverrides,
-                                           kDevelopmentModeRequest, kGlobalCounter, kGlobalComplement};
-constexpr SignalSpec kAccelRptSignals[] = {kEnabled, kOverrideActive, kCommandOutputFault, kInputOutputFault, kOutputReportedFault, kPacmodFault,
-    kVehicleFault, kCommandTimeout, kAccelManual, kAccelCommanded,
-                                          kAccelOutput, kControlStatus, kControllingSystems, kPerformanceStatus};
-constexpr SignalSpec kBrakeRptSignals[] = {kEnabled, kOverrideActive, kCommandOutputFault, kInputOutputFault, kOutputReportedFault, kPacmodFault,
-    kVehicleFault, kCommandTimeout, kAccelManual, kAccelCommanded,
-                                          kAccelOutput, kControlStatus, kControllingSystems, kPerformanceStatus,
-                                          kSelfTestStatus};
-constexpr SignalSpec kSteeringRptSignals[] = {kEnabled, kOverrideActive, kCommandOutputFault, kInputOutputFault, kOutputReportedFault, kPacmodFault,
-    kVehicleFault, kCommandTimeout, kSteerManual, kSteerCommanded,
-                                             kSteerOutput, kControlStatus, kControllingSystems, kPerformanceStatus,
-                                             kSelfTestStatus};
-constexpr SignalSpec kVehicleSpeedSignals[] = {kVehicleSpeed};
-constexpr SignalSpec kGlobalRpt2Signals[] = {kG2SystemEnabled, kG2OverrideActive, kG2FaultActive,
-                                            kG2SupervisoryRequired, kG2DisableAll, kG2SystemReady,
-                                            kG2EnableMethod, kG2OverrideMode, kG2DevelopmentMode,
-                                            kG2DevelopmentAllowed};
-constexpr SignalSpec kGlobalRptSignals[] = {kG1SystemEnabled, kG1OverrideActive, kG1UsrCanTimeout, kG1StrCanTimeout,
-                                           kG1BrkCanTimeout, kG1SubsystemTimeout, kG1VehCanTimeout, kG1FaultActive,
-                                           kG1SupervisoryRequired, kG1ConfigFault, kG1ReadErrors};
-constexpr SignalSpec kComponentRptSignals[] = {kCSystemEnabled, kCOverrideActive, kCFaultActive, kCConfigFault,
-                                              kCSupplyFault, kCUserPc00, kCUserPc01, kCComponentReady, kCState,
-                                              kCWatchdogSanity, kCCounter, kCComplement, kCWarningLevel};
-constexpr SignalSpec kEstopSignals[] = {kEstop, kEstopFault};
-constexpr SignalSpec kWatchdogRpt2Signals[] = {kWAccelRptTimeout, kWBrakeRptTimeout, kWBrakeDecelRptTimeout,
-                                              kWShiftRptTimeout, kWSteeringRptTimeout, kWGlobalCmdSanityFault,
-                                              kWGlobalCmdTimeout};
+// ---- One table per message: each row binds a field of the message's struct to its signal, and both
+// the encoder and the decoder read it (issue 14, item 7), as does the message's signal list in
+// kMessages, so the three cannot drift apart.
+
+// How a field is written: flags as 0/1, integers raw (`kRaw`: no clamping into the data range, the
+// 2-bit codes of COMPONENT_RPT) or as a physical value clamped into range, doubles as physical values,
+// SignalValues with their status codes. Fields are read back raw (flags, integers), as the physical
+// value (doubles) or with their meaning (SignalValues). A row's functions are made for its member
+// (Row below), so each knows its field's type.
+template <typename T>
+struct FieldRow {
+  const SignalSpec* spec;
+  void (*write)(const SignalSpec& spec, const T& msg, CanFrame& frame);
+  void (*read)(const SignalSpec& spec, const CanFrame& frame, T& msg);
+};
+
+void WriteField(const SignalSpec& s, bool v, bool /*raw*/, CanFrame& f) { PackRaw(s, v ? 1 : 0, f.data); }
+void WriteField(const SignalSpec& s, std::uint8_t v, bool raw, CanFrame& f) {
+  if (raw) {
+    PackRaw(s, v, f.data);
+  } else {
+    PackPhysical(s, v, f.data);
+  }
+}
+void WriteField(const SignalSpec& s, std::uint16_t v, bool /*raw*/, CanFrame& f) { PackRaw(s, v, f.data); }
+void WriteField(const SignalSpec& s, double v, bool /*raw*/, CanFrame& f) { PackPhysical(s, v, f.data); }
+void WriteField(const SignalSpec& s, const SignalValue& v, bool /*raw*/, CanFrame& f) { PackValue(s, v, f.data); }
+
+void ReadField(const SignalSpec& s, const CanFrame& f, bool& v) { v = UnpackRaw(s, f.data) != 0; }
+void ReadField(const SignalSpec& s, const CanFrame& f, std::uint8_t& v) { v = static_cast<std::uint8_t>(UnpackRaw(s, f.data)); }
+void ReadField(const SignalSpec& s, const CanFrame& f, std::uint16_t& v) { v = static_cast<std::uint16_t>(UnpackRaw(s, f.data)); }
+void ReadField(const SignalSpec& s, const CanFrame& f, double& v) { v = UnpackValue(s, f.data).value; }
+void ReadField(const SignalSpec& s, const CanFrame& f, SignalValue& v) { v = UnpackValue(s, f.data); }
+
+template <typename M>
+struct MemberOf;
+template <typename T, typename V>
+struct MemberOf<V T::*> {
+  using Class = T;
+};
+
+// The row of member `M` carried by `spec`.
+template <auto M, bool kRaw = false>
+constexpr FieldRow<typename MemberOf<decltype(M)>::Class> Row(const SignalSpec& spec) {
+  using T = typename MemberOf<decltype(M)>::Class;
+  return {&spec, [](const SignalSpec& s, const T& msg, CanFrame& f) { WriteField(s, msg.*M, kRaw, f); },
+          [](const SignalSpec& s, const CanFrame& f, T& msg) { ReadField(s, f, msg.*M); }};
+}
+template <auto M>
+constexpr auto RawRow(const SignalSpec& spec) { return Row<M, true>(spec); }
+
+template <typename T>
+void WriteFields(std::span<const FieldRow<T>> rows, const T& msg, CanFrame& f) {
+  for (const FieldRow<T>& row : rows) row.write(*row.spec, msg, f);
+}
+
+template <typename T>
+void ReadFields(std::span<const FieldRow<T>> rows, const CanFrame& f, T& msg) {
+  for (const FieldRow<T>& row : rows) row.read(*row.spec, f, msg);
+}
+
+// The signal list of a table, in its order (a message's MessageSpec::signals).
+template <typename T, std::size_t N>
+constexpr std::array<SignalSpec, N> SignalsOf(const FieldRow<T> (&rows)[N]) {
+  std::array<SignalSpec, N> out{};
+  for (std::size_t i = 0; i < N; ++i) out[i] = *rows[i].spec;
+  return out;
+}
+
+constexpr FieldRow<PedalCmd> kAccelCmdFields[] = {Row<&PedalCmd::enable>(kEnable),
+                                                  Row<&PedalCmd::ignore_overrides>(kIgnoreOverrides),
+                                                  Row<&PedalCmd::clear_override>(kClearOverride),
+                                                  Row<&PedalCmd::pedal>(kAccelPedal)};
+constexpr FieldRow<PedalCmd> kBrakeCmdFields[] = {Row<&PedalCmd::enable>(kEnable),
+                                                  Row<&PedalCmd::ignore_overrides>(kIgnoreOverrides),
+                                                  Row<&PedalCmd::clear_override>(kClearOverride),
+                                                  Row<&PedalCmd::pedal>(kBrakePedal)};
+constexpr FieldRow<SteeringCmd> kSteeringCmdFields[] = {Row<&SteeringCmd::enable>(kEnable),
+                                                        Row<&SteeringCmd::ignore_overrides>(kIgnoreOverrides),
+                                                        Row<&SteeringCmd::clear_override>(kClearOverride),
+                                                        Row<&SteeringCmd::position_rad>(kSteerPosition),
+                                                        Row<&SteeringCmd::rotation_rate_radps>(kSteerRate)};
+constexpr FieldRow<GlobalCmd> kGlobalCmdFields[] = {Row<&GlobalCmd::clear_faults>(kClearFaults),
+                                                    Row<&GlobalCmd::sanity_check_required>(kSanityCheckRequired),
+                                                    Row<&GlobalCmd::clear_overrides>(kClearOverrides),
+                                                    Row<&GlobalCmd::development_mode_request>(kDevelopmentModeRequest),
+                                                    Row<&GlobalCmd::counter>(kGlobalCounter),
+                                                    Row<&GlobalCmd::complement>(kGlobalComplement)};
+// The system reports: the flags, the three values (ratios or angles), the status fields, and
+// BRAKE_RPT's and STEERING_RPT's self-test status.
+#define AUTOPATH_SYSTEM_RPT_FIELDS(manual, commanded, output)                                       \
+  Row<&SystemRpt::enabled>(kEnabled), Row<&SystemRpt::override_active>(kOverrideActive),            \
+      Row<&SystemRpt::command_output_fault>(kCommandOutputFault),                                   \
+      Row<&SystemRpt::input_output_fault>(kInputOutputFault),                                       \
+      Row<&SystemRpt::output_reported_fault>(kOutputReportedFault),                                 \
+      Row<&SystemRpt::pacmod_fault>(kPacmodFault), Row<&SystemRpt::vehicle_fault>(kVehicleFault),   \
+      Row<&SystemRpt::command_timeout>(kCommandTimeout), Row<&SystemRpt::manual_input>(manual),     \
+      Row<&SystemRpt::commanded_value>(commanded), Row<&SystemRpt::output_value>(output),           \
+      Row<&SystemRpt::control_status>(kControlStatus),                                              \
+      Row<&SystemRpt::controlling_systems>(kControllingSystems),                                    \
+      Row<&SystemRpt::performance_status>(kPerformanceStatus)
+constexpr FieldRow<SystemRpt> kAccelRptFields[] = {AUTOPATH_SYSTEM_RPT_FIELDS(kAccelManual, kAccelCommanded, kAccelOutput)};
+constexpr FieldRow<SystemRpt> kBrakeRptFields[] = {AUTOPATH_SYSTEM_RPT_FIELDS(kAccelManual, kAccelCommanded, kAccelOutput),
+                                                   Row<&SystemRpt::self_test_status>(kSelfTestStatus)};
+constexpr FieldRow<SystemRpt> kSteeringRptFields[] = {AUTOPATH_SYSTEM_RPT_FIELDS(kSteerManual, kSteerCommanded, kSteerOutput),
+                                                      Row<&SystemRpt::self_test_status>(kSelfTestStatus)};
+#undef AUTOPATH_SYSTEM_RPT_FIELDS
+constexpr FieldRow<VehicleSpeedRpt> kVehicleSpeedFields[] = {Row<&VehicleSpeedRpt::speed_mps>(kVehicleSpeed)};
+constexpr FieldRow<GlobalRpt2> kGlobalRpt2Fields[] = {
+    Row<&GlobalRpt2::system_enabled>(kG2SystemEnabled),       Row<&GlobalRpt2::system_override_active>(kG2OverrideActive),
+    Row<&GlobalRpt2::system_fault_active>(kG2FaultActive),    Row<&GlobalRpt2::supervisory_enable_required>(kG2SupervisoryRequired),
+    Row<&GlobalRpt2::disable_all_systems>(kG2DisableAll),     Row<&GlobalRpt2::system_ready>(kG2SystemReady),
+    Row<&GlobalRpt2::enable_method>(kG2EnableMethod),         Row<&GlobalRpt2::override_mode>(kG2OverrideMode),
+    Row<&GlobalRpt2::development_mode>(kG2DevelopmentMode),   Row<&GlobalRpt2::development_mode_allowed>(kG2DevelopmentAllowed)};
+constexpr FieldRow<GlobalRpt> kGlobalRptFields[] = {
+    Row<&GlobalRpt::system_enabled>(kG1SystemEnabled),        Row<&GlobalRpt::system_override_active>(kG1OverrideActive),
+    Row<&GlobalRpt::usr_can_timeout>(kG1UsrCanTimeout),       Row<&GlobalRpt::str_can_timeout>(kG1StrCanTimeout),
+    Row<&GlobalRpt::brk_can_timeout>(kG1BrkCanTimeout),       Row<&GlobalRpt::pacmod_subsystem_timeout>(kG1SubsystemTimeout),
+    Row<&GlobalRpt::veh_can_timeout>(kG1VehCanTimeout),       Row<&GlobalRpt::system_fault_active>(kG1FaultActive),
+    Row<&GlobalRpt::supervisory_enable_required>(kG1SupervisoryRequired),
+    Row<&GlobalRpt::config_fault_active>(kG1ConfigFault),     Row<&GlobalRpt::usr_can_read_errors>(kG1ReadErrors)};
+// The last row, DBW_WARNING_LEVEL, is in the 5-byte layout only.
+constexpr FieldRow<ComponentRpt> kComponentRptFields[] = {
+    RawRow<&ComponentRpt::system_enabled>(kCSystemEnabled),
+    RawRow<&ComponentRpt::system_override_active>(kCOverrideActive),
+    RawRow<&ComponentRpt::system_fault_active>(kCFaultActive),
+    RawRow<&ComponentRpt::config_fault>(kCConfigFault),
+    RawRow<&ComponentRpt::internal_supply_voltage_fault>(kCSupplyFault),
+    RawRow<&ComponentRpt::user_pc_health_fault_00>(kCUserPc00),
+    RawRow<&ComponentRpt::user_pc_health_fault_01>(kCUserPc01),
+    RawRow<&ComponentRpt::component_ready>(kCComponentReady),
+    Row<&ComponentRpt::state>(kCState),
+    RawRow<&ComponentRpt::watchdog_sanity_fault>(kCWatchdogSanity),
+    Row<&ComponentRpt::counter>(kCCounter),
+    Row<&ComponentRpt::complement>(kCComplement),
+    Row<&ComponentRpt::dbw_warning_level>(kCWarningLevel)};
+constexpr FieldRow<EstopRpt> kEstopFields[] = {Row<&EstopRpt::pressed>(kEstop), Row<&EstopRpt::fault>(kEstopFault)};
+constexpr FieldRow<WatchdogRpt2> kWatchdogRpt2Fields[] = {
+    Row<&WatchdogRpt2::accel_rpt_timeout>(kWAccelRptTimeout),
+    Row<&WatchdogRpt2::brake_rpt_timeout>(kWBrakeRptTimeout),
+    Row<&WatchdogRpt2::brake_decel_rpt_timeout>(kWBrakeDecelRptTimeout),
+    Row<&WatchdogRpt2::shift_rpt_timeout>(kWShiftRptTimeout),
+    Row<&WatchdogRpt2::steering_rpt_timeout>(kWSteeringRptTimeout),
+    Row<&WatchdogRpt2::global_cmd_sanity_fault>(kWGlobalCmdSanityFault),
+    Row<&WatchdogRpt2::global_cmd_timeout>(kWGlobalCmdTimeout)};
+
+constexpr auto kAccelCmdSignals = SignalsOf(kAccelCmdFields);
+constexpr auto kBrakeCmdSignals = SignalsOf(kBrakeCmdFields);
+constexpr auto kSteeringCmdSignals = SignalsOf(kSteeringCmdFields);
+constexpr auto kGlobalCmdSignals = SignalsOf(kGlobalCmdFields);
+constexpr auto kAccelRptSignals = SignalsOf(kAccelRptFields);
+constexpr auto kBrakeRptSignals = SignalsOf(kBrakeRptFields);
+constexpr auto kSteeringRptSignals = SignalsOf(kSteeringRptFields);
+constexpr auto kVehicleSpeedSignals = SignalsOf(kVehicleSpeedFields);
+constexpr auto kGlobalRpt2Signals = SignalsOf(kGlobalRpt2Fields);
+constexpr auto kGlobalRptSignals = SignalsOf(kGlobalRptFields);
+constexpr auto kComponentRptSignals = SignalsOf(kComponentRptFields);
+constexpr auto kEstopSignals = SignalsOf(kEstopFields);
+constexpr auto kWatchdogRpt2Signals = SignalsOf(kWatchdogRpt2Fields);
 
 constexpr double kP = kSystemPeriodS;
 const MessageSpec kMessages[] = {
@@ -177,28 +306,34 @@ bool Is(const CanFrame& frame, std::uint32_t message_id, std::uint8_t dlc) {
   return frame.id == message_id && frame.dlc == dlc;
 }
 
-bool GetFlag(const SignalSpec& s, const CanFrame& f) { return UnpackRaw(s, f.data) != 0; }
-std::uint8_t GetSmall(const SignalSpec& s, const CanFrame& f) { return static_cast<std::uint8_t>(UnpackRaw(s, f.data)); }
-void SetFlag(const SignalSpec& s, bool v, CanFrame& f) { PackRaw(s, v ? 1 : 0, f.data); }
-void SetSmall(const SignalSpec& s, std::uint8_t v, CanFrame& f) { PackPhysical(s, v, f.data); }
-
-CanFrame EncodePedalCmd(std::uint32_t message_id, const SignalSpec& pedal, const PedalCmd& cmd) {
-  CanFrame f = Blank(message_id, 3);
-  SetFlag(kEnable, cmd.enable, f);
-  SetFlag(kIgnoreOverrides, cmd.ignore_overrides, f);
-  SetFlag(kClearOverride, cmd.clear_override, f);
-  PackPhysical(pedal, cmd.pedal, f.data);
+// A frame of `message_id` and `dlc` with `msg`'s fields by `rows`.
+template <typename T>
+CanFrame Encode(std::uint32_t message_id, std::uint8_t dlc, std::span<const FieldRow<T>> rows, const T& msg) {
+  CanFrame f = Blank(message_id, dlc);
+  WriteFields(rows, msg, f);
   return f;
 }
 
-std::optional<PedalCmd> DecodePedalCmd(std::uint32_t message_id, const SignalSpec& pedal, const CanFrame& f) {
-  if (!Is(f, message_id, 3)) return std::nullopt;
-  PedalCmd cmd;
-  cmd.enable = GetFlag(kEnable, f);
-  cmd.ignore_overrides = GetFlag(kIgnoreOverrides, f);
-  cmd.clear_override = GetFlag(kClearOverride, f);
-  cmd.pedal = UnpackValue(pedal, f.data).value;
-  return cmd;
+// `f`'s fields by `rows` when it is a frame of `message_id` and `dlc`; the fields no row names keep
+// their defaults.
+template <typename T>
+std::optional<T> Decode(const CanFrame& f, std::uint32_t message_id, std::uint8_t dlc, std::span<const FieldRow<T>> rows) {
+  if (!Is(f, message_id, dlc)) return std::nullopt;
+  T msg;
+  ReadFields(rows, f, msg);
+  return msg;
+}
+
+// The table of a system report's id (ACCEL_RPT, BRAKE_RPT or STEERING_RPT).
+std::span<const FieldRow<SystemRpt>> SystemRptFields(std::uint32_t message_id) {
+  if (message_id == id::kSteeringRpt) return kSteeringRptFields;
+  if (message_id == id::kBrakeRpt) return kBrakeRptFields;
+  return kAccelRptFields;
+}
+
+// COMPONENT_RPT's rows for a frame of `dlc` bytes: DBW_WARNING_LEVEL only in the 5-byte layout.
+std::span<const FieldRow<ComponentRpt>> ComponentRptFields(std::uint8_t dlc) {
+  return std::span<const FieldRow<ComponentRpt>>(kComponentRptFields).first(std::size(kComponentRptFields) - (dlc == 5 ? 0 : 1));
 }
 
 }  // namespace
@@ -219,111 +354,38 @@ const SignalSpec* FindSignal(const MessageSpec& message, const char* name) {
   return nullptr;
 }
 
-CanFrame EncodeAccelCmd(const PedalCmd& cmd) { return EncodePedalCmd(id::kAccelCmd, kAccelPedal, cmd); }
-CanFrame EncodeBrakeCmd(const PedalCmd& cmd) { return EncodePedalCmd(id::kBrakeCmd, kBrakePedal, cmd); }
-std::optional<PedalCmd> DecodeAccelCmd(const CanFrame& f) { return DecodePedalCmd(id::kAccelCmd, kAccelPedal, f); }
-std::optional<PedalCmd> DecodeBrakeCmd(const CanFrame& f) { return DecodePedalCmd(id::kBrakeCmd, kBrakePedal, f); }
+CanFrame EncodeAccelCmd(const PedalCmd& cmd) { return Encode<PedalCmd>(id::kAccelCmd, 3, kAccelCmdFields, cmd); }
+CanFrame EncodeBrakeCmd(const PedalCmd& cmd) { return Encode<PedalCmd>(id::kBrakeCmd, 3, kBrakeCmdFields, cmd); }
+std::optional<PedalCmd> DecodeAccelCmd(const CanFrame& f) { return Decode<PedalCmd>(f, id::kAccelCmd, 3, kAccelCmdFields); }
+std::optional<PedalCmd> DecodeBrakeCmd(const CanFrame& f) { return Decode<PedalCmd>(f, id::kBrakeCmd, 3, kBrakeCmdFields); }
 
 CanFrame EncodeSteeringCmd(const SteeringCmd& cmd) {
-  CanFrame f = Blank(id::kSteeringCmd, 5);
-  SetFlag(kEnable, cmd.enable, f);
-  SetFlag(kIgnoreOverrides, cmd.ignore_overrides, f);
-  SetFlag(kClearOverride, cmd.clear_override, f);
-  PackPhysical(kSteerPosition, cmd.position_rad, f.data);
-  PackPhysical(kSteerRate, cmd.rotation_rate_radps, f.data);
-  return f;
+  return Encode<SteeringCmd>(id::kSteeringCmd, 5, kSteeringCmdFields, cmd);
 }
-
 std::optional<SteeringCmd> DecodeSteeringCmd(const CanFrame& f) {
-  if (!Is(f, id::kSteeringCmd, 5)) return std::nullopt;
-  SteeringCmd cmd;
-  cmd.enable = GetFlag(kEnable, f);
-  cmd.ignore_overrides = GetFlag(kIgnoreOverrides, f);
-  cmd.clear_override = GetFlag(kClearOverride, f);
-  cmd.position_rad = UnpackValue(kSteerPosition, f.data).value;
-  cmd.rotation_rate_radps = UnpackValue(kSteerRate, f.data).value;
-  return cmd;
+  return Decode<SteeringCmd>(f, id::kSteeringCmd, 5, kSteeringCmdFields);
 }
 
-CanFrame EncodeGlobalCmd(const GlobalCmd& cmd) {
-  CanFrame f = Blank(id::kGlobalCmd, 2);
-  SetFlag(kClearFaults, cmd.clear_faults, f);
-  SetFlag(kSanityCheckRequired, cmd.sanity_check_required, f);
-  SetFlag(kClearOverrides, cmd.clear_overrides, f);
-  SetFlag(kDevelopmentModeRequest, cmd.development_mode_request, f);
-  SetSmall(kGlobalCounter, cmd.counter, f);
-  SetSmall(kGlobalComplement, cmd.complement, f);
-  return f;
-}
-
-std::optional<GlobalCmd> DecodeGlobalCmd(const CanFrame& f) {
-  if (!Is(f, id::kGlobalCmd, 2)) return std::nullopt;
-  GlobalCmd cmd;
-  cmd.clear_faults = GetFlag(kClearFaults, f);
-  cmd.sanity_check_required = GetFlag(kSanityCheckRequired, f);
-  cmd.clear_overrides = GetFlag(kClearOverrides, f);
-  cmd.development_mode_request = GetFlag(kDevelopmentModeRequest, f);
-  cmd.counter = GetSmall(kGlobalCounter, f);
-  cmd.complement = GetSmall(kGlobalComplement, f);
-  return cmd;
-}
+CanFrame EncodeGlobalCmd(const GlobalCmd& cmd) { return Encode<GlobalCmd>(id::kGlobalCmd, 2, kGlobalCmdFields, cmd); }
+std::optional<GlobalCmd> DecodeGlobalCmd(const CanFrame& f) { return Decode<GlobalCmd>(f, id::kGlobalCmd, 2, kGlobalCmdFields); }
 
 CanFrame EncodeSystemRpt(std::uint32_t message_id, const SystemRpt& rpt) {
-  CanFrame f = Blank(message_id, 8);
-  const bool steering = message_id == id::kSteeringRpt;
-  SetFlag(kEnabled, rpt.enabled, f);
-  SetFlag(kOverrideActive, rpt.override_active, f);
-  SetFlag(kCommandOutputFault, rpt.command_output_fault, f);
-  SetFlag(kInputOutputFault, rpt.input_output_fault, f);
-  SetFlag(kOutputReportedFault, rpt.output_reported_fault, f);
-  SetFlag(kPacmodFault, rpt.pacmod_fault, f);
-  SetFlag(kVehicleFault, rpt.vehicle_fault, f);
-  SetFlag(kCommandTimeout, rpt.command_timeout, f);
-  PackValue(steering ? kSteerManual : kAccelManual, rpt.manual_input, f.data);
-  PackValue(steering ? kSteerCommanded : kAccelCommanded, rpt.commanded_value, f.data);
-  PackValue(steering ? kSteerOutput : kAccelOutput, rpt.output_value, f.data);
-  SetSmall(kControlStatus, rpt.control_status, f);
-  SetSmall(kControllingSystems, rpt.controlling_systems, f);
-  SetSmall(kPerformanceStatus, rpt.performance_status, f);
-  if (message_id != id::kAccelRpt) SetSmall(kSelfTestStatus, rpt.self_test_status, f);
-  return f;
+  return Encode(message_id, 8, SystemRptFields(message_id), rpt);
 }
 
 std::optional<SystemRpt> DecodeSystemRpt(const CanFrame& f) {
-  if (f.dlc != 8 || (f.id != id::kAccelRpt && f.id != id::kBrakeRpt && f.id != id::kSteeringRpt)) {
-    return std::nullopt;
-  }
-  const bool steering = f.id == id::kSteeringRpt;
-  SystemRpt r;
-  r.enabled = GetFlag(kEnabled, f);
-  r.override_active = GetFlag(kOverrideActive, f);
-  r.command_output_fault = GetFlag(kCommandOutputFault, f);
-  r.input_output_fault = GetFlag(kInputOutputFault, f);
-  r.output_reported_fault = GetFlag(kOutputReportedFault, f);
-  r.pacmod_fault = GetFlag(kPacmodFault, f);
-  r.vehicle_fault = GetFlag(kVehicleFault, f);
-  r.command_timeout = GetFlag(kCommandTimeout, f);
-  r.manual_input = UnpackValue(steering ? kSteerManual : kAccelManual, f.data);
-  r.commanded_value = UnpackValue(steering ? kSteerCommanded : kAccelCommanded, f.data);
-  r.output_value = UnpackValue(steering ? kSteerOutput : kAccelOutput, f.data);
-  r.control_status = GetSmall(kControlStatus, f);
-  r.controlling_systems = GetSmall(kControllingSystems, f);
-  r.performance_status = GetSmall(kPerformanceStatus, f);
-  r.self_test_status = f.id == id::kAccelRpt ? 0 : GetSmall(kSelfTestStatus, f);
-  return r;
+  if (f.id != id::kAccelRpt && f.id != id::kBrakeRpt && f.id != id::kSteeringRpt) return std::nullopt;
+  return Decode(f, f.id, 8, SystemRptFields(f.id));
 }
 
 CanFrame EncodeVehicleSpeedRpt(const VehicleSpeedRpt& rpt) {
-  CanFrame f = Blank(id::kVehicleSpeedRpt, 2);
-  PackValue(kVehicleSpeed, rpt.speed_mps, f.data);
-  return f;
+  return Encode<VehicleSpeedRpt>(id::kVehicleSpeedRpt, 2, kVehicleSpeedFields, rpt);
 }
-
 std::optional<VehicleSpeedRpt> DecodeVehicleSpeedRpt(const CanFrame& f) {
-  if (!Is(f, id::kVehicleSpeedRpt, 2)) return std::nullopt;
-  return VehicleSpeedRpt{UnpackValue(kVehicleSpeed, f.data)};
+  return Decode<VehicleSpeedRpt>(f, id::kVehicleSpeedRpt, 2, kVehicleSpeedFields);
 }
 
+// WHEEL_SPEED_RPT's table is kWheelSpeeds itself: one signal per element of speed_radps.
 CanFrame EncodeWheelSpeedRpt(const WheelSpeedRpt& rpt) {
   CanFrame f = Blank(id::kWheelSpeedRpt, 8);
   for (std::size_t i = 0; i < 4; ++i) PackValue(kWheelSpeeds[i], rpt.speed_radps[i], f.data);
@@ -337,143 +399,34 @@ std::optional<WheelSpeedRpt> DecodeWheelSpeedRpt(const CanFrame& f) {
   return r;
 }
 
-CanFrame EncodeGlobalRpt2(const GlobalRpt2& rpt) {
-  CanFrame f = Blank(id::kGlobalRpt2, 2);
-  SetFlag(kG2SystemEnabled, rpt.system_enabled, f);
-  SetFlag(kG2OverrideActive, rpt.system_override_active, f);
-  SetFlag(kG2FaultActive, rpt.system_fault_active, f);
-  SetFlag(kG2SupervisoryRequired, rpt.supervisory_enable_required, f);
-  SetFlag(kG2DisableAll, rpt.disable_all_systems, f);
-  SetFlag(kG2SystemReady, rpt.system_ready, f);
-  SetSmall(kG2EnableMethod, rpt.enable_method, f);
-  SetFlag(kG2OverrideMode, rpt.override_mode, f);
-  SetFlag(kG2DevelopmentMode, rpt.development_mode, f);
-  SetFlag(kG2DevelopmentAllowed, rpt.development_mode_allowed, f);
-  return f;
-}
-
+CanFrame EncodeGlobalRpt2(const GlobalRpt2& rpt) { return Encode<GlobalRpt2>(id::kGlobalRpt2, 2, kGlobalRpt2Fields, rpt); }
 std::optional<GlobalRpt2> DecodeGlobalRpt2(const CanFrame& f) {
-  if (!Is(f, id::kGlobalRpt2, 2)) return std::nullopt;
-  GlobalRpt2 r;
-  r.system_enabled = GetFlag(kG2SystemEnabled, f);
-  r.system_override_active = GetFlag(kG2OverrideActive, f);
-  r.system_fault_active = GetFlag(kG2FaultActive, f);
-  r.supervisory_enable_required = GetFlag(kG2SupervisoryRequired, f);
-  r.disable_all_systems = GetFlag(kG2DisableAll, f);
-  r.system_ready = GetFlag(kG2SystemReady, f);
-  r.enable_method = GetSmall(kG2EnableMethod, f);
-  r.override_mode = GetFlag(kG2OverrideMode, f);
-  r.development_mode = GetFlag(kG2DevelopmentMode, f);
-  r.development_mode_allowed = GetFlag(kG2DevelopmentAllowed, f);
-  return r;
+  return Decode<GlobalRpt2>(f, id::kGlobalRpt2, 2, kGlobalRpt2Fields);
 }
 
-CanFrame EncodeGlobalRpt(const GlobalRpt& rpt) {
-  CanFrame f = Blank(id::kGlobalRpt, 8);
-  SetFlag(kG1SystemEnabled, rpt.system_enabled, f);
-  SetFlag(kG1OverrideActive, rpt.system_override_active, f);
-  SetFlag(kG1UsrCanTimeout, rpt.usr_can_timeout, f);
-  SetFlag(kG1StrCanTimeout, rpt.str_can_timeout, f);
-  SetFlag(kG1BrkCanTimeout, rpt.brk_can_timeout, f);
-  SetFlag(kG1SubsystemTimeout, rpt.pacmod_subsystem_timeout, f);
-  SetFlag(kG1VehCanTimeout, rpt.veh_can_timeout, f);
-  SetFlag(kG1FaultActive, rpt.system_fault_active, f);
-  SetFlag(kG1SupervisoryRequired, rpt.supervisory_enable_required, f);
-  SetFlag(kG1ConfigFault, rpt.config_fault_active, f);
-  PackRaw(kG1ReadErrors, rpt.usr_can_read_errors, f.data);
-  return f;
-}
-
-std::optional<GlobalRpt> DecodeGlobalRpt(const CanFrame& f) {
-  if (!Is(f, id::kGlobalRpt, 8)) return std::nullopt;
-  GlobalRpt r;
-  r.system_enabled = GetFlag(kG1SystemEnabled, f);
-  r.system_override_active = GetFlag(kG1OverrideActive, f);
-  r.usr_can_timeout = GetFlag(kG1UsrCanTimeout, f);
-  r.str_can_timeout = GetFlag(kG1StrCanTimeout, f);
-  r.brk_can_timeout = GetFlag(kG1BrkCanTimeout, f);
-  r.pacmod_subsystem_timeout = GetFlag(kG1SubsystemTimeout, f);
-  r.veh_can_timeout = GetFlag(kG1VehCanTimeout, f);
-  r.system_fault_active = GetFlag(kG1FaultActive, f);
-  r.supervisory_enable_required = GetFlag(kG1SupervisoryRequired, f);
-  r.config_fault_active = GetFlag(kG1ConfigFault, f);
-  r.usr_can_read_errors = static_cast<std::uint16_t>(UnpackRaw(kG1ReadErrors, f.data));
-  return r;
-}
+CanFrame EncodeGlobalRpt(const GlobalRpt& rpt) { return Encode<GlobalRpt>(id::kGlobalRpt, 8, kGlobalRptFields, rpt); }
+std::optional<GlobalRpt> DecodeGlobalRpt(const CanFrame& f) { return Decode<GlobalRpt>(f, id::kGlobalRpt, 8, kGlobalRptFields); }
 
 CanFrame EncodeComponentRpt(const ComponentRpt& rpt) {
-  CanFrame f = Blank(id::kComponentRpt00, rpt.dlc == 4 ? 4 : 5);
-  PackRaw(kCSystemEnabled, rpt.system_enabled, f.data);
-  PackRaw(kCOverrideActive, rpt.system_override_active, f.data);
-  PackRaw(kCFaultActive, rpt.system_fault_active, f.data);
-  PackRaw(kCConfigFault, rpt.config_fault, f.data);
-  PackRaw(kCSupplyFault, rpt.internal_supply_voltage_fault, f.data);
-  PackRaw(kCUserPc00, rpt.user_pc_health_fault_00, f.data);
-  PackRaw(kCUserPc01, rpt.user_pc_health_fault_01, f.data);
-  PackRaw(kCComponentReady, rpt.component_ready, f.data);
-  SetSmall(kCState, rpt.state, f);
-  PackRaw(kCWatchdogSanity, rpt.watchdog_sanity_fault, f.data);
-  SetSmall(kCCounter, rpt.counter, f);
-  SetSmall(kCComplement, rpt.complement, f);
-  if (f.dlc == 5) SetSmall(kCWarningLevel, rpt.dbw_warning_level, f);
-  return f;
+  const std::uint8_t dlc = rpt.dlc == 4 ? 4 : 5;
+  return Encode(id::kComponentRpt00, dlc, ComponentRptFields(dlc), rpt);
 }
 
 std::optional<ComponentRpt> DecodeComponentRpt(const CanFrame& f) {
-  if (f.id != id::kComponentRpt00 || (f.dlc != 4 && f.dlc != 5)) return std::nullopt;
-  ComponentRpt r;
-  r.system_enabled = GetSmall(kCSystemEnabled, f);
-  r.system_override_active = GetSmall(kCOverrideActive, f);
-  r.system_fault_active = GetSmall(kCFaultActive, f);
-  r.config_fault = GetSmall(kCConfigFault, f);
-  r.internal_supply_voltage_fault = GetSmall(kCSupplyFault, f);
-  r.user_pc_health_fault_00 = GetSmall(kCUserPc00, f);
-  r.user_pc_health_fault_01 = GetSmall(kCUserPc01, f);
-  r.component_ready = GetSmall(kCComponentReady, f);
-  r.state = GetSmall(kCState, f);
-  r.watchdog_sanity_fault = GetSmall(kCWatchdogSanity, f);
-  r.counter = GetSmall(kCCounter, f);
-  r.complement = GetSmall(kCComplement, f);
-  r.dbw_warning_level = f.dlc == 5 ? GetSmall(kCWarningLevel, f) : 0;
-  r.dlc = f.dlc;
+  if (f.dlc != 4 && f.dlc != 5) return std::nullopt;
+  std::optional<ComponentRpt> r = Decode(f, id::kComponentRpt00, f.dlc, ComponentRptFields(f.dlc));
+  if (r) r->dlc = f.dlc;
   return r;
 }
 
-CanFrame EncodeEstopRpt(const EstopRpt& rpt) {
-  CanFrame f = Blank(id::kEstopRpt, 1);
-  SetFlag(kEstop, rpt.pressed, f);
-  SetFlag(kEstopFault, rpt.fault, f);
-  return f;
-}
-
-std::optional<EstopRpt> DecodeEstopRpt(const CanFrame& f) {
-  if (!Is(f, id::kEstopRpt, 1)) return std::nullopt;
-  return EstopRpt{GetFlag(kEstop, f), GetFlag(kEstopFault, f)};
-}
+CanFrame EncodeEstopRpt(const EstopRpt& rpt) { return Encode<EstopRpt>(id::kEstopRpt, 1, kEstopFields, rpt); }
+std::optional<EstopRpt> DecodeEstopRpt(const CanFrame& f) { return Decode<EstopRpt>(f, id::kEstopRpt, 1, kEstopFields); }
 
 CanFrame EncodeWatchdogRpt2(const WatchdogRpt2& rpt) {
-  CanFrame f = Blank(id::kWatchdogRpt2, 7);
-  SetFlag(kWAccelRptTimeout, rpt.accel_rpt_timeout, f);
-  SetFlag(kWBrakeRptTimeout, rpt.brake_rpt_timeout, f);
-  SetFlag(kWBrakeDecelRptTimeout, rpt.brake_decel_rpt_timeout, f);
-  SetFlag(kWShiftRptTimeout, rpt.shift_rpt_timeout, f);
-  SetFlag(kWSteeringRptTimeout, rpt.steering_rpt_timeout, f);
-  SetFlag(kWGlobalCmdSanityFault, rpt.global_cmd_sanity_fault, f);
-  SetFlag(kWGlobalCmdTimeout, rpt.global_cmd_timeout, f);
-  return f;
+  return Encode<WatchdogRpt2>(id::kWatchdogRpt2, 7, kWatchdogRpt2Fields, rpt);
 }
-
 std::optional<WatchdogRpt2> DecodeWatchdogRpt2(const CanFrame& f) {
-  if (!Is(f, id::kWatchdogRpt2, 7)) return std::nullopt;
-  WatchdogRpt2 r;
-  r.accel_rpt_timeout = GetFlag(kWAccelRptTimeout, f);
-  r.brake_rpt_timeout = GetFlag(kWBrakeRptTimeout, f);
-  r.brake_decel_rpt_timeout = GetFlag(kWBrakeDecelRptTimeout, f);
-  r.shift_rpt_timeout = GetFlag(kWShiftRptTimeout, f);
-  r.steering_rpt_timeout = GetFlag(kWSteeringRptTimeout, f);
-  r.global_cmd_sanity_fault = GetFlag(kWGlobalCmdSanityFault, f);
-  r.global_cmd_timeout = GetFlag(kWGlobalCmdTimeout, f);
-  return r;
+  return Decode<WatchdogRpt2>(f, id::kWatchdogRpt2, 7, kWatchdogRpt2Fields);
 }
 
 }  // namespace autopath::dbw

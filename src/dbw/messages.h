@@ -3,8 +3,9 @@
 // layouts; the upstream DBC has no licence, so nothing is copied from it).
 //
 // The table (Messages(), section 3-4 of the sheet) lists each message's id, DLC, direction, period and
-// signals; the typed Encode/Decode functions below are built on the same SignalSpec constants, so the
-// table and the codec cannot drift apart. Decode functions return nullopt for a frame of another id or a
+// signals. Each message has one field table in messages.cc (a row a signal: the struct field it carries
+// and how), which the encoder writes from, the decoder reads into, and the message's signal list is
+// made of, so the table and the two directions of the codec cannot drift apart (issue 14, item 7). Decode functions return nullopt for a frame of another id or a
 // DLC the subset does not accept (COMPONENT_RPT accepts 4 or 5, section 4.6).
 //
 // Covered: GLOBAL_CMD, ACCEL_CMD, BRAKE_CMD, STEERING_CMD (TX); ACCEL_RPT, BRAKE_RPT, STEERING_RPT,
