@@ -1,10 +1,11 @@
-# The lattice stack: the lattice planner over the map against the obstacles perception reports,
-# replanning when one appears or the car strays, and the path tracker driving the path. The paper's
-# "Lattice" baseline, with a path tracker in place of the corridor MPC. Schema: controllers/README.md.
-type: lattice_tracker
+# The lattice pursuit stack: the lattice planner over the map against the obstacles perception reports,
+# replanning when one appears or the car strays, and the path tracker (pure pursuit) driving the path.
+# The paper's "Lattice" baseline with a pure-pursuit tracker in place of the corridor MPC (the baseline
+# itself is controllers/lattice.yaml). Schema: controllers/README.md.
+type: lattice_pursuit
 rate_hz: 20
 command_latency: {mode: fixed, fixed_s: 0.001}   # simulated; a pure-pursuit tick takes well under 1 ms (README "Latency")
-lattice_tracker:
+lattice_pursuit:
   tracker:
     lookahead_min_m: 4.0
     lookahead_time_s: 0.5

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <functional>
 #include <limits>
 #include <map>
 #include <memory>
@@ -15,7 +14,6 @@
 #include <vector>
 
 #include "cli/data_paths.h"
-#include "collision/collision_checker.h"
 #include "common/input_error.h"
 #include "common/output_file.h"
 #include "config/scenario_loader.h"
@@ -23,10 +21,8 @@
 #include "map/lanelet2_loader.h"
 #include "map/map_index.h"
 #include "planning/lattice_builder.h"
-#include "planning/hybrid_planner.h"
-#include "planning/lattice_planner.h"
-#include "planning/ompl_baseline.h"
-#include "sim/world.h"
+#include "planning/planner_factory.h"
+#include "study/planner_study.h"
 #include "study/statistics.h"
 
 namespace autopath::cli {
@@ -45,180 +41,60 @@ std::vector<std::string> SplitList(const std::string& s) {
   return out;
 }
 
-// One planner run in the form issue 4 set for every planner of the Table I bench.
-struct RunRecord {
-  double time_ms = 0.0;   // the whole run, solution or not (printed, not in the JSON form)
-  std::string scenario;
-  std::string planner;
-  std::uint64_t seed = 0;
-  planning::PlanStatus status = planning::PlanStatus::kNoPath;
-  std::optional<double> first_solution_ms, first_length_m, final_ms, final_length_m;
-};
-
-// The static world of one scenario as every planner sees it: map, index, collision model with the
-// scenario's obstacles and the configured safety margin, lattice.
-struct BenchWorld {
-  scenario::Scenario scenario;
-  VehicleParams vehicle;
-  planning::LatticeConfig lattice_config;
-  map::RoadMap map;
-  std::unique_ptr<map::MapIndex> index;
-  std::unique_ptr<collision::CollisionChecker> checker;
-  planning::LatticeGraph graph;
-  double lattice_build_ms = 0.0;
-};
-
-std::unique_ptr<BenchWorld> MakeWorld(const std::string& file) {
-  auto w = std::make_unique<BenchWorld>();
-  w->scenario = config::LoadScenario(file);
-  w->map = sim::BuildMap(w->scenario);
-  w->index = std::make_unique<map::MapIndex>(w->map);
-  w->checker = std::make_unique<collision::CollisionChecker>(w->vehicle, collision::CollisionConfig{});
-  w->checker->SetObstacles(w->scenario.obstacles);
-  const Clock::time_point t0 = Clock::now();
-  w->graph = planning::BuildLattice(w->map, w->vehicle, w->lattice_config);
-  w->lattice_build_ms = MsSince(t0);
-  return w;
+// The planner's own figures beside its runs.
+void PrintPlannerNotes(const study::PlannerWorld& w, const study::PlannerRuns& p) {
+  const planning::PlanResult& last = p.last;
+  const int runs = static_cast<int>(p.runs.size());
+  if (runs == 0) return;
+  switch (p.kind) {
+    case planning::PlannerKind::kLattice:
+      std::printf("  lattice: %d nodes, %d edges built in %.2f ms; reverse tree in %.2f ms%s%s\n", w.graph.num_nodes(),
+                  w.graph.num_edges(), w.lattice_build_ms, p.destination_ms, p.destination_error.empty() ? "" : "; goal: ",
+                  p.destination_error.c_str());
+      std::printf("  lattice: %s; %lld expansions, %lld edges in collision, %lld collision checks, %d lane changes\n",
+                  last.message.c_str(), static_cast<long long>(last.expansions),
+                  static_cast<long long>(last.edges_in_collision), static_cast<long long>(last.collision_checks),
+                  last.lane_changes);
+      return;
+    case planning::PlannerKind::kHybrid:
+      std::printf("  hybrid: reverse tree %.2f ms a run; last run: %s; %d searches, %d samples (%d rejected), %lld "
+                  "expansions, %lld edges in collision, %lld collision checks, %zu solutions\n",
+                  p.destination_ms, last.message.c_str(), last.iterations, last.samples_added, last.samples_rejected,
+                  static_cast<long long>(last.expansions), static_cast<long long>(last.edges_in_collision),
+                  static_cast<long long>(last.collision_checks), last.improvements.size());
+      return;
+    case planning::PlannerKind::kAitStar:
+    case planning::PlannerKind::kBitStar:
+      std::printf("  %s: Reeds-Shepp, turning radius %.2f m, stock OMPL settings; runs end at the budget (largest "
+                  "overrun %.1f ms); paths re-checked with the collision model: %d of %d clear; last run: %s\n",
+                  planning::ToString(p.kind), planning::MinTurnRadius(w.vehicle, w.lattice_config), p.max_overrun_ms, p.paths_clear, p.FirstSolutionMs().count, last.message.c_str());
+      return;
+  }
 }
 
-// A planner of the bench: runs `runs` times on `world` and returns one record a run, printing its own
-// set-up figures. The hybrid planner and the free-space baselines (issue 5) register here too.
-using PlannerBench = std::function<std::vector<RunRecord>(const BenchWorld& world, int runs, double budget_s)>;
-
-std::vector<RunRecord> BenchLattice(const BenchWorld& w, int runs, double budget_s) {
-  planning::LatticePlannerConfig config;
-  config.time_budget_s = budget_s;
-  planning::LatticePlanner planner(w.graph, *w.index, *w.checker, w.vehicle, w.lattice_config, config);
-  const scenario::Goal& goal = w.scenario.goal;
-  const Clock::time_point t0 = Clock::now();
-  std::string message;
-  const bool goal_ok = planner.SetDestination(planning::DestinationOf(goal), &message);
-  const double tree_ms = MsSince(t0);
-  std::printf("  lattice: %d nodes, %d edges built in %.2f ms; reverse tree in %.2f ms%s%s\n", w.graph.num_nodes(),
-              w.graph.num_edges(), w.lattice_build_ms, tree_ms, goal_ok ? "" : "; goal: ", message.c_str());
-  std::vector<RunRecord> out;
-  planning::PlanResult last;
-  for (int i = 0; i < runs; ++i) {
-    last = planner.Plan(w.scenario.start);
-    RunRecord r;
-    r.time_ms = 1e3 * last.time_s;
-    r.scenario = w.scenario.name;
-    r.planner = "lattice";
-    r.seed = w.scenario.seed + static_cast<std::uint64_t>(i);   // the lattice draws nothing: runs differ only in time
-    r.status = last.status;
-    if (last.IsSolutionUsable()) {
-      r.first_solution_ms = r.final_ms = 1e3 * last.time_s;
-      r.first_length_m = r.final_length_m = last.length_m;
-    }
-    out.push_back(r);
+// The planner's line: its statuses, and its solution times and lengths (or its run times without one).
+void PrintPlannerRuns(const std::string& scenario, const study::PlannerRuns& p) {
+  std::string status;
+  for (const auto& [s, n] : p.statuses) status += (status.empty() ? "" : ", ") + s + " " + std::to_string(n);
+  const char* planner = planning::ToString(p.kind);
+  const int runs = static_cast<int>(p.runs.size());
+  const study::Summary t = p.FirstSolutionMs();
+  if (t.count == 0) {
+    const study::Summary all = p.RunTimesMs();
+    std::printf("  %-8s %-9s runs %d: %s; no solution (runs took median %.3f ms [min %.3f, max %.3f])\n",
+                scenario.c_str(), planner, runs, status.c_str(), all.median, all.min, all.max);
+    return;
   }
-  if (runs > 0) {
-    std::printf("  lattice: %s; %lld expansions, %lld edges in collision, %lld collision checks, %d lane changes\n",
-                last.message.c_str(), static_cast<long long>(last.expansions),
-                static_cast<long long>(last.edges_in_collision), static_cast<long long>(last.collision_checks),
-                last.lane_changes);
-  }
-  return out;
+  const study::Summary fl = p.FirstLengthM(), l = p.FinalLengthM();
+  std::printf("  %-8s %-9s runs %d: %s; solution time median %.3f ms [min %.3f, max %.3f] (first solution); "
+              "length first %.2f m [min %.2f, max %.2f], final %.2f m [min %.2f, max %.2f]\n",
+              scenario.c_str(), planner, runs, status.c_str(), t.median, t.min, t.max, fl.median, fl.min, fl.max,
+              l.median, l.min, l.max);
 }
-
-// One planner per run (its samples and edits persist across its plans), seeded scenario seed + run; the
-// reverse tree is built before each run's timing, as the paper precomputes it.
-std::vector<RunRecord> BenchHybrid(const BenchWorld& w, int runs, double budget_s) {
-  const scenario::Goal& goal = w.scenario.goal;
-  std::vector<RunRecord> out;
-  planning::HybridPlanResult last;
-  double tree_ms = 0.0;
-  for (int i = 0; i < runs; ++i) {
-    planning::HybridPlannerConfig config;
-    config.time_budget_s = budget_s;
-    config.seed = w.scenario.seed + static_cast<std::uint64_t>(i);
-    planning::HybridPlanner planner(w.graph, *w.index, *w.checker, w.vehicle, w.lattice_config, config);
-    const Clock::time_point t0 = Clock::now();
-    planner.SetDestination(planning::DestinationOf(goal));
-    tree_ms += MsSince(t0);
-    last = planner.Plan(w.scenario.start);
-    RunRecord r;
-    r.time_ms = 1e3 * last.time_s;
-    r.scenario = w.scenario.name;
-    r.planner = "hybrid";
-    r.seed = config.seed;
-    r.status = last.status;
-    if (last.IsSolutionUsable()) {
-      r.first_solution_ms = 1e3 * last.improvements.front().time_s;
-      r.first_length_m = last.improvements.front().length_m;
-      r.final_ms = 1e3 * last.improvements.back().time_s;
-      r.final_length_m = last.improvements.back().length_m;
-    }
-    out.push_back(r);
-  }
-  if (runs > 0) {
-    std::printf("  hybrid: reverse tree %.2f ms a run; last run: %s; %d searches, %d samples (%d rejected), %lld "
-                "expansions, %lld edges in collision, %lld collision checks, %zu solutions\n",
-                tree_ms / runs, last.message.c_str(), last.iterations, last.samples_added, last.samples_rejected,
-                static_cast<long long>(last.expansions), static_cast<long long>(last.edges_in_collision),
-                static_cast<long long>(last.collision_checks), last.improvements.size());
-  }
-  return out;
-}
-
-// The free-space baselines (OMPL's AIT* and BIT*, stock): one baseline for all runs, each run seeded
-// scenario seed + run, stopped at the budget; first and final solutions as the planner reported them.
-std::vector<RunRecord> BenchOmpl(planning::OmplPlanner which, const BenchWorld& w, int runs, double budget_s) {
-  planning::OmplBaselineConfig config;
-  config.planner = which;
-  config.time_budget_s = budget_s;
-  const planning::OmplBaseline baseline(*w.index, *w.checker, w.vehicle, w.lattice_config, config);
-  const scenario::Goal& goal = w.scenario.goal;
-  const char* name = planning::ToString(which);
-  std::vector<RunRecord> out;
-  planning::OmplBaselineResult last;
-  double overrun_ms = 0.0;
-  int clear = 0, found = 0;
-  for (int i = 0; i < runs; ++i) {
-    const std::uint64_t seed = w.scenario.seed + static_cast<std::uint64_t>(i);
-    last = baseline.Plan(w.scenario.start, planning::DestinationOf(goal), seed);
-    RunRecord r;
-    r.time_ms = 1e3 * last.plan.time_s;
-    r.scenario = w.scenario.name;
-    r.planner = name;
-    r.seed = seed;
-    r.status = last.plan.status;
-    if (last.has_first()) {
-      r.first_solution_ms = 1e3 * last.first().time_s;
-      r.first_length_m = last.first().length_m;
-      r.final_ms = 1e3 * last.final().time_s;
-      r.final_length_m = last.final().length_m;
-      std::vector<Pose2> poses;
-      for (const planning::PathPoint& p : last.plan.path) poses.push_back(p.pose);
-      clear += w.checker->IsPathFree(poses);   // the returned path, re-checked with the collision model
-      ++found;
-    }
-    overrun_ms = std::max(overrun_ms, r.time_ms - 1e3 * budget_s);
-    out.push_back(r);
-  }
-  std::printf("  %s: Reeds-Shepp, turning radius %.2f m, stock OMPL settings; runs end at the budget (largest "
-              "overrun %.1f ms); paths re-checked with the collision model: %d of %d clear; last run: %s\n",
-              name, baseline.turning_radius_m(), overrun_ms, clear, found, last.plan.message.c_str());
-  return out;
-}
-
-const std::map<std::string, PlannerBench>& Planners() {
-  static const std::map<std::string, PlannerBench> kPlanners{{"lattice", BenchLattice},
-      {"aitstar", [](const BenchWorld& w, int runs, double budget_s) { return BenchOmpl(planning::OmplPlanner::kAitStar, w, runs, budget_s); }},
-      {"bitstar", [](const BenchWorld& w, int runs, double budget_s) { return BenchOmpl(planning::OmplPlanner::kBitStar, w, runs, budget_s); }}, {"hybrid", BenchHybrid}};
-  return kPlanners;
-}
-
-// One cell pair of Table I: a planner on a scenario.
-struct TableCell {
-  int runs = 0, found = 0;
-  double median_first_ms = 0.0;   // over every run, a run without a solution counting as endless
-  double first_length_m = 0.0, final_length_m = 0.0;   // medians over the runs with a solution
-};
 
 // The paper's Table I: per planner, per scenario, success, time to first solution and length.
 void PrintTableOne(const std::vector<std::string>& scenarios, const std::vector<std::string>& planners,
-                   const std::map<std::pair<std::string, std::string>, TableCell>& cells, double budget_s) {
+                   const std::map<std::pair<std::string, std::string>, study::PlannerCell>& cells, double budget_s) {
   std::printf("\nTABLE I (time: median over all runs of the time to the first solution, a run without one counting "
               "as > budget %g s; length: median first -> final solution over the successful runs)\n", budget_s);
   std::printf("| %-8s |", "Method");
@@ -229,7 +105,7 @@ void PrintTableOne(const std::vector<std::string>& scenarios, const std::vector<
   for (const std::string& p : planners) {
     std::printf("| %-8s |", p.c_str());
     for (const std::string& s : scenarios) {
-      const TableCell& c = cells.at({s, p});
+      const study::PlannerCell& c = cells.at({s, p});
       char time[32], length[40];
       if (std::isinf(c.median_first_ms)) {
         std::snprintf(time, sizeof(time), ">%.0f", 1e3 * budget_s);
@@ -249,6 +125,23 @@ void PrintTableOne(const std::vector<std::string>& scenarios, const std::vector<
 
 nlohmann::json OrNull(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
 
+void WriteRunsJson(const std::string& file, const std::vector<study::PlannerRun>& all) {
+  nlohmann::json j;
+  j["runs"] = nlohmann::json::array();
+  for (const study::PlannerRun& r : all) {
+    j["runs"].push_back({{"scenario", r.scenario},
+                         {"planner", r.planner},
+                         {"seed", r.seed},
+                         {"status", planning::ToString(r.status)},
+                         {"first_solution_ms", OrNull(r.first_solution_ms)},
+                         {"first_length_m", OrNull(r.first_length_m)},
+                         {"final_ms", OrNull(r.final_ms)},
+                         {"final_length_m", OrNull(r.final_length_m)}});
+  }
+  WriteWholeFile(file, j.dump(2) + "\n", "--json");
+  std::printf("wrote %s (%zu runs)\n", file.c_str(), all.size());
+}
+
 struct PlannersArgs {
   std::string planners = "lattice";
   std::string scenarios = "paper_a,paper_b";
@@ -258,74 +151,37 @@ struct PlannersArgs {
 };
 
 int BenchPlanners(const PlannersArgs& args) {
-  std::vector<std::string> planners = SplitList(args.planners);
+  const std::vector<std::string> planners = SplitList(args.planners);
   if (planners.empty()) throw InputError("", 0, "--planners", "names no planner");
+  const std::map<std::string, planning::PlannerKind>& kinds = planning::PlannerKindNames();
   for (const std::string& p : planners) {
-    if (!Planners().count(p)) {
+    if (!kinds.count(p)) {
       std::string known;
-      for (const auto& [name, fn] : Planners()) known += (known.empty() ? "" : ", ") + name;
+      for (const auto& [name, kind] : kinds) known += (known.empty() ? "" : ", ") + name;
       throw InputError("", 0, "--planners", "unknown planner '" + p + "' (available: " + known + ")");
     }
   }
-  std::vector<RunRecord> all;
+  std::vector<study::PlannerRun> all;
   std::vector<std::string> scenario_names;
-  std::map<std::pair<std::string, std::string>, TableCell> table;
+  std::map<std::pair<std::string, std::string>, study::PlannerCell> table;
   for (const std::string& name : SplitList(args.scenarios)) {
-    const std::unique_ptr<BenchWorld> world = MakeWorld(ResolveScenario(name, "--scenarios"));
-    std::printf("%s: %zu lanes, %zu map points, %zu obstacles, start to goal %.1f m straight\n",
-                world->scenario.name.c_str(), world->map.lanes.size(), world->map.points.size(),
-                world->scenario.obstacles.size(),
-                (world->scenario.goal.pose.position() - world->scenario.start.position()).norm());
-    scenario_names.push_back(world->scenario.name);
+    const std::unique_ptr<study::PlannerWorld> world =
+        study::MakePlannerWorld(config::LoadScenario(ResolveScenario(name, "--scenarios")));
+    const scenario::Scenario& sc = world->scenario;
+    std::printf("%s: %zu lanes, %zu map points, %zu obstacles, start to goal %.1f m straight\n", sc.name.c_str(),
+                world->map.lanes.size(), world->map.points.size(), sc.obstacles.size(),
+                (sc.goal.pose.position() - sc.start.position()).norm());
+    scenario_names.push_back(sc.name);
     for (const std::string& planner : planners) {
-      std::vector<RunRecord> runs = Planners().at(planner)(*world, args.runs, args.budget_s);
-      std::vector<double> times, lengths, run_times, first_lengths, all_first;
-      std::map<std::string, int> statuses;
-      for (const RunRecord& r : runs) {
-        ++statuses[planning::ToString(r.status)];
-        run_times.push_back(r.time_ms);
-        if (r.first_solution_ms) times.push_back(*r.first_solution_ms);
-        if (r.final_length_m) lengths.push_back(*r.final_length_m);
-        if (r.first_length_m) first_lengths.push_back(*r.first_length_m);
-        all_first.push_back(r.first_solution_ms ? *r.first_solution_ms : HUGE_VAL);
-      }
-      std::string status;
-      for (const auto& [s, n] : statuses) status += (status.empty() ? "" : ", ") + s + " " + std::to_string(n);
-      if (times.empty()) {
-        const study::Summary t = study::Summarise(run_times);
-        std::printf("  %-8s %-9s runs %d: %s; no solution (runs took median %.3f ms [min %.3f, max %.3f])\n",
-                    world->scenario.name.c_str(), planner.c_str(), static_cast<int>(runs.size()), status.c_str(),
-                    t.median, t.min, t.max);
-      } else {
-        const study::Summary t = study::Summarise(times), l = study::Summarise(lengths), fl = study::Summarise(first_lengths);
-        std::printf("  %-8s %-9s runs %d: %s; solution time median %.3f ms [min %.3f, max %.3f] (first solution); "
-                    "length first %.2f m [min %.2f, max %.2f], final %.2f m [min %.2f, max %.2f]\n",
-                    world->scenario.name.c_str(), planner.c_str(), static_cast<int>(runs.size()), status.c_str(),
-                    t.median, t.min, t.max, fl.median, fl.min, fl.max, l.median, l.min, l.max);
-      }
-      table[{world->scenario.name, planner}] = {static_cast<int>(runs.size()), static_cast<int>(times.size()),
-                                                study::Summarise(all_first).median, study::Summarise(first_lengths).median,
-                                                study::Summarise(lengths).median};
-      all.insert(all.end(), runs.begin(), runs.end());
+      const study::PlannerRuns runs = study::RunPlanner(*world, kinds.at(planner), args.runs, args.budget_s);
+      PrintPlannerNotes(*world, runs);
+      PrintPlannerRuns(sc.name, runs);
+      table[{sc.name, planner}] = runs.Cell();
+      all.insert(all.end(), runs.runs.begin(), runs.runs.end());
     }
   }
   PrintTableOne(scenario_names, planners, table, args.budget_s);
-  if (!args.json.empty()) {
-    nlohmann::json j;
-    j["runs"] = nlohmann::json::array();
-    for (const RunRecord& r : all) {
-      j["runs"].push_back({{"scenario", r.scenario},
-                           {"planner", r.planner},
-                           {"seed", r.seed},
-                           {"status", planning::ToString(r.status)},
-                           {"first_solution_ms", OrNull(r.first_solution_ms)},
-                           {"first_length_m", OrNull(r.first_length_m)},
-                           {"final_ms", OrNull(r.final_ms)},
-                           {"final_length_m", OrNull(r.final_length_m)}});
-    }
-    WriteWholeFile(args.json, j.dump(2) + "\n", "--json");
-    std::printf("wrote %s (%zu runs)\n", args.json.c_str(), all.size());
-  }
+  if (!args.json.empty()) WriteRunsJson(args.json, all);
   return 0;
 }
 

@@ -3,10 +3,12 @@
 // per scenario and planner, the status, the solution time (median, min, max over the runs) and the path
 // length; --json writes {"runs": [...]}, one object a run: scenario, planner, seed, status,
 // first_solution_ms, first_length_m, final_ms, final_length_m (null where there is none).
-// The times are the planner's Plan call only; the lattice and the reverse tree are built once per
-// scenario before (the paper precomputes them) and their build times are printed beside.
-// aitstar and bitstar are OMPL's stock AIT* and BIT* (planning/ompl_baseline.h), seeded scenario seed +
-// run, each run ending at the budget; a run without a solution by then is a timeout. Last comes the
+// The runs are study::RunPlanner's (src/study/planner_study.h, which says how they are made and timed);
+// this command parses, prints and writes. The times are the planner's Plan call only; the lattice is
+// built once per scenario and each run's reverse tree before its timing (the paper precomputes them),
+// and their build times are printed beside. aitstar and bitstar are OMPL's stock AIT* and BIT*
+// (planning/ompl_baseline.h), seeded scenario seed + run, each run ending at the budget; a run without
+// a solution by then is a timeout. Last comes the
 // paper's Table I: per planner and scenario, success (runs with a path / runs), the median time to the
 // first solution over all runs (a run without one counts as longer than the budget, printed ">budget")
 // and the median first -> final lengths of the successful runs.

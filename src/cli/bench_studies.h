@@ -23,6 +23,9 @@
 // draws the paper's Fig. 10 for the first controller's first successful trial (else its first trial):
 // accel, jerk, lat. accel, steering angle and rate against time with their limits.
 //
+// The studies themselves are src/study/closed_loop_study.h (RunScpStudy, RunCourseStudy); these
+// commands parse the arguments, run them on the plant --plant names, print, write and draw.
+//
 // Both exit 0 when the study ran (whatever its runs did), 2 on bad input.
 #pragma once
 

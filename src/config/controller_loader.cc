@@ -44,14 +44,17 @@ planning::LatticeConfig ReadLattice(YamlMap m) {
   return c;
 }
 
-planning::LatticePlannerConfig ReadPlanner(YamlMap m) {
-  planning::LatticePlannerConfig c;
-  c.time_budget_s = m.GetDouble("time_budget_s", Range{0.0, 60.0, true, false});
+// A lattice planner section; its time_budget_s is the spec's budget.
+planning::PlannerSpec ReadPlanner(YamlMap m) {
+  planning::PlannerSpec spec;
+  spec.kind = planning::PlannerKind::kLattice;
+  planning::LatticePlannerConfig& c = spec.lattice;
+  spec.time_budget_s = m.GetDouble("time_budget_s", Range{0.0, 60.0, true, false});
   c.connect_radius_m = m.GetDouble("connect_radius_m", Range{0.0, 100.0, true, false});
   c.connect_max_heading_rad = m.GetDouble("connect_max_heading_rad", Range{0.0, M_PI, true, false});
   m.Finish();
-  CheckValid(c, m);
-  return c;
+  CheckValid(spec, m);
+  return spec;
 }
 
 collision::CollisionConfig ReadCollision(YamlMap m) {
@@ -131,10 +134,13 @@ planning::FocusedSamplerConfig ReadSampler(YamlMap m) {
   return c;
 }
 
-// The planner's seed is not read: the stack seeds it with the scenario's seed.
-planning::HybridPlannerConfig ReadHybridPlanner(YamlMap m) {
-  planning::HybridPlannerConfig c;
-  c.time_budget_s = m.GetDouble("time_budget_s", Range{0.0, 60.0, true, false});
+// A hybrid planner section; its time_budget_s is the spec's budget. The planner's seed is not read:
+// the stack seeds it with the scenario's seed.
+planning::PlannerSpec ReadHybridPlanner(YamlMap m) {
+  planning::PlannerSpec spec;
+  spec.kind = planning::PlannerKind::kHybrid;
+  planning::HybridPlannerConfig& c = spec.hybrid;
+  spec.time_budget_s = m.GetDouble("time_budget_s", Range{0.0, 60.0, true, false});
   c.stop_rule = m.GetEnum("stop_rule", std::map<std::string, planning::HybridPlannerConfig::StopRule>{
                                            {"budget", planning::HybridPlannerConfig::StopRule::kBudget},
                                            {"first_solution", planning::HybridPlannerConfig::StopRule::kFirstSolution},
@@ -152,8 +158,8 @@ planning::HybridPlannerConfig ReadHybridPlanner(YamlMap m) {
   c.max_samples = m.GetInt("max_samples", Range::Closed(1, 10000000));
   c.sampler = ReadSampler(m.Child("sampler"));
   m.Finish();
-  CheckValid(c, m);
-  return c;
+  CheckValid(spec, m);
+  return spec;
 }
 
 mpc::SpeedProfile ReadSpeedProfile(YamlMap m) {
@@ -179,7 +185,7 @@ control::ControllerConfig LoadControllerConfigFromString(const std::string& text
   c.name = std::filesystem::path(file_label).stem().string();
   c.type = root.GetEnum("type", std::map<std::string, control::ControllerConfig::Type>{
                                     {"lane_follower", control::ControllerConfig::Type::kLaneFollower},
-                                    {"lattice_tracker", control::ControllerConfig::Type::kLatticeTracker},
+                                    {"lattice_pursuit", control::ControllerConfig::Type::kLatticePursuit},
                                     {"corridor_mpc", control::ControllerConfig::Type::kCorridorMpc}});
   c.rate_hz = root.GetDouble("rate_hz", Range::Closed(1.0, 200.0));
   c.command_latency = ReadCommandLatency(root.Child("command_latency"));
@@ -194,15 +200,15 @@ control::ControllerConfig LoadControllerConfigFromString(const std::string& text
       lf.Finish();
       break;
     }
-    case control::ControllerConfig::Type::kLatticeTracker: {
-      YamlMap lt = root.Child("lattice_tracker");
-      control::LatticeTrackerConfig& t = c.lattice_tracker;
+    case control::ControllerConfig::Type::kLatticePursuit: {
+      YamlMap lt = root.Child("lattice_pursuit");
+      control::LatticePursuitStackConfig& t = c.lattice_pursuit;
       t.tracker = ReadTracker(lt.Child("tracker"));
-      t.lattice = ReadLattice(lt.Child("lattice"));
-      t.planner = ReadPlanner(lt.Child("planner"));
-      t.collision = ReadCollision(lt.Child("collision"));
-      t.preferred_margin_m = lt.GetDoubleOr("preferred_margin_m", 0.0, Range::Closed(0.0, 2.0));
-      t.supervisor = ReadSupervisor(lt.Child("supervisor"));
+      t.planning.lattice = ReadLattice(lt.Child("lattice"));
+      t.planning.planner = ReadPlanner(lt.Child("planner"));
+      t.planning.collision = ReadCollision(lt.Child("collision"));
+      t.planning.preferred_margin_m = lt.GetDoubleOr("preferred_margin_m", 0.0, Range::Closed(0.0, 2.0));
+      t.planning.supervisor = ReadSupervisor(lt.Child("supervisor"));
       t.governor = ReadGovernor(lt.Child("stop_governor"));
       lt.Finish();
       break;
@@ -210,18 +216,15 @@ control::ControllerConfig LoadControllerConfigFromString(const std::string& text
     case control::ControllerConfig::Type::kCorridorMpc: {
       YamlMap cm = root.Child("corridor_mpc");
       control::MpcStackConfig& t = c.corridor_mpc;
-      t.planner = cm.GetEnum("planner", std::map<std::string, control::MpcStackConfig::Planner>{
-                                            {"lattice", control::MpcStackConfig::Planner::kLattice},
-                                            {"hybrid", control::MpcStackConfig::Planner::kHybrid}});
-      t.lattice = ReadLattice(cm.Child("lattice"));
-      if (t.planner == control::MpcStackConfig::Planner::kLattice) {
-        t.lattice_planner = ReadPlanner(cm.Child("lattice_planner"));
-      } else {
-        t.hybrid_planner = ReadHybridPlanner(cm.Child("hybrid_planner"));
-      }
-      t.collision = ReadCollision(cm.Child("collision"));
-      t.preferred_margin_m = cm.GetDoubleOr("preferred_margin_m", 0.0, Range::Closed(0.0, 2.0));
-      t.supervisor = ReadSupervisor(cm.Child("supervisor"));
+      const planning::PlannerKind planner =
+          cm.GetEnum("planner", std::map<std::string, planning::PlannerKind>{{"lattice", planning::PlannerKind::kLattice},
+                                                                             {"hybrid", planning::PlannerKind::kHybrid}});
+      t.planning.lattice = ReadLattice(cm.Child("lattice"));
+      t.planning.planner = planner == planning::PlannerKind::kLattice ? ReadPlanner(cm.Child("lattice_planner"))
+                                                                      : ReadHybridPlanner(cm.Child("hybrid_planner"));
+      t.planning.collision = ReadCollision(cm.Child("collision"));
+      t.planning.preferred_margin_m = cm.GetDoubleOr("preferred_margin_m", 0.0, Range::Closed(0.0, 2.0));
+      t.planning.supervisor = ReadSupervisor(cm.Child("supervisor"));
       t.corridor = ReadCorridorConfig(cm.Child("corridor"));
       t.mpc = ReadMpcConfig(cm.Child("mpc"), VehicleParams{});
       t.speed = ReadSpeedProfile(cm.Child("speed"));

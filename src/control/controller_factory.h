@@ -7,19 +7,19 @@
 
 #include "control/controller.h"
 #include "control/lane_follower.h"
-#include "control/lattice_tracker.h"
+#include "control/lattice_pursuit_stack.h"
 #include "control/mpc_stack.h"
 
 namespace autopath::control {
 
 struct ControllerConfig {
   std::string name;                    // the file's stem, e.g. "lane_follower"
-  enum class Type { kLaneFollower, kLatticeTracker, kCorridorMpc };
+  enum class Type { kLaneFollower, kLatticePursuit, kCorridorMpc };
   Type type = Type::kLaneFollower;
   double rate_hz = 20.0;               // control ticks per second
   CommandLatency command_latency;      // when the tick's command reaches a simulated car
   LaneFollowerConfig lane_follower;    // when type == kLaneFollower
-  LatticeTrackerConfig lattice_tracker;  // when type == kLatticeTracker
+  LatticePursuitStackConfig lattice_pursuit;  // when type == kLatticePursuit
   MpcStackConfig corridor_mpc;         // when type == kCorridorMpc
 };
 

@@ -1,60 +1,41 @@
-#include "control/lattice_tracker.h"
+#include "control/lattice_pursuit_stack.h"
 
 #include <stdexcept>
 
-
 namespace autopath::control {
 
-LatticeTracker::LatticeTracker(const LatticeTrackerConfig& config, double period_s)
+LatticePursuitStack::LatticePursuitStack(const LatticePursuitStackConfig& config, double period_s)
     : config_(config), period_s_(period_s) {
   std::string error;
-  if (!config.lattice.IsValid(&error) || !config.planner.IsValid(&error) || !config.collision.IsValid(&error) ||
-      !config.governor.IsValid(&error)) {
-    throw std::invalid_argument("LatticeTracker: " + error);
+  if (!config.planning.IsValid(&error) || !config.governor.IsValid(&error)) {
+    throw std::invalid_argument("LatticePursuitStack: " + error);
   }
 }
 
-LatticeTracker::~LatticeTracker() = default;
+LatticePursuitStack::~LatticePursuitStack() = default;
 
-void LatticeTracker::DoReset(const ControllerContext& context) {
+void LatticePursuitStack::DoReset(const ControllerContext& context) {
   map_ = context.map;
-  supervisor_.reset();
-  planner_.reset();
-  checker_.reset();
-  index_.reset();
-  graph_.emplace(planning::BuildLattice(*context.map, context.vehicle, config_.lattice));
-  index_.emplace(*context.map);
-  checker_.emplace(context.vehicle, config_.collision);
-  const scenario::Goal& goal = context.scenario->goal;
-  destination_error_.clear();
-  planner_.emplace(context.vehicle, config_.collision, config_.preferred_margin_m,
-                   [this, &context, &goal](const collision::CollisionChecker& checker) -> TieredPlanner::PlanFromStart {
-                     auto planner = std::make_shared<planning::LatticePlanner>(*graph_, *index_, checker, context.vehicle,
-                                                                               config_.lattice, config_.planner);
-                     planner->SetDestination(planning::DestinationOf(goal), &destination_error_);
-                     return [planner](const Pose2& start) { return planner->Plan(start); };
-                   });
-  supervisor_.emplace(
-      config_.supervisor, &*checker_,
-      [this](const Pose2& start, const std::vector<Obstacle>& obstacles) { return planner_->Plan(start, obstacles); },
-      context.real_time);
+  planning_.emplace(config_.planning, context);
   tracker_.emplace(config_.tracker, context.vehicle, period_s_);
-  governor_.emplace(config_.governor, context.vehicle, config_.collision, context.scenario->sensor, context.sensor_mount);
+  governor_.emplace(config_.governor, context.vehicle, config_.planning.collision, context.scenario->sensor,
+                    context.sensor_mount);
 }
 
-TickOutput LatticeTracker::DoTick(const TickInput& input) {
+TickOutput LatticePursuitStack::DoTick(const TickInput& input) {
   TickOutput out = Step(input);
-  out.plan_latency_s = supervisor_->taken_latency_s();
+  out.plan_latency_s = planning_->supervisor().taken_latency_s();
   return out;
 }
 
-TickOutput LatticeTracker::Step(const TickInput& input) {
+TickOutput LatticePursuitStack::Step(const TickInput& input) {
   TickOutput out;
-  const PathSupervisor::Update u = supervisor_->Step(input.t_s, input.measurement, input.perceived);
+  PathSupervisor& supervisor = planning_->supervisor();
+  const PathSupervisor::Update u = supervisor.Step(input.t_s, input.measurement, input.perceived);
   if (!u.has_path) return NoPathOutput(u, input.measurement);
   if (u.path_changed) {
     TrackedPath path;
-    const std::vector<planning::PathPoint>& points = supervisor_->path();
+    const std::vector<planning::PathPoint>& points = supervisor.path();
     for (const planning::PathPoint& p : points) {
       path.poses.push_back(p.pose);
       // The connection from the start pose has no lane: it takes the limit of the lane it joins.
@@ -66,7 +47,7 @@ TickOutput LatticeTracker::Step(const TickInput& input) {
   }
   const plant::Measurement& m = input.measurement;
   out.stop_path = tracker_->path().poses;
-  tracker_->SetStop(governor_->Limit(supervisor_->known_obstacles(), out.stop_path, tracker_->Locate(m.pose.position()),
+  tracker_->SetStop(governor_->Limit(supervisor.known_obstacles(), out.stop_path, tracker_->Locate(m.pose.position()),
                                      m.pose, tracker_->last_command().accel_mps2));
   out.command = tracker_->Track(m);
   out.status.message = u.replanned ? u.message

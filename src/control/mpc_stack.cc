@@ -27,10 +27,8 @@ void CopyVisuals(const mpc::TrackerOutput& t, Visuals* v) {
 MpcStack::MpcStack(std::string name, const MpcStackConfig& config, double period_s)
     : name_(std::move(name)), config_(config), period_s_(period_s) {
   std::string error;
-  const bool planner_valid = config.planner == MpcStackConfig::Planner::kLattice ? config.lattice_planner.IsValid(&error)
-                                                                                : config.hybrid_planner.IsValid(&error);
-  if (!config.lattice.IsValid(&error) || !planner_valid || !config.collision.IsValid(&error) ||
-      !config.mpc.IsValid(&error) || !config.corridor.IsValid(&error) || !config.governor.IsValid(&error)) {
+  if (!config.planning.IsValid(&error) || !config.mpc.IsValid(&error) || !config.corridor.IsValid(&error) ||
+      !config.governor.IsValid(&error)) {
     throw std::invalid_argument("MpcStack: " + error);
   }
 }
@@ -40,45 +38,15 @@ MpcStack::~MpcStack() = default;
 void MpcStack::DoReset(const ControllerContext& context) {
   vehicle_ = context.vehicle;
   mpc_.reset();
-  supervisor_.reset();
-  planner_.reset();
-  checker_.reset();
-  index_.reset();
-  graph_.emplace(planning::BuildLattice(*context.map, context.vehicle, config_.lattice));
-  index_.emplace(*context.map);
-  checker_.emplace(context.vehicle, config_.collision);
-  const scenario::Goal& goal = context.scenario->goal;
-  const planning::Destination destination = planning::DestinationOf(goal);
-  TieredPlanner::Build build;
-  if (config_.planner == MpcStackConfig::Planner::kLattice) {
-    build = [this, &context, destination](const collision::CollisionChecker& checker) -> TieredPlanner::PlanFromStart {
-      auto planner = std::make_shared<planning::LatticePlanner>(*graph_, *index_, checker, context.vehicle, config_.lattice,
-                                                                config_.lattice_planner);
-      planner->SetDestination(destination);
-      return [planner](const Pose2& start) { return planner->Plan(start); };
-    };
-  } else {
-    planning::HybridPlannerConfig hybrid = config_.hybrid_planner;
-    hybrid.seed = context.scenario->seed;
-    build = [this, &context, destination, hybrid](const collision::CollisionChecker& checker) -> TieredPlanner::PlanFromStart {
-      auto planner = std::make_shared<planning::HybridPlanner>(*graph_, *index_, checker, context.vehicle, config_.lattice,
-                                                               hybrid);
-      planner->SetDestination(destination);
-      return [planner](const Pose2& start) { return planner->Plan(start); };
-    };
-  }
-  planner_.emplace(context.vehicle, config_.collision, config_.preferred_margin_m, build);
-  PlannerWorker::PlanFn plan = [this](const Pose2& start, const std::vector<Obstacle>& obstacles) {
-    return planner_->Plan(start, obstacles);
-  };
-  supervisor_.emplace(config_.supervisor, &*checker_, std::move(plan), context.real_time);
+  planning_.emplace(config_.planning, context);
   mpc::SpeedProfile speed = config_.speed;
-  speed.arrival_mps = kArrivalSpeedShare * goal.max_speed_mps;
+  speed.arrival_mps = kArrivalSpeedShare * context.scenario->goal.max_speed_mps;
   mpc_ = std::make_unique<mpc::CorridorMpcTracker>(*context.map, config_.mpc, config_.corridor, speed);
   // On the car a tick must not hold the command past its period (see the header).
   if (context.real_time) mpc_->SetTickBudget(kRealTimeBudgetShare * period_s_);
   fallback_.emplace(config_.fallback_tracker, context.vehicle, period_s_);
-  governor_.emplace(config_.governor, context.vehicle, config_.collision, context.scenario->sensor, context.sensor_mount);
+  governor_.emplace(config_.governor, context.vehicle, config_.planning.collision, context.scenario->sensor,
+                    context.sensor_mount);
   path_poses_.clear();
   last_command_ = {};
   last_good_mpc_t_s_ = -1.0;
@@ -112,8 +80,9 @@ TickOutput MpcStack::Fallback(const TickInput& input, const std::string& why) {
 
 TickOutput MpcStack::DoTick(const TickInput& input) {
   TickOutput out = Step(input);
-  out.plan_latency_s = supervisor_->taken_latency_s();
-  if (!supervisor_->path().empty()) out.stop_path = path_poses_;
+  const PathSupervisor& supervisor = planning_->supervisor();
+  out.plan_latency_s = supervisor.taken_latency_s();
+  if (!supervisor.path().empty()) out.stop_path = path_poses_;
   if (out.status.ok()) {
     // Whichever produced it (the MPC or the fallback), the command sent holds the limits in time.
     out.command = LimitCommand(out.command, last_command_, input.measurement.speed_mps, vehicle_, period_s_,
@@ -125,17 +94,18 @@ TickOutput MpcStack::DoTick(const TickInput& input) {
 
 TickOutput MpcStack::Step(const TickInput& input) {
   const plant::Measurement& m = input.measurement;
-  const PathSupervisor::Update u = supervisor_->Step(input.t_s, m, input.perceived);
+  PathSupervisor& supervisor = planning_->supervisor();
+  const PathSupervisor::Update u = supervisor.Step(input.t_s, m, input.perceived);
   if (!u.has_path) return NoPathOutput(u, m);
   if (u.path_changed) {
     path_poses_.clear();
-    for (const planning::PathPoint& p : supervisor_->path()) path_poses_.push_back(p.pose);
+    for (const planning::PathPoint& p : supervisor.path()) path_poses_.push_back(p.pose);
   }
   std::string message;
-  if (!mpc_->SetPlan(supervisor_->path(), supervisor_->known_obstacles(), &message)) {
+  if (!mpc_->SetPlan(supervisor.path(), supervisor.known_obstacles(), &message)) {
     return Fallback(input, "the corridor refused the path: " + message);
   }
-  const StopPoint stop = governor_->Limit(supervisor_->known_obstacles(), path_poses_,
+  const StopPoint stop = governor_->Limit(supervisor.known_obstacles(), path_poses_,
                                           mpc_->corridor().ProjectS(m.pose.position()), m.pose, last_command_.accel_mps2);
   const mpc::TrackerOutput t = mpc_->Tick({m.pose, m.speed_mps, m.steer_rad}, last_command_.accel_mps2, stop);
   // A failed solve took its time too; a tick that stops outside the MPC ran none.

@@ -2,8 +2,9 @@
 // or the lattice planner alone for the paper's baseline) against the obstacles perception has
 // reported, a PathSupervisor keeping the path valid (replanning when an obstacle appears or the car
 // strays, reusing the planner's reverse tree, built once per destination), and the corridor MPC
-// (sections III-B and III-C) turning the path into a trajectory and its commands. The hybrid planner
-// is seeded with the scenario's seed, so a run is reproducible for a seed.
+// (sections III-B and III-C) turning the path into a trajectory and its commands. The planning half
+// (planner, supervisor) is the SupervisedPlanner both planning stacks share (supervised_planner.h); the
+// hybrid planner is seeded with the scenario's seed, so a run is reproducible for a seed.
 //
 // Real time (issue 12, item 1): the planner runs beside the tick (path_supervisor.h, planner_worker.h);
 // on a real-time stack (the car) the MPC's solve gets 60 % of the control period as its wall-clock
@@ -22,38 +23,25 @@
 #include <optional>
 #include <string>
 
-#include "collision/collision_checker.h"
 #include "control/controller.h"
-#include "control/path_supervisor.h"
 #include "control/path_tracker.h"
 #include "control/stop_governor.h"
-#include "control/tiered_planner.h"
+#include "control/supervised_planner.h"
 #include "corridor/corridor.h"
-#include "map/map_index.h"
 #include "mpc/corridor_mpc_tracker.h"
 #include "mpc/mpc_config.h"
 #include "mpc/reference.h"
-#include "planning/hybrid_planner.h"
-#include "planning/lattice_builder.h"
-#include "planning/lattice_planner.h"
 
 namespace autopath::control {
 
 struct MpcStackConfig {
-  enum class Planner { kLattice, kHybrid };
-  Planner planner = Planner::kHybrid;
-  planning::LatticeConfig lattice;
-  planning::LatticePlannerConfig lattice_planner;   // when planner == kLattice
-  planning::HybridPlannerConfig hybrid_planner;     // when planner == kHybrid
-  collision::CollisionConfig collision;
-  PathSupervisorConfig supervisor;
+  PlanningConfig planning;              // the planner (lattice or hybrid), its lattice, collision model, supervisor
   mpc::MpcConfig mpc;
   corridor::CorridorConfig corridor;
   mpc::SpeedProfile speed;
   StopGovernorConfig governor;          // caps the speed reference: the car can always stop
   PathTrackerConfig fallback_tracker;   // follows the last good MPC trajectory when the MPC fails
   double mpc_failure_grace_s = 1.0;
-  double preferred_margin_m = 0.0;      // the planner tries this margin first (tiered_planner.h)
 };
 
 class MpcStack final : public Controller {
@@ -76,12 +64,8 @@ class MpcStack final : public Controller {
   MpcStackConfig config_;
   double period_s_;
   VehicleParams vehicle_;
-  // Built at Reset, in this order (each refers to the ones before).
-  std::optional<planning::LatticeGraph> graph_;
-  std::optional<map::MapIndex> index_;
-  std::optional<collision::CollisionChecker> checker_;        // the supervisor's (control thread)
-  std::optional<TieredPlanner> planner_;                      // the planner thread's
-  std::optional<PathSupervisor> supervisor_;
+  // Built at Reset.
+  std::optional<SupervisedPlanner> planning_;
   std::unique_ptr<mpc::CorridorMpcTracker> mpc_;
   std::optional<StopGovernor> governor_;
   std::vector<Pose2> path_poses_;      // the supervisor's path, as poses

@@ -1,4 +1,4 @@
-// Keeps a planned path valid as the car drives (issue 6, item 3; used first by the lattice tracker):
+// Keeps a planned path valid as the car drives (issue 6, item 3; used first by the lattice pursuit stack):
 // remembers every obstacle perception has reported, and replans from the car's pose when a new obstacle
 // appears (or a known one moves) or when the car strays from the path by more than
 // `stray_threshold_m`. The world is static once seen, so a path can only become blocked when an

@@ -2,7 +2,7 @@
 // the speed from which the car stops, braking within `brake` from the acceleration it commands now,
 // `margin_m` before the first point of its path that is blocked by a known obstacle or not seen
 // (control/path_clearance.h). The MPC stack caps its reference with it (mpc/reference.h), the
-// lattice tracker its path tracker's (control/path_tracker.h).
+// lattice pursuit stack its path tracker's (control/path_tracker.h).
 //
 // Choices:
 // - The braking is jerk-limited (common/braking.h), with the comfort limits the runner's minimum-risk

@@ -2,11 +2,15 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace autopath::control {
 
 TieredPlanner::TieredPlanner(const VehicleParams& vehicle, const collision::CollisionConfig& collision,
-                             double preferred_margin_m, const Build& build) {
+                             double preferred_margin_m, const Build& build, planning::TerminationCondition condition)
+    : condition_(std::move(condition)) {
+  std::string error;
+  if (!condition_.IsValid(&error)) throw std::invalid_argument("TieredPlanner: " + error);
   if (!(preferred_margin_m >= 0.0)) {
     throw std::invalid_argument("TieredPlanner: preferred_margin_m = " + std::to_string(preferred_margin_m) +
                                 ". Violated constraint: x >= 0");
@@ -20,7 +24,7 @@ TieredPlanner::TieredPlanner(const VehicleParams& vehicle, const collision::Coll
     Tier tier;
     tier.margin_m = margin;
     tier.checker = std::make_unique<collision::CollisionChecker>(vehicle, c);
-    tier.plan = build(*tier.checker);
+    tier.planner = build(*tier.checker);
     tiers_.push_back(std::move(tier));
   }
 }
@@ -32,7 +36,7 @@ planning::PlanResult TieredPlanner::Plan(const Pose2& start, const std::vector<O
   for (std::size_t i = 0; i < tiers_.size(); ++i) {
     Tier& tier = tiers_[i];
     tier.checker->SetObstacles(obstacles);
-    result = tier.plan(start);
+    result = tier.planner->Plan(start, condition_);
     checks += result.collision_checks;
     expansions += result.expansions;
     time_s += result.time_s;

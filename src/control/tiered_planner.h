@@ -14,6 +14,7 @@
 //   at once; a preferred margin not above the safety margin gives one tier.
 // - The result is the tier's that found the path; its work figures (collision checks, expansions,
 //   time) are those of every tier run, so a modelled planner latency charges both searches.
+// - Each tier's plan gets the whole TerminationCondition (its budget runs from that plan's start).
 // - The supervisor keeps checking the path it follows with the safety margin: a path planned with the
 //   preferred margin stays valid while the safety margin holds, and a replan prefers clearance again.
 // Not thread-safe: one thread plans (the planner worker's).
@@ -27,20 +28,19 @@
 #include "common/obstacle.h"
 #include "common/vehicle_params.h"
 #include "planning/plan_result.h"
+#include "planning/planner.h"
 
 namespace autopath::control {
 
 class TieredPlanner {
  public:
-  // Plans from a start pose against the obstacles its checker holds.
-  using PlanFromStart = std::function<planning::PlanResult(const Pose2& start)>;
-  // Makes a planner that checks with `checker` (which outlives it) and returns its plan function (which
-  // owns the planner).
-  using Build = std::function<PlanFromStart(const collision::CollisionChecker& checker)>;
+  // Makes a planner, its destination set, that checks with `checker` (which outlives it).
+  using Build = std::function<std::unique_ptr<planning::Planner>(const collision::CollisionChecker& checker)>;
 
-  // Throws std::invalid_argument for an invalid collision config or a negative preferred margin.
+  // Throws std::invalid_argument for an invalid collision config, a negative preferred margin or an
+  // invalid condition.
   TieredPlanner(const VehicleParams& vehicle, const collision::CollisionConfig& collision, double preferred_margin_m,
-                const Build& build);
+                const Build& build, planning::TerminationCondition condition);
 
   planning::PlanResult Plan(const Pose2& start, const std::vector<Obstacle>& obstacles);
 
@@ -48,9 +48,10 @@ class TieredPlanner {
   struct Tier {
     double margin_m = 0.0;
     std::unique_ptr<collision::CollisionChecker> checker;
-    PlanFromStart plan;
+    std::unique_ptr<planning::Planner> planner;
   };
   std::vector<Tier> tiers_;   // the preferred margin first
+  planning::TerminationCondition condition_;
 };
 
 }  // namespace autopath::control

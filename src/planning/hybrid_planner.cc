@@ -1,7 +1,6 @@
 #include "planning/hybrid_planner.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -14,6 +13,7 @@
 #include <boost/geometry.hpp>
 #include <boost/geometry/index/rtree.hpp>
 
+#include "common/format.h"
 #include "planning/drivable_curve.h"
 #include "planning/plan_diagnosis.h"
 
@@ -43,6 +43,7 @@ struct HybridPlanner::SampleIndex {
 struct HybridPlanner::PlanState {
   Pose2 start;
   double start_road_1pm = 0.0;             // StartRoadCurvature(start)
+  const TerminationCondition* condition = nullptr;
   double t0 = 0.0;
   std::vector<LatticeEdge> connections;   // from the start (-1) to a node
   std::vector<char> connection_state;     // 0 not yet taken, 1 legal and free, 2 illegal or blocked
@@ -53,11 +54,12 @@ struct HybridPlanner::PlanState {
   double best_cost = kInf;
   double bar = kInf;                       // the cost a new solution must beat (lattice_preference)
   double last_improvement_s = 0.0;
-  HybridPlanResult result;
+  PlanResult result;
   bool out_of_time = false;
   bool search_again = false;   // a search ended early because the graph changed under it
 
-  double Elapsed(const TimeSource& clock) const { return clock() - t0; }
+  double Elapsed() const { return condition->Now() - t0; }
+  bool OutOfTime() const { return Elapsed() > condition->budget_s; }
 };
 
 bool HybridPlannerConfig::IsValid(std::string* error) const {
@@ -66,7 +68,6 @@ bool HybridPlannerConfig::IsValid(std::string* error) const {
     return false;
   };
   auto num = [](double v) { return FormatFigure(v); };
-  if (!(time_budget_s > 0.0)) return fail("time_budget_s = " + num(time_budget_s) + ". Violated constraint: x > 0");
   if (!(no_improvement_s > 0.0)) return fail("no_improvement_s = " + num(no_improvement_s) + ". Violated constraint: x > 0");
   if (!(lattice_preference >= 0.0 && lattice_preference < 0.5)) {
     return fail("lattice_preference = " + num(lattice_preference) + ". Violated constraint: 0 <= x < 0.5");
@@ -94,21 +95,18 @@ bool HybridPlannerConfig::IsValid(std::string* error) const {
 
 HybridPlanner::HybridPlanner(const LatticeGraph& lattice, const map::MapIndex& index,
                              const collision::CollisionChecker& checker, const VehicleParams& vehicle,
-                             const LatticeConfig& lattice_config, const HybridPlannerConfig& config, TimeSource clock)
+                             const LatticeConfig& lattice_config, const HybridPlannerConfig& config)
     : graph_(lattice), lattice_nodes_(lattice.num_nodes()), tree_(graph_), index_(&index), checker_(&checker), lattice_(lattice_config), config_(config),
       max_curvature_1pm_(1.0 / MinTurnRadius(vehicle, lattice_config)), rules_(index, vehicle),
-      sampler_(rules_, checker, config.sampler), clock_(std::move(clock)), rng_(config.seed),
+      sampler_(rules_, checker, config.sampler), rng_(config.seed),
       samples_(std::make_unique<SampleIndex>()), is_invalid_(static_cast<std::size_t>(graph_.num_nodes()), 0) {
   std::string error;
   if (!lattice_config.IsValid(&error) || !config.IsValid(&error)) throw std::invalid_argument(error);
-  if (!clock_) {
-    clock_ = [] { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); };
-  }
 }
 
 HybridPlanner::~HybridPlanner() = default;
 
-bool HybridPlanner::SetDestination(const Destination& destination, std::string* message) {
+bool HybridPlanner::DoSetDestination(const Destination& destination, std::string* message) {
   std::string error;
   destination_pose_ = destination;
   destination_ = DestinationNodes(graph_, *index_, *checker_, destination, &error);
@@ -268,6 +266,38 @@ bool HybridPlanner::NearObstaclesFree(const std::vector<PathPoint>& path) const 
   return true;
 }
 
+const LatticeEdge& HybridPlanner::EdgeOf(int ref, const PlanState& st) const {
+  return ref >= 0 ? graph_.edge(ref) : st.connections[static_cast<std::size_t>(-1 - ref)];
+}
+
+bool HybridPlanner::TakeSolution(const std::vector<int>& refs, double cost, PlanState& st) {
+  auto edge_of = [&](int ref) -> const LatticeEdge& { return EdgeOf(ref, st); };
+  PlanResult candidate;
+  // The whole path is checked as its user will check it: the model samples it every
+  // edge_resolution_m from its start, not at each edge's own phase. Where that finds a collision
+  // the edits below invalidate this search's tree, so the search starts over.
+  const int bad = FirstBlockedPrefix(refs, edge_of, &candidate);
+  if (bad >= 0) {
+    // Free alone, blocked where the whole path's sampling phase meets it: no obstacle named.
+    BlockEdge(refs[static_cast<std::size_t>(bad)], edge_of(refs[static_cast<std::size_t>(bad)]), -1, st);
+    st.search_again = true;
+    return false;
+  }
+  PlanResult& r = st.result;
+  st.best_cost = cost;
+  const bool through_samples = std::any_of(refs.begin(), refs.end(), [&](int ref) {
+    return edge_of(ref).to >= lattice_nodes_ || (ref >= 0 && graph_.edge(ref).from >= lattice_nodes_);
+  });
+  st.bar = through_samples ? st.best_cost : st.best_cost * (1.0 - config_.lattice_preference);
+  r.path = std::move(candidate.path);
+  r.lane_changes = candidate.lane_changes;
+  r.length_m = r.path.back().s_m;
+  r.cost = st.best_cost;
+  st.last_improvement_s = st.Elapsed();
+  r.improvements.push_back({st.last_improvement_s, r.length_m, r.cost});
+  return true;
+}
+
 // One forward search over the current graph (Algorithm 2, FindPath's inner loop). False when the
 // budget ran out during it.
 bool HybridPlanner::Search(PlanState& st) {
@@ -278,20 +308,17 @@ bool HybridPlanner::Search(PlanState& st) {
   using Entry = std::tuple<double, double, int>;   // f, -g (deeper first on ties), edge ref
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
   // Queue entries refer to graph edges (>= 0) or start connections (-1 - k).
-  auto edge_of = [&](int ref) -> const LatticeEdge& {
-    return ref >= 0 ? graph_.edge(ref) : st.connections[static_cast<std::size_t>(-1 - ref)];
-  };
   for (int k = 0; k < static_cast<int>(st.connections.size()); ++k) {
     const double h = tree_.cost_to_go(st.connections[k].to);
     if (st.connection_state[k] != 2 && h < kInf) queue.push({st.connections[k].cost + h, -st.connections[k].cost, -1 - k});
   }
-  HybridPlanResult& r = st.result;
+  PlanResult& r = st.result;
   while (!queue.empty()) {
-    if (st.Elapsed(clock_) > config_.time_budget_s) return false;
+    if (st.OutOfTime()) return false;
     const auto [f, neg_g, ref] = queue.top();
     queue.pop();
     if (f >= st.bar) break;   // nothing left can improve the solution
-    const LatticeEdge& edge = edge_of(ref);
+    const LatticeEdge& edge = EdgeOf(ref, st);
     const int v = edge.to;
     if (reached[v] || (ref >= 0 && !edge.enabled)) continue;
     const double gv = -neg_g;
@@ -321,36 +348,9 @@ bool HybridPlanner::Search(PlanState& st) {
     g[v] = gv;
     parent[v] = ref;
     ++r.expansions;
-    if (tree_.is_destination(v) && gv + tree_.terminal_cost(v) < st.bar) {
-      std::vector<int> refs;
-      for (int u = v;;) {
-        refs.push_back(parent[u]);
-        if (parent[u] < 0) break;
-        u = graph_.edge(parent[u]).from;
-      }
-      std::reverse(refs.begin(), refs.end());
-      PlanResult candidate;
-      // The whole path is checked as its user will check it: the model samples it every
-      // edge_resolution_m from its start, not at each edge's own phase. Where that finds a collision
-      // the edits below invalidate this search's tree, so the search starts over.
-      const int bad = FirstBlockedPrefix(refs, edge_of, &candidate);
-      if (bad >= 0) {
-        // Free alone, blocked where the whole path's sampling phase meets it: no obstacle named.
-        BlockEdge(refs[static_cast<std::size_t>(bad)], edge_of(refs[static_cast<std::size_t>(bad)]), -1, st);
-        st.search_again = true;
-        return true;
-      }
-      st.best_cost = gv + tree_.terminal_cost(v);
-      const bool through_samples = std::any_of(refs.begin(), refs.end(), [&](int ref) {
-        return edge_of(ref).to >= lattice_nodes_ || (ref >= 0 && graph_.edge(ref).from >= lattice_nodes_);
-      });
-      st.bar = through_samples ? st.best_cost : st.best_cost * (1.0 - config_.lattice_preference);
-      r.path = std::move(candidate.path);
-      r.lane_changes = candidate.lane_changes;
-      r.length_m = r.path.back().s_m;
-      r.cost = st.best_cost;
-      st.last_improvement_s = st.Elapsed(clock_);
-      st.result.improvements.push_back({st.last_improvement_s, r.length_m, r.cost});
+    if (tree_.is_destination(v) && gv + tree_.terminal_cost(v) < st.bar &&
+        !TakeSolution(EdgeRefsTo(graph_, parent, v), gv + tree_.terminal_cost(v), st)) {
+      return true;   // the graph changed under this search: st.search_again
     }
     for (int e : graph_.out_edges(v)) {
       const LatticeEdge& out = graph_.edge(e);
@@ -415,7 +415,7 @@ void HybridPlanner::SampleBatch(PlanState& st) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const Vec2 goal = destination_pose_.pose.position();
   for (int i = 0; i < config_.samples_per_batch; ++i) {
-    if (st.Elapsed(clock_) > config_.time_budget_s) {
+    if (st.OutOfTime()) {
       st.out_of_time = true;
       return;
     }
@@ -441,14 +441,15 @@ void HybridPlanner::SampleBatch(PlanState& st) {
   }
 }
 
-HybridPlanResult HybridPlanner::Plan(const Pose2& start) {
+PlanResult HybridPlanner::DoPlan(const Pose2& start, const TerminationCondition& condition) {
   PlanState st;
   st.start = start;
-  st.t0 = clock_();
+  st.condition = &condition;
+  st.t0 = condition.Now();
   const std::int64_t checks0 = checker_->pose_checks();
   if (config_.record_trace) st.result.trace.emplace();
   auto finish = [&](PlanStatus status, std::string message) {
-    HybridPlanResult& r = st.result;
+    PlanResult& r = st.result;
     r.status = status;
     r.message = std::move(message);
     if (status != PlanStatus::kFound) {
@@ -457,7 +458,7 @@ HybridPlanResult HybridPlanner::Plan(const Pose2& start) {
       r.lane_changes = 0;
     }
     r.collision_checks = checker_->pose_checks() - checks0;
-    r.time_s = st.Elapsed(clock_);
+    r.time_s = st.Elapsed();
     return std::move(st.result);
   };
   if (destination_.empty()) return finish(PlanStatus::kInvalidGoal, destination_error_);
@@ -486,7 +487,7 @@ HybridPlanResult HybridPlanner::Plan(const Pose2& start) {
     if (in_time && st.search_again) continue;
     const bool found = st.best_cost < kInf;
     if (!in_time || st.out_of_time) {
-      why = "the time budget of " + FormatFigure(config_.time_budget_s) + " s ran out";
+      why = "the time budget of " + FormatFigure(condition.budget_s) + " s ran out";
       break;
     }
     if (found && config_.stop_rule == HybridPlannerConfig::StopRule::kFirstSolution) {
@@ -494,7 +495,7 @@ HybridPlanResult HybridPlanner::Plan(const Pose2& start) {
       break;
     }
     if (found && config_.stop_rule == HybridPlannerConfig::StopRule::kNoImprovement &&
-        st.Elapsed(clock_) - st.last_improvement_s >= config_.no_improvement_s) {
+        st.Elapsed() - st.last_improvement_s >= config_.no_improvement_s) {
       why = "no improvement for " + FormatFigure(config_.no_improvement_s) + " s";
       break;
     }
@@ -513,25 +514,29 @@ HybridPlanResult HybridPlanner::Plan(const Pose2& start) {
     return finish(PlanStatus::kFound, "found (" + std::to_string(st.result.improvements.size()) +
                                           " solutions; stopped at " + why + ")");
   }
-  // Why (plan_diagnosis.h): not joined, not reachable with the obstacles aside, or blocked.
+  return finish(PlanStatus::kNoPath, NoPathMessage(st, why));
+}
+
+// Why (plan_diagnosis.h): not joined, not reachable with the obstacles aside, or blocked.
+std::string HybridPlanner::NoPathMessage(const PlanState& st, const std::string& why) const {
   std::vector<int> joined;
   for (const LatticeEdge& c : st.connections) joined.push_back(c.to);
   std::string diagnosis;
   if (joined.empty()) {
     diagnosis = "the start is not joined to the graph: no map point or sample within " +
                 FormatFigure(config_.connect_radius_m) + " m ahead of it that a drivable curve reaches; " +
-                NearestNodeNote(graph_, *index_, start);
+                NearestNodeNote(graph_, *index_, st.start);
   } else if (st.illegal_connections == static_cast<int>(joined.size())) {
     diagnosis = "the start is not joined to the graph: each of its " + std::to_string(joined.size()) +
                 " connections crosses a line the map does not let a car cross or leaves the road; " +
-                NearestNodeNote(graph_, *index_, start);
+                NearestNodeNote(graph_, *index_, st.start);
   } else if (!ReachesDestination(graph_, tree_, joined)) {
     diagnosis = "the destination is not reachable in the lane graph from the start, obstacles aside (the start joins " +
                 std::to_string(joined.size()) + " nodes)";
   } else {
     diagnosis = BlockedNote(checker_->obstacles(), st.blockers);
   }
-  return finish(PlanStatus::kNoPath, "no collision-free path found (" + diagnosis + "); stopped at " + why);
+  return "no collision-free path found (" + diagnosis + "); stopped at " + why;
 }
 
 }  // namespace autopath::planning

@@ -2,7 +2,7 @@
 // first, then focused free-space sampling on a graph that grows, with a reverse tree kept for the
 // planner's lifetime.
 //
-// Plan(start) runs, until the time budget or the stop rule:
+// Plan(start, condition) runs, until the condition's time budget (planner.h) or the stop rule:
 // 1. A forward A* from the start over the graph (lattice plus the samples so far) in order of cost plus
 //    the reverse tree's cost-to-go, checking an edge for collision only when it is taken (lazy). An
 //    edge found in collision is disabled in the graph at once and both its nodes are recorded as
@@ -52,8 +52,8 @@
 //   destinations (the obstacles are assumed static while a planner lives: make a new planner when they
 //   change). Collision results of free edges are kept only within one Plan.
 // - Determinism: one std::mt19937_64 seeded with `seed` when the planner is made; a plan's draws
-//   depend only on the seed and the plans before it. The time source can be replaced (tests); with
-//   `max_batches` the amount of work does not depend on the clock.
+//   depend only on the seed and the plans before it. The condition's clock can be replaced (tests);
+//   with `max_batches` the amount of work does not depend on the clock.
 #pragma once
 
 #include <cstdint>
@@ -73,7 +73,7 @@
 #include "planning/lattice_planner.h"
 #include "planning/map_rules.h"
 #include "planning/plan_result.h"
-#include "planning/plan_trace.h"
+#include "planning/planner.h"
 #include "planning/reverse_tree.h"
 
 namespace autopath::planning {
@@ -81,7 +81,6 @@ namespace autopath::planning {
 struct HybridPlannerConfig {
   enum class StopRule { kBudget, kFirstSolution, kNoImprovement };
 
-  double time_budget_s = 1.0;
   StopRule stop_rule = StopRule::kNoImprovement;
   double no_improvement_s = 0.2;
   double lattice_preference = 0.0;   // in [0, 0.5): see "Choices" above
@@ -101,50 +100,38 @@ struct HybridPlannerConfig {
   bool IsValid(std::string* error) const;
 };
 
-struct Improvement {
-  double time_s = 0.0;                // since Plan was called
-  double length_m = 0.0;
-  double cost = 0.0;
-};
-
-struct HybridPlanResult : PlanResult {
-  std::vector<Improvement> improvements;   // every improved solution, in order; the last is `path`
-  int iterations = 0;                      // forward searches
-  int samples_added = 0;
-  int samples_rejected = 0;
-  std::optional<PlanTrace> trace;          // with HybridPlannerConfig::record_trace
-};
-
-class HybridPlanner {
+// The result's improvements, iterations, samples_added, samples_rejected and (with record_trace) trace
+// are this planner's figures (plan_result.h).
+class HybridPlanner final : public Planner {
  public:
-  using TimeSource = std::function<double()>;   // seconds, non-decreasing
-
   // `lattice` is copied (the planner edits its copy); `index` must index the lattice's map; index and
-  // checker must outlive the planner. An empty `clock` uses std::chrono::steady_clock. Throws
-  // std::invalid_argument if a config is not valid.
+  // checker must outlive the planner. Throws std::invalid_argument if a config is not valid.
   HybridPlanner(const LatticeGraph& lattice, const map::MapIndex& index, const collision::CollisionChecker& checker,
-                const VehicleParams& vehicle, const LatticeConfig& lattice_config, const HybridPlannerConfig& config,
-                TimeSource clock = {});
-  ~HybridPlanner();
-  HybridPlanner(const HybridPlanner&) = delete;
-  HybridPlanner& operator=(const HybridPlanner&) = delete;
-
-  // Paper Algorithm 2, InitializeDestination: builds the reverse tree. False (and Plan then returns
-  // invalid_goal with the message) when no map point qualifies or the goal is in collision.
-  bool SetDestination(const Destination& destination, std::string* message = nullptr);
-
-  HybridPlanResult Plan(const Pose2& start);
+                const VehicleParams& vehicle, const LatticeConfig& lattice_config, const HybridPlannerConfig& config);
+  ~HybridPlanner() override;
 
   const LatticeGraph& graph() const { return graph_; }
   const ReverseTree& reverse_tree() const { return tree_; }
   const HybridPlannerConfig& config() const { return config_; }
 
  private:
+  // Paper Algorithm 2, InitializeDestination: builds the reverse tree. False (and Plan then returns
+  // invalid_goal with the message) when no map point qualifies or the goal is in collision.
+  bool DoSetDestination(const Destination& destination, std::string* message) override;
+  PlanResult DoPlan(const Pose2& start, const TerminationCondition& condition) override;
+
   struct PlanState;
   // The start connection to `node`; `start_road_1pm` is StartRoadCurvature(start) (lattice_planner.h).
   std::optional<LatticeEdge> StartEdge(const Pose2& start, double start_road_1pm, int node) const;
   std::vector<int> NodesNear(const Vec2& p, double radius_m) const;   // samples first, then map points
   bool Search(PlanState& st);
+  // A search's edge ref: a graph edge (>= 0) or a start connection (-1 - k).
+  const LatticeEdge& EdgeOf(int ref, const PlanState& st) const;
+  // Takes the path of `refs` (cost `cost`) as the best solution when the collision model finds it free
+  // as a whole; else blocks the edge where it is not, sets st.search_again and returns false.
+  bool TakeSolution(const std::vector<int>& refs, double cost, PlanState& st);
+  // Why a plan found no path (plan_diagnosis.h), and where it stopped (`why`).
+  std::string NoPathMessage(const PlanState& st, const std::string& why) const;
   // The obstacle (index into the checker's) blocking `edge`, -1 when it is free.
   int EdgeBlocker(const LatticeEdge& edge) const;
   bool NearObstaclesFree(const std::vector<PathPoint>& path) const;
@@ -167,7 +154,6 @@ class HybridPlanner {
   double max_curvature_1pm_;
   MapRules rules_;
   FocusedSampler sampler_;
-  TimeSource clock_;
   std::mt19937_64 rng_;
   struct SampleIndex;
   std::unique_ptr<SampleIndex> samples_;

@@ -1,8 +1,6 @@
 #include "planning/lattice_planner.h"
 
 #include <algorithm>
-#include <chrono>
-#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -10,6 +8,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "common/format.h"
 #include "planning/drivable_curve.h"
 #include "planning/plan_diagnosis.h"
 
@@ -23,12 +22,6 @@ bool InCarGraph(const LatticeGraph& g, int node) { return !g.out_edges(node).emp
 std::string Fmt(double v) { return FormatFigure(v); }
 
 }  // namespace
-
-std::string FormatFigure(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 void AppendEdgeToPath(const LatticeEdge& e, PlanResult* result) {
   result->lane_changes += e.kind == EdgeKind::kLaneChange;
@@ -109,7 +102,6 @@ bool LatticePlannerConfig::IsValid(std::string* error) const {
     if (error) *error = "Invalid configuration. LatticePlannerConfig::" + m;
     return false;
   };
-  if (!(time_budget_s > 0.0)) return fail("time_budget_s = " + std::to_string(time_budget_s) + ". Violated constraint: x > 0");
   if (!(connect_radius_m > 0.0)) return fail("connect_radius_m = " + std::to_string(connect_radius_m) + ". Violated constraint: x > 0");
   if (!(connect_max_heading_rad > 0.0 && connect_max_heading_rad < M_PI_2)) {
     return fail("connect_max_heading_rad = " + std::to_string(connect_max_heading_rad) + ". Violated constraint: 0 < x < pi/2");
@@ -126,7 +118,7 @@ LatticePlanner::LatticePlanner(const LatticeGraph& graph, const map::MapIndex& i
   if (!lattice.IsValid(&error) || !config.IsValid(&error)) throw std::invalid_argument(error);
 }
 
-bool LatticePlanner::SetDestination(const Destination& destination, std::string* message) {
+bool LatticePlanner::DoSetDestination(const Destination& destination, std::string* message) {
   destination_.clear();
   auto fail = [&](const std::string& m) {
     destination_error_ = m;
@@ -202,16 +194,39 @@ std::vector<LatticePlanner::Connection> LatticePlanner::ConnectStart(const Pose2
   return out;
 }
 
-PlanResult LatticePlanner::Plan(const Pose2& start) const {
-  using Clock = std::chrono::steady_clock;
-  const Clock::time_point t0 = Clock::now();
+std::vector<int> EdgeRefsTo(const LatticeGraph& graph, const std::vector<int>& parent, int node) {
+  std::vector<int> refs;
+  for (int v = node;;) {
+    const int ref = parent[static_cast<std::size_t>(v)];
+    refs.push_back(ref);
+    if (ref < 0) break;
+    v = graph.edge(ref).from;
+  }
+  std::reverse(refs.begin(), refs.end());
+  return refs;
+}
+
+std::string LatticePlanner::NoPathMessage(const std::vector<Connection>& connections,
+                                          const std::vector<int>& blockers) const {
+  std::vector<int> joined;
+  for (const Connection& c : connections) joined.push_back(c.node);
+  if (!ReachesDestination(*graph_, tree_, joined)) {
+    return "the destination is not reachable in the lane graph from the start, obstacles aside (the start joins " +
+           std::to_string(joined.size()) + " lattice nodes)";
+  }
+  return "no collision-free path on the lattice: " + BlockedNote(checker_->obstacles(), blockers);
+}
+
+PlanResult LatticePlanner::DoPlan(const Pose2& start, const TerminationCondition& condition) {
+  const double t0 = condition.Now();
   const std::int64_t checks0 = checker_->pose_checks();
   PlanResult result;
   auto finish = [&](PlanStatus status, std::string message) {
     result.status = status;
     result.message = std::move(message);
     result.collision_checks = checker_->pose_checks() - checks0;
-    result.time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    result.time_s = condition.Now() - t0;
+    if (result.IsSolutionUsable()) result.improvements = {{result.time_s, result.length_m, result.cost}};
     return result;
   };
   if (destination_.empty()) return finish(PlanStatus::kInvalidGoal, destination_error_);
@@ -242,8 +257,8 @@ PlanResult LatticePlanner::Plan(const Pose2& start) const {
   int best_node = -1;
   std::vector<int> blockers;   // per edge found in collision, its obstacle (the diagnosis)
   while (!queue.empty()) {
-    if (std::chrono::duration<double>(Clock::now() - t0).count() > config_.time_budget_s) {
-      return finish(PlanStatus::kTimeout, "time budget of " + Fmt(config_.time_budget_s) + " s ran out");
+    if (condition.Now() - t0 > condition.budget_s) {
+      return finish(PlanStatus::kTimeout, "time budget of " + Fmt(condition.budget_s) + " s ran out");
     }
     const auto [f, neg_g, ref] = queue.top();
     queue.pop();
@@ -271,25 +286,8 @@ PlanResult LatticePlanner::Plan(const Pose2& start) const {
       if (h < kInf) queue.push({g[v] + out.cost + h, -(g[v] + out.cost), e});
     }
   }
-  if (best_node < 0) {
-    std::vector<int> joined;
-    for (const Connection& c : connections) joined.push_back(c.node);
-    if (!ReachesDestination(*graph_, tree_, joined)) {
-      return finish(PlanStatus::kNoPath, "the destination is not reachable in the lane graph from the start, obstacles "
-                                         "aside (the start joins " + std::to_string(joined.size()) + " lattice nodes)");
-    }
-    return finish(PlanStatus::kNoPath, "no collision-free path on the lattice: " + BlockedNote(checker_->obstacles(), blockers));
-  }
-
-  std::vector<int> refs;
-  for (int v = best_node;;) {
-    const int ref = parent[v];
-    refs.push_back(ref);
-    if (ref < 0) break;
-    v = graph_->edge(ref).from;
-  }
-  std::reverse(refs.begin(), refs.end());
-  for (int ref : refs) AppendEdgeToPath(edge_of(ref), &result);
+  if (best_node < 0) return finish(PlanStatus::kNoPath, NoPathMessage(connections, blockers));
+  for (int ref : EdgeRefsTo(*graph_, parent, best_node)) AppendEdgeToPath(edge_of(ref), &result);
   result.length_m = result.path.back().s_m;
   result.cost = best;
   return finish(PlanStatus::kFound, "found");

@@ -20,11 +20,10 @@
 //   points within `connect_radius_m` on the lane of the nearest heading-compatible map point and its
 //   successors, ahead of the vehicle, with heading within `connect_max_heading_rad`; a point at the
 //   pose itself connects directly. No connection across lane lines: that is what lane-change edges are for.
-// - Time budget: checked before every queue pop; when it runs out the status is timeout and no path is
-//   returned.
+// - Time budget: the TerminationCondition's (planner.h), read before every queue pop; when it runs out
+//   the status is timeout and no path is returned.
 #pragma once
 
-#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -35,25 +34,12 @@
 #include "planning/lattice_builder.h"
 #include "planning/lattice_graph.h"
 #include "planning/plan_result.h"
+#include "planning/planner.h"
 #include "planning/reverse_tree.h"
-#include "scenario/scenario.h"
 
 namespace autopath::planning {
 
-struct Destination {
-  Pose2 pose;                     // goal rear-axle pose
-  double tolerance_m = 2.0;
-  double yaw_tolerance_rad = 0.5;
-  std::optional<int> parking_slot = std::nullopt;   // a slot of the map's first parking lot (a scenario's parking area)
-};
-
-// The destination of a scenario's goal.
-inline Destination DestinationOf(const scenario::Goal& goal) {
-  return {goal.pose, goal.tolerance_m, goal.yaw_tolerance_rad, goal.parking_slot};
-}
-
 struct LatticePlannerConfig {
-  double time_budget_s = 1.0;
   double connect_radius_m = 12.0;
   double connect_max_heading_rad = 0.6;
 
@@ -70,6 +56,10 @@ std::vector<std::pair<int, double>> DestinationNodes(const LatticeGraph& graph, 
 // and the edge's parking slot, and counts a lane change.
 void AppendEdgeToPath(const LatticeEdge& edge, PlanResult* result);
 
+// The edges of a search tree's path from the start to `node`, first to last: `parent[v]` is the edge
+// that reached v, a graph edge (>= 0) or a start connection (< 0, the first). Shared by both planners.
+std::vector<int> EdgeRefsTo(const LatticeGraph& graph, const std::vector<int>& parent, int node);
+
 // The tightest curvature a start connection to `node` may have: the lattice's `limit_1pm`
 // (MinTurnRadius), or where the road itself turns tighter there, up to 1.2 times the centreline's
 // curvature at the node or `start_road_1pm` (StartRoadCurvature: at the map point nearest the start),
@@ -81,31 +71,29 @@ double StartConnectionCurvature(const LatticeGraph& graph, const VehicleParams& 
 // The centreline curvature at the map point nearest `start`, found once per plan.
 double StartRoadCurvature(const map::MapIndex& index, const Pose2& start);
 
-// A figure for a message: "1" and "0.25", not std::to_string's "1.000000".
-std::string FormatFigure(double v);
-
-class LatticePlanner {
+class LatticePlanner final : public Planner {
  public:
   // Everything given must outlive the planner; `index` must index the map the lattice was built on.
   // Throws std::invalid_argument if a config is not valid.
   LatticePlanner(const LatticeGraph& graph, const map::MapIndex& index, const collision::CollisionChecker& checker,
                  const VehicleParams& vehicle, const LatticeConfig& lattice, const LatticePlannerConfig& config);
 
-  // Paper Algorithm 2, InitializeDestination. Returns false (and Plan then returns invalid_goal with
-  // the same message) when no map point qualifies or the goal pose itself is in collision.
-  bool SetDestination(const Destination& destination, std::string* message = nullptr);
-
-  PlanResult Plan(const Pose2& start) const;
-
   const ReverseTree& reverse_tree() const { return tree_; }
   const std::vector<std::pair<int, double>>& destination_nodes() const { return destination_; }
 
  private:
+  // Paper Algorithm 2, InitializeDestination. False (and Plan then returns invalid_goal with the same
+  // message) when no map point qualifies or the goal pose itself is in collision.
+  bool DoSetDestination(const Destination& destination, std::string* message) override;
+  PlanResult DoPlan(const Pose2& start, const TerminationCondition& condition) override;
+
   struct Connection {
     int node = -1;
     LatticeEdge edge;      // from -1 (the start pose) to `node`
   };
   std::vector<Connection> ConnectStart(const Pose2& start) const;
+  // Why no path was found: the destination not reachable from the connections, or blocked.
+  std::string NoPathMessage(const std::vector<Connection>& connections, const std::vector<int>& blockers) const;
 
   const LatticeGraph* graph_;
   const map::MapIndex* index_;

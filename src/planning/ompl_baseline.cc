@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <boost/geometry.hpp>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -27,12 +26,9 @@ namespace bg = boost::geometry;
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
-using Clock = std::chrono::steady_clock;
 using BgPoint = bg::model::d2::point_xy<double>;
 using BgPolygon = bg::model::polygon<BgPoint>;
 using BgBox = bg::model::box<BgPoint>;
-
-double SecondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 Pose2 PoseOf(const ob::State* state) {
   const auto* s = state->as<ob::SE2StateSpace::StateType>();
@@ -152,9 +148,6 @@ bool OmplBaselineConfig::IsValid(std::string* error) const {
     if (error) *error = "Invalid configuration. OmplBaselineConfig::" + what;
     return false;
   };
-  if (!(time_budget_s > 0.0) || !std::isfinite(time_budget_s)) {
-    return fail(Fmt("time_budget_s = %g. Violated constraint: finite and > 0", time_budget_s));
-  }
   if (!(path_step_m > 0.0) || !std::isfinite(path_step_m)) {
     return fail(Fmt("path_step_m = %g. Violated constraint: finite and > 0", path_step_m));
   }
@@ -193,112 +186,156 @@ bool OmplBaseline::OnDrivableArea(const Pose2& pose) const {
 
 bool OmplBaseline::IsStateValid(const Pose2& pose) const { return OnDrivableArea(pose) && checker_->IsPoseFree(pose); }
 
-OmplBaselineResult OmplBaseline::Plan(const Pose2& start, const Destination& destination, std::uint64_t seed) const {
-  const Clock::time_point t0 = Clock::now();
-  const std::int64_t checks0 = checker_->pose_checks();
-  OmplBaselineResult result;
-  PlanResult& plan = result.plan;
-  auto finish = [&](PlanStatus status, std::string message) -> OmplBaselineResult {
-    plan.status = status;
-    plan.message = std::move(message);
-    plan.collision_checks = checker_->pose_checks() - checks0;
-    plan.time_s = SecondsSince(t0);
-    return std::move(result);
-  };
-  if (!IsStateValid(start)) {
-    return finish(PlanStatus::kInvalidStart, OnDrivableArea(start) ? "the start pose is in collision"
-                                                                  : "the start pose is off the drivable area");
-  }
-  if (!IsStateValid(destination.pose)) {
-    return finish(PlanStatus::kInvalidGoal, OnDrivableArea(destination.pose) ? "the goal pose is in collision"
-                                                                             : "the goal pose is off the drivable area");
-  }
+bool OmplBaseline::DoSetDestination(const Destination& destination, std::string* /*message*/) {
+  goal_ = destination.pose;
+  return true;
+}
 
-  CapturedOmplOutput output;
-  // Before anything that owns an RNG (samplers, planners) is made.
-  ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed % 0xFFFFFFFFull + 1));
+// One run's OMPL objects, in the order they refer to each other.
+struct OmplBaseline::Problem {
+  std::shared_ptr<ob::ReedsSheppStateSpace> space;
+  ob::SpaceInformationPtr si;
+  ob::ProblemDefinitionPtr pdef;
+  ob::PlannerPtr planner;
+};
 
-  auto space = std::make_shared<ob::ReedsSheppStateSpace>(turning_radius_m_);
+std::unique_ptr<OmplBaseline::Problem> OmplBaseline::SetUp(const Pose2& start) const {
+  auto p = std::make_unique<Problem>();
+  p->space = std::make_shared<ob::ReedsSheppStateSpace>(turning_radius_m_);
   ob::RealVectorBounds bounds(2);
   const double grow = vehicle_.rear_axle_to_centre_m();
   bounds.setLow(0, area_->bounds.min_corner().x() - grow);
   bounds.setLow(1, area_->bounds.min_corner().y() - grow);
   bounds.setHigh(0, area_->bounds.max_corner().x() + grow);
   bounds.setHigh(1, area_->bounds.max_corner().y() + grow);
-  space->setBounds(bounds);
+  p->space->setBounds(bounds);
 
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  si->setStateValidityChecker([this](const ob::State* s) { return IsStateValid(PoseOf(s)); });
-  si->setMotionValidator(
-      std::make_shared<ReedsSheppLengthValidator>(si, turning_radius_m_, checker_->config().edge_resolution_m));
-  si->setup();
+  p->si = std::make_shared<ob::SpaceInformation>(p->space);
+  p->si->setStateValidityChecker([this](const ob::State* s) { return IsStateValid(PoseOf(s)); });
+  p->si->setMotionValidator(
+      std::make_shared<ReedsSheppLengthValidator>(p->si, turning_radius_m_, checker_->config().edge_resolution_m));
+  p->si->setup();
 
-  ob::ScopedState<> from(space), to(space);
+  ob::ScopedState<> from(p->space), to(p->space);
   SetPose(start, from.get());
-  SetPose(destination.pose, to.get());
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  pdef->setStartAndGoalStates(from, to);
-  pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
-  auto observe = [&result, t0](double length_m) {
-    if (result.solutions.empty() || length_m < result.solutions.back().length_m) {
-      result.solutions.push_back({SecondsSince(t0), length_m});
+  SetPose(*goal_, to.get());
+  p->pdef = std::make_shared<ob::ProblemDefinition>(p->si);
+  p->pdef->setStartAndGoalStates(from, to);
+  p->pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(p->si));
+  if (config_.planner == OmplPlanner::kAitStar) {
+    p->planner = std::make_shared<og::AITstar>(p->si);
+  } else {
+    p->planner = std::make_shared<og::BITstar>(p->si, "kBITstar");   // OMPL's name for its default, k-nearest BIT*
+  }
+  p->planner->setProblemDefinition(p->pdef);
+  p->planner->setup();
+  return p;
+}
+
+namespace {
+
+// Runs `problem`'s planner until `condition`'s budget from `t0` (or, with `stop_at_first`, the first
+// solution), recording every improvement as it is reported.
+ob::PlannerStatus Solve(ob::ProblemDefinition& pdef, ob::Planner& planner, const TerminationCondition& condition,
+                        double t0, bool stop_at_first, std::vector<Improvement>* improvements) {
+  auto observe = [&](double length_m) {
+    if (improvements->empty() || length_m < improvements->back().length_m) {
+      improvements->push_back({condition.Now() - t0, length_m, length_m});
     }
   };
-  pdef->setIntermediateSolutionCallback(
+  pdef.setIntermediateSolutionCallback(
       [&observe](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost cost) { observe(cost.value()); });
-
-  ob::PlannerPtr planner;
-  if (config_.planner == OmplPlanner::kAitStar) {
-    planner = std::make_shared<og::AITstar>(si);
-  } else {
-    planner = std::make_shared<og::BITstar>(si, "kBITstar");   // OMPL's name for its default, k-nearest BIT*
-  }
-  planner->setProblemDefinition(pdef);
-  planner->setup();
-
-  const double budget_s = config_.time_budget_s;
-  const bool stop_at_first = config_.stop_at_first_solution;
   // AIT* 1.5.2 never calls the intermediate solution callback (it only adds its solutions to the
   // problem definition), so the condition, which both planners evaluate every iteration, also looks
   // there for a new solution.
   std::size_t solutions_seen = 0;
   auto poll = [&] {
-    if (pdef->getSolutionCount() == solutions_seen) return;
-    solutions_seen = pdef->getSolutionCount();
+    if (pdef.getSolutionCount() == solutions_seen) return;
+    solutions_seen = pdef.getSolutionCount();
     ob::PlannerSolution best(nullptr);
-    if (pdef->getSolution(best) && !best.approximate_) observe(best.cost_.value());
+    if (pdef.getSolution(best) && !best.approximate_) observe(best.cost_.value());
   };
   const ob::PlannerTerminationCondition ptc([&] {
     poll();
-    return SecondsSince(t0) >= budget_s || (stop_at_first && !result.solutions.empty());
+    return condition.Now() - t0 >= condition.budget_s || (stop_at_first && !improvements->empty());
   });
-  const ob::PlannerStatus status = planner->solve(ptc);
+  const ob::PlannerStatus status = planner.solve(ptc);
   poll();   // a solution the last iteration added
-  const double elapsed_s = SecondsSince(t0);
+  pdef.setIntermediateSolutionCallback({});   // `observe` goes out of scope
+  return status;
+}
+
+// The status and message of a run that found no exact solution.
+std::pair<PlanStatus, std::string> Unsolved(const ob::PlannerStatus& status, double budget_s, double elapsed_s) {
+  switch (ob::PlannerStatus::StatusType(status)) {
+    case ob::PlannerStatus::INVALID_START: return {PlanStatus::kInvalidStart, "OMPL: invalid start"};
+    case ob::PlannerStatus::INVALID_GOAL:
+    case ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE: return {PlanStatus::kInvalidGoal, "OMPL: " + status.asString()};
+    case ob::PlannerStatus::TIMEOUT:
+    case ob::PlannerStatus::APPROXIMATE_SOLUTION:
+      return {PlanStatus::kTimeout, Fmt("no solution within the budget of %g s (stopped at %.3f s)", budget_s, elapsed_s)};
+    default: return {PlanStatus::kNoPath, "OMPL: " + status.asString()};
+  }
+}
+
+}  // namespace
+
+PlanResult OmplBaseline::DoPlan(const Pose2& start, const TerminationCondition& condition) {
+  const double t0 = condition.Now();
+  const std::int64_t checks0 = checker_->pose_checks();
+  PlanResult result;
+  auto finish = [&](PlanStatus status, std::string message) -> PlanResult {
+    result.status = status;
+    result.message = std::move(message);
+    result.collision_checks = checker_->pose_checks() - checks0;
+    result.time_s = condition.Now() - t0;
+    return std::move(result);
+  };
+  if (!IsStateValid(start)) {
+    return finish(PlanStatus::kInvalidStart, OnDrivableArea(start) ? "the start pose is in collision"
+                                                                  : "the start pose is off the drivable area");
+  }
+  if (!goal_) return finish(PlanStatus::kInvalidGoal, "no destination set");
+  if (!IsStateValid(*goal_)) {
+    return finish(PlanStatus::kInvalidGoal, OnDrivableArea(*goal_) ? "the goal pose is in collision"
+                                                                   : "the goal pose is off the drivable area");
+  }
+
+  CapturedOmplOutput output;
+  // Before anything that owns an RNG (samplers, planners) is made.
+  ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(config_.seed % 0xFFFFFFFFull + 1));
+  const std::unique_ptr<Problem> problem = SetUp(start);
+  const ob::PlannerStatus status =
+      Solve(*problem->pdef, *problem->planner, condition, t0, config_.stop_at_first_solution, &result.improvements);
+  const double elapsed_s = condition.Now() - t0;
   const std::string ompl_messages = output.Summary();
   const std::string suffix = ompl_messages.empty() ? "" : " (OMPL: " + ompl_messages + ")";
 
-  if (!pdef->hasExactSolution()) {
-    switch (ob::PlannerStatus::StatusType(status)) {
-      case ob::PlannerStatus::INVALID_START: return finish(PlanStatus::kInvalidStart, "OMPL: invalid start" + suffix);
-      case ob::PlannerStatus::INVALID_GOAL:
-      case ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE: return finish(PlanStatus::kInvalidGoal, "OMPL: " + status.asString() + suffix);
-      case ob::PlannerStatus::TIMEOUT:
-      case ob::PlannerStatus::APPROXIMATE_SOLUTION:
-        return finish(PlanStatus::kTimeout, Fmt("no solution within the budget of %g s (stopped at %.3f s)", budget_s, elapsed_s) + suffix);
-      default: return finish(PlanStatus::kNoPath, "OMPL: " + status.asString() + suffix);
-    }
+  if (!problem->pdef->hasExactSolution()) {
+    auto [why, message] = Unsolved(status, condition.budget_s, elapsed_s);
+    return finish(why, message + suffix);
   }
   // A first solution after the budget (an iteration overran it) does not count.
-  if (result.solutions.empty() || result.solutions.front().time_s > budget_s) {
-    const double late_s = result.solutions.empty() ? elapsed_s : result.solutions.front().time_s;
-    result.solutions.clear();
-    return finish(PlanStatus::kTimeout,
-                  Fmt("no solution within the budget of %g s (the first came at %.3f s)", budget_s, late_s) + suffix);
+  std::vector<Improvement>& found = result.improvements;
+  if (found.empty() || found.front().time_s > condition.budget_s) {
+    const double late_s = found.empty() ? elapsed_s : found.front().time_s;
+    found.clear();
+    return finish(PlanStatus::kTimeout, Fmt("no solution within the budget of %g s (the first came at %.3f s)",
+                                            condition.budget_s, late_s) + suffix);
   }
+  ConvertPath(*problem, &result);
+  const std::string message =
+      std::string(ToString(config_.planner)) +
+      Fmt(": first solution %.2f m at %.1f ms", found.front().length_m, 1e3 * found.front().time_s) +
+      Fmt(", final %.2f m at %.1f ms", found.back().length_m, 1e3 * found.back().time_s) + " after " +
+      std::to_string(found.size()) + " solutions" + Fmt("; %.1f m reversing, ", result.reverse_length_m) +
+      std::to_string(result.cusps) + " cusps" + suffix;
+  return finish(PlanStatus::kFound, message);
+}
 
-  // The best path OMPL holds is the last solution observed; convert it.
-  og::PathGeometric path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+void OmplBaseline::ConvertPath(const Problem& problem, PlanResult* result) const {
+  // The best path OMPL holds is the last solution observed.
+  og::PathGeometric path = *problem.pdef->getSolutionPath()->as<og::PathGeometric>();
   const std::vector<ob::State*>& states = path.getStates();
   const map::RoadMap& map = index_->map();
   auto add_point = [&](const Pose2& pose, double s_m, double curvature) {
@@ -308,9 +345,10 @@ OmplBaselineResult OmplBaseline::Plan(const Pose2& start, const Destination& des
     p.s_m = s_m;
     p.curvature_1pm = curvature;
     p.lane = map.points[static_cast<std::size_t>(index_->Nearest(pose.position(), 1).front())].lane;
-    plan.path.push_back(p);
+    result->path.push_back(p);
   };
-  ob::ScopedState<> between(space);
+  const ob::ReedsSheppStateSpace& space = *problem.space;
+  ob::ScopedState<> between(problem.space);
   bool compute_rs = false;   // interpolate along the piece computed here
   double s_m = 0.0;
   int last_gear = 0;
@@ -318,37 +356,31 @@ OmplBaselineResult OmplBaseline::Plan(const Pose2& start, const Destination& des
   for (std::size_t i = 0; i + 1 < states.size(); ++i) {
     const ob::State* a = states[i];
     const ob::State* b = states[i + 1];
-    ob::ReedsSheppStateSpace::ReedsSheppPath rs = space->reedsShepp(a, b);
+    ob::ReedsSheppStateSpace::ReedsSheppPath rs = space.reedsShepp(a, b);
     const double piece_m = rs.length() * turning_radius_m_;
     double done_m = 0.0;   // along this piece
     for (int k = 0; k < 5; ++k) {
       const double seg_m = std::abs(rs.length_[k]) * turning_radius_m_;
       if (rs.type_[k] == ob::ReedsSheppStateSpace::RS_NOP || seg_m <= 0.0) continue;
       const int gear = rs.length_[k] > 0.0 ? 1 : -1;
-      if (last_gear != 0 && gear != last_gear) ++result.cusps;
+      if (last_gear != 0 && gear != last_gear) ++result->cusps;
       last_gear = gear;
-      if (gear < 0) result.reverse_length_m += seg_m;
+      if (gear < 0) result->reverse_length_m += seg_m;
       const double curvature = rs.type_[k] == ob::ReedsSheppStateSpace::RS_LEFT    ? 1.0 / turning_radius_m_
                                : rs.type_[k] == ob::ReedsSheppStateSpace::RS_RIGHT ? -1.0 / turning_radius_m_
                                                                                   : 0.0;
-      if (plan.path.size() == 1) plan.path.front().curvature_1pm = curvature;
+      if (result->path.size() == 1) result->path.front().curvature_1pm = curvature;
       const int steps = std::max(1, static_cast<int>(std::ceil(seg_m / config_.path_step_m)));
       for (int j = 1; j <= steps; ++j) {
         const double along_m = done_m + seg_m * j / steps;
-        space->interpolate(a, b, along_m / piece_m, compute_rs, rs, between.get());
+        space.interpolate(a, b, along_m / piece_m, compute_rs, rs, between.get());
         add_point(PoseOf(between.get()), s_m + along_m, curvature);
       }
       done_m += seg_m;
     }
     s_m += done_m;
   }
-  plan.length_m = plan.cost = path.length();
-  const OmplSolution& first = result.first();
-  std::string message = std::string(ToString(config_.planner)) + Fmt(": first solution %.2f m at %.1f ms", first.length_m, 1e3 * first.time_s) +
-                        Fmt(", final %.2f m at %.1f ms", result.final().length_m, 1e3 * result.final().time_s) +
-                        " after " + std::to_string(result.solutions.size()) + " solutions" +
-                        Fmt("; %.1f m reversing, ", result.reverse_length_m) + std::to_string(result.cusps) + " cusps" + suffix;
-  return finish(PlanStatus::kFound, message);
+  result->length_m = result->cost = path.length();
 }
 
 }  // namespace autopath::planning

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <queue>
 
-#include "planning/lattice_planner.h"
+#include "common/format.h"
 
 namespace autopath::planning {
 

@@ -22,7 +22,7 @@ using autopath::testing::MakeBarrel;
 using autopath::testing::MakeBox;
 
 // A clock that advances a fixed step each time it is read: budgets end after a known amount of work.
-HybridPlanner::TimeSource StepClock(double step_s) {
+TerminationCondition::Clock StepClock(double step_s) {
   auto t = std::make_shared<double>(0.0);
   return [t, step_s] { return *t += step_s; };
 }
@@ -33,9 +33,8 @@ struct World {
     checker.SetObstacles(obstacles);
   }
 
-  std::unique_ptr<HybridPlanner> Planner(const HybridPlannerConfig& config, const Destination& goal,
-                                         HybridPlanner::TimeSource clock = {}) const {
-    auto p = std::make_unique<HybridPlanner>(graph, index, checker, vehicle, lattice, config, std::move(clock));
+  std::unique_ptr<HybridPlanner> Planner(const HybridPlannerConfig& config, const Destination& goal) const {
+    auto p = std::make_unique<HybridPlanner>(graph, index, checker, vehicle, lattice, config);
     std::string message;
     EXPECT_TRUE(p->SetDestination(goal, &message)) << message;
     return p;
@@ -75,10 +74,12 @@ double MaxOffset(const PlanResult& r, double centre_y) {
   return m;
 }
 
+// The budget of the tests that do not test it: the stop rule or the batch limit ends their plans.
+const TerminationCondition kBudget{5.0};
+
 HybridPlannerConfig Config(std::uint64_t seed = 1) {
   HybridPlannerConfig c;
   c.seed = seed;
-  c.time_budget_s = 5.0;
   c.stop_rule = HybridPlannerConfig::StopRule::kFirstSolution;
   return c;
 }
@@ -91,9 +92,9 @@ TEST(HybridPlanner, BlockedLaneIsDetouredThroughSamples) {
   const Destination goal{{75.0, 1.75, 0.0}};
   LatticePlanner lattice(w.graph, w.index, w.checker, w.vehicle, w.lattice, {});
   ASSERT_TRUE(lattice.SetDestination(goal));
-  EXPECT_EQ(lattice.Plan({5.0, 1.75, 0.0}).status, PlanStatus::kNoPath);
+  EXPECT_EQ(lattice.Plan({5.0, 1.75, 0.0}, kBudget).status, PlanStatus::kNoPath);
 
-  const HybridPlanResult r = w.Planner(Config(), goal)->Plan({5.0, 1.75, 0.0});
+  const PlanResult r = w.Planner(Config(), goal)->Plan({5.0, 1.75, 0.0}, kBudget);
   w.ExpectPathValid(r);
   EXPECT_GT(r.samples_added, 0);
   EXPECT_GT(r.iterations, 1);
@@ -108,7 +109,7 @@ TEST(HybridPlanner, SamplesDoNotCrossASolidLine) {
                 {MakeBox(40.0, 1.75, 0.0, 2.0, 3.4, ObstacleKind::kBarricade, "barricade")});
   HybridPlannerConfig c = Config();
   c.max_batches = 20;
-  const HybridPlanResult r = w.Planner(c, {{75.0, 1.75, 0.0}})->Plan({5.0, 1.75, 0.0});
+  const PlanResult r = w.Planner(c, {{75.0, 1.75, 0.0}})->Plan({5.0, 1.75, 0.0}, kBudget);
   EXPECT_EQ(r.status, PlanStatus::kNoPath) << r.message;
   EXPECT_NE(r.message.find("blocked by barricade"), std::string::npos) << r.message;   // the diagnosis
   EXPECT_GT(r.samples_added, 0);
@@ -121,11 +122,11 @@ TEST(HybridPlanner, AFailedPlanSaysWhy) {
   const World w(map::BuildProceduralMap(testing::TwoLanes(80.0)), {});
   HybridPlannerConfig c = Config();
   c.max_batches = 2;
-  const HybridPlanResult behind = w.Planner(c, {{10.0, 1.75, 0.0}})->Plan({40.0, 1.75, 0.0});
+  const PlanResult behind = w.Planner(c, {{10.0, 1.75, 0.0}})->Plan({40.0, 1.75, 0.0}, kBudget);
   EXPECT_EQ(behind.status, PlanStatus::kNoPath);
   EXPECT_NE(behind.message.find("not reachable in the lane graph from the start, obstacles aside"), std::string::npos)
       << behind.message;
-  const HybridPlanResult off = w.Planner(c, {{75.0, 1.75, 0.0}})->Plan({40.0, 40.0, 0.0});
+  const PlanResult off = w.Planner(c, {{75.0, 1.75, 0.0}})->Plan({40.0, 40.0, 0.0}, kBudget);
   EXPECT_EQ(off.status, PlanStatus::kNoPath);
   EXPECT_NE(off.message.find("the start is not joined to the graph"), std::string::npos) << off.message;
   EXPECT_NE(off.message.find("the nearest lattice node is"), std::string::npos) << off.message;
@@ -140,7 +141,7 @@ TEST(HybridPlanner, AStartWhoseConnectionsAreAllIllegalIsNotJoined) {
                 {});
   HybridPlannerConfig c = Config();
   c.max_batches = 1;
-  const HybridPlanResult r = w.Planner(c, {{75.0, 1.75, 0.0}})->Plan({20.0, 4.6, 0.0});
+  const PlanResult r = w.Planner(c, {{75.0, 1.75, 0.0}})->Plan({20.0, 4.6, 0.0}, kBudget);
   EXPECT_EQ(r.status, PlanStatus::kNoPath);
   EXPECT_NE(r.message.find("connections crosses a line the map does not let a car cross"), std::string::npos) << r.message;
   EXPECT_EQ(r.message.find("blocked"), std::string::npos) << r.message;
@@ -152,10 +153,10 @@ TEST(HybridPlanner, SameSeedSameResultOtherSeedOtherSamples) {
   HybridPlannerConfig c = Config(7);
   c.stop_rule = HybridPlannerConfig::StopRule::kBudget;
   c.max_batches = 6;
-  c.time_budget_s = 1e9;   // the batch limit ends it, whatever the machine's speed
+  const TerminationCondition endless{1e9};   // the batch limit ends it, whatever the machine's speed
   const Destination goal{{75.0, 1.75, 0.0}};
-  const HybridPlanResult a = w.Planner(c, goal)->Plan({5.0, 1.75, 0.0});
-  const HybridPlanResult b = w.Planner(c, goal)->Plan({5.0, 1.75, 0.0});
+  const PlanResult a = w.Planner(c, goal)->Plan({5.0, 1.75, 0.0}, endless);
+  const PlanResult b = w.Planner(c, goal)->Plan({5.0, 1.75, 0.0}, endless);
   ASSERT_TRUE(a.IsSolutionUsable()) << a.message;
   ASSERT_EQ(a.path.size(), b.path.size());
   for (std::size_t i = 0; i < a.path.size(); ++i) {
@@ -167,7 +168,7 @@ TEST(HybridPlanner, SameSeedSameResultOtherSeedOtherSamples) {
   EXPECT_EQ(a.samples_added, b.samples_added);
   EXPECT_EQ(a.samples_rejected, b.samples_rejected);
   c.seed = 8;
-  const HybridPlanResult other = w.Planner(c, goal)->Plan({5.0, 1.75, 0.0});
+  const PlanResult other = w.Planner(c, goal)->Plan({5.0, 1.75, 0.0}, kBudget);
   EXPECT_TRUE(other.samples_added != a.samples_added || other.length_m != a.length_m);
 }
 
@@ -177,8 +178,7 @@ TEST(HybridPlanner, UnreachableGoalEndsInNoPathAtTheBudget) {
   const World w(map::BuildProceduralMap(testing::TwoLanes(80.0)),
                 {MakeBox(40.0, 3.5, 0.0, 2.0, 7.4, ObstacleKind::kBarricade, "barricade")});
   HybridPlannerConfig c = Config();
-  c.time_budget_s = 0.5;
-  const HybridPlanResult r = w.Planner(c, {{75.0, 1.75, 0.0}}, StepClock(1e-3))->Plan({5.0, 1.75, 0.0});
+  const PlanResult r = w.Planner(c, {{75.0, 1.75, 0.0}})->Plan({5.0, 1.75, 0.0}, {0.5, StepClock(1e-3)});
   EXPECT_EQ(r.status, PlanStatus::kNoPath);
   EXPECT_NE(r.message.find("time budget of 0.5 s ran out"), std::string::npos) << r.message;
   EXPECT_TRUE(r.path.empty());
@@ -186,8 +186,7 @@ TEST(HybridPlanner, UnreachableGoalEndsInNoPathAtTheBudget) {
   EXPECT_GE(r.time_s, 0.5);
   EXPECT_LE(r.time_s, 0.5 + 0.01);   // the budget is read before every queue pop and every draw
   // With the real clock too: it returns (the ctest timeout would catch a hang).
-  c.time_budget_s = 0.2;
-  EXPECT_EQ(w.Planner(c, {{75.0, 1.75, 0.0}})->Plan({5.0, 1.75, 0.0}).status, PlanStatus::kNoPath);
+  EXPECT_EQ(w.Planner(c, {{75.0, 1.75, 0.0}})->Plan({5.0, 1.75, 0.0}, {0.2}).status, PlanStatus::kNoPath);
 }
 
 TEST(HybridPlanner, KeepsImprovingWithinTheBudgetAndReportsEachSolution) {
@@ -195,8 +194,7 @@ TEST(HybridPlanner, KeepsImprovingWithinTheBudgetAndReportsEachSolution) {
                 {MakeBarrel(40.0, 1.75 + 1.2)});
   HybridPlannerConfig c = Config();
   c.stop_rule = HybridPlannerConfig::StopRule::kBudget;
-  c.time_budget_s = 0.08;
-  const HybridPlanResult r = w.Planner(c, {{75.0, 1.75, 0.0}}, StepClock(1e-4))->Plan({5.0, 1.75, 0.0});
+  const PlanResult r = w.Planner(c, {{75.0, 1.75, 0.0}})->Plan({5.0, 1.75, 0.0}, {0.08, StepClock(1e-4)});
   w.ExpectPathValid(r);
   ASSERT_FALSE(r.improvements.empty());
   for (std::size_t i = 1; i < r.improvements.size(); ++i) {
@@ -215,8 +213,8 @@ TEST(HybridPlanner, StartsFromACarMidLaneChange) {
   const Pose2 start{10.0, 3.3, 0.25};
   LatticePlanner lattice(w.graph, w.index, w.checker, w.vehicle, w.lattice, {});
   ASSERT_TRUE(lattice.SetDestination({{75.0, 1.75, 0.0}}));
-  EXPECT_EQ(lattice.Plan(start).status, PlanStatus::kInvalidStart);
-  const HybridPlanResult r = w.Planner(Config(), {{75.0, 1.75, 0.0}})->Plan(start);
+  EXPECT_EQ(lattice.Plan(start, kBudget).status, PlanStatus::kInvalidStart);
+  const PlanResult r = w.Planner(Config(), {{75.0, 1.75, 0.0}})->Plan(start, kBudget);
   w.ExpectPathValid(r);
   EXPECT_NEAR(r.path.front().pose.y_m, 3.3, 1e-9);
 }
@@ -224,12 +222,18 @@ TEST(HybridPlanner, StartsFromACarMidLaneChange) {
 TEST(HybridPlanner, InvalidStartGoalAndConfig) {
   const World w(map::BuildProceduralMap(testing::TwoLanes(80.0)), {MakeBarrel(40.0, 1.75)});
   HybridPlanner p(w.graph, w.index, w.checker, w.vehicle, w.lattice, Config());
-  EXPECT_EQ(p.Plan({5.0, 1.75, 0.0}).status, PlanStatus::kInvalidGoal);
+  EXPECT_EQ(p.Plan({5.0, 1.75, 0.0}, kBudget).status, PlanStatus::kInvalidGoal);
   std::string message;
   EXPECT_FALSE(p.SetDestination({{40.0, 1.75, 0.0}}, &message));
   EXPECT_EQ(message, "the goal pose is in collision");
   ASSERT_TRUE(p.SetDestination({{75.0, 1.75, 0.0}}));
-  EXPECT_EQ(p.Plan({39.0, 1.75, 0.0}).status, PlanStatus::kInvalidStart);
+  EXPECT_EQ(p.Plan({39.0, 1.75, 0.0}, kBudget).status, PlanStatus::kInvalidStart);
+  // A budget that is not finite and positive is refused before the plan (planner.h).
+  EXPECT_THROW(p.Plan({5.0, 1.75, 0.0}, {0.0}), std::invalid_argument);
+  EXPECT_THROW(p.Plan({5.0, 1.75, 0.0}, {std::nan("")}), std::invalid_argument);
+  std::string budget_error;
+  EXPECT_FALSE(TerminationCondition{-1.0}.IsValid(&budget_error));
+  EXPECT_EQ(budget_error, "Invalid configuration. TerminationCondition::budget_s = -1. Violated constraint: finite and > 0");
   HybridPlannerConfig bad = Config();
   bad.uniform_share = 1.5;
   std::string error;
@@ -299,9 +303,9 @@ TEST(HybridPlanner, ScenarioAFindsTheLatticePath) {
   const PaperWorld w(Load("paper_a"));
   LatticePlanner lattice(w.graph, w.index, w.checker, w.vehicle, w.lattice, {});
   ASSERT_TRUE(lattice.SetDestination(w.goal()));
-  const PlanResult l = lattice.Plan(w.scenario.start);
+  const PlanResult l = lattice.Plan(w.scenario.start, kBudget);
   ASSERT_TRUE(l.IsSolutionUsable()) << l.message;
-  const HybridPlanResult r = w.Planner(Config(), w.goal())->Plan(w.scenario.start);
+  const PlanResult r = w.Planner(Config(), w.goal())->Plan(w.scenario.start, kBudget);
   w.ExpectPathValid(r);
   EXPECT_EQ(r.iterations, 1);
   EXPECT_EQ(r.samples_added, 0);
@@ -315,8 +319,7 @@ TEST(HybridPlanner, ScenarioBPassesTheGapForEverySeed) {
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
     HybridPlannerConfig c = Config(seed);
     c.max_batches = 200;   // far more than needed; a cap on the work, not a time
-    c.time_budget_s = 60.0;
-    const HybridPlanResult r = w.Planner(c, w.goal())->Plan(w.scenario.start);
+    const PlanResult r = w.Planner(c, w.goal())->Plan(w.scenario.start, {60.0});
     SCOPED_TRACE("seed " + std::to_string(seed));
     w.ExpectPathValid(r);
     EXPECT_GT(r.samples_added, 0);

@@ -63,7 +63,7 @@ struct World {
 TEST(LatticePlanner, FreeRoadGoesStraightDownTheLane) {
   World w(map::BuildProceduralMap(testing::TwoLanes(120.0)));
   ASSERT_TRUE(w.planner.SetDestination({{100.0, 1.75, 0.0}}));
-  const PlanResult r = w.planner.Plan({10.0, 1.75, 0.0});
+  const PlanResult r = w.planner.Plan({10.0, 1.75, 0.0}, {1.0});
   w.ExpectPathValid(r);
   EXPECT_NEAR(r.length_m, 90.0, 1e-9);
   EXPECT_EQ(r.lane_changes, 0);
@@ -80,7 +80,7 @@ TEST(LatticePlanner, FreeRoadGoesStraightDownTheLane) {
 TEST(LatticePlanner, StartOffTheCentrelineJoinsTheLaneAhead) {
   World w(map::BuildProceduralMap(testing::TwoLanes(120.0)));
   ASSERT_TRUE(w.planner.SetDestination({{100.0, 1.75, 0.0}}));
-  const PlanResult r = w.planner.Plan({10.3, 2.2, 0.05});
+  const PlanResult r = w.planner.Plan({10.3, 2.2, 0.05}, {1.0});
   w.ExpectPathValid(r);
   EXPECT_NEAR(r.path.front().pose.x_m, 10.3, 1e-9);
   EXPECT_NEAR(r.path.front().pose.y_m, 2.2, 1e-9);
@@ -90,7 +90,7 @@ TEST(LatticePlanner, StartOffTheCentrelineJoinsTheLaneAhead) {
 TEST(LatticePlanner, BlockedLaneIsPassedByChangingLanes) {
   World w(map::BuildProceduralMap(testing::TwoLanes(200.0)), {Barrel(60.0, 1.75), Barrel(67.0, 1.75)});
   ASSERT_TRUE(w.planner.SetDestination({{150.0, 1.75, 0.0}}));
-  const PlanResult r = w.planner.Plan({10.0, 1.75, 0.0});
+  const PlanResult r = w.planner.Plan({10.0, 1.75, 0.0}, {1.0});
   w.ExpectPathValid(r);
   EXPECT_EQ(r.lane_changes, 2);
   EXPECT_GT(r.edges_in_collision, 0);
@@ -119,7 +119,7 @@ TEST(LatticePlanner, BothLanesBlockedIsNoPath) {
   barricade.width_m = 7.0;   // across the whole road
   World w(map::BuildProceduralMap(testing::TwoLanes(200.0)), {barricade});
   ASSERT_TRUE(w.planner.SetDestination({{150.0, 1.75, 0.0}}));
-  const PlanResult r = w.planner.Plan({10.0, 1.75, 0.0});
+  const PlanResult r = w.planner.Plan({10.0, 1.75, 0.0}, {1.0});
   EXPECT_EQ(r.status, PlanStatus::kNoPath) << r.message;
   EXPECT_TRUE(r.path.empty());
   EXPECT_GT(r.edges_in_collision, 0);
@@ -132,12 +132,12 @@ TEST(LatticePlanner, SolidLineKeepsTheCarBehindTheBarrel) {
               testing::Road(2, 200.0, {map::LineType::kRoadEdge, map::LineType::kSolid, map::LineType::kRoadEdge})),
           {Barrel(60.0, 1.75)});
   ASSERT_TRUE(w.planner.SetDestination({{150.0, 1.75, 0.0}}));
-  const PlanResult r = w.planner.Plan({10.0, 1.75, 0.0});
+  const PlanResult r = w.planner.Plan({10.0, 1.75, 0.0}, {1.0});
   EXPECT_EQ(r.status, PlanStatus::kNoPath);
   EXPECT_NE(r.message.find("blocked by barrel"), std::string::npos) << r.message;
   // A goal behind the start: not reachable in the lane graph, whatever the obstacles.
   ASSERT_TRUE(w.planner.SetDestination({{5.0, 1.75, 0.0}}));
-  const PlanResult behind = w.planner.Plan({10.0, 1.75, 0.0});
+  const PlanResult behind = w.planner.Plan({10.0, 1.75, 0.0}, {1.0});
   EXPECT_EQ(behind.status, PlanStatus::kNoPath);
   EXPECT_NE(behind.message.find("not reachable in the lane graph"), std::string::npos) << behind.message;
 }
@@ -147,23 +147,21 @@ TEST(LatticePlanner, InvalidStartAndGoal) {
   std::string message;
   EXPECT_FALSE(w.planner.SetDestination({{60.0, 30.0, 0.0}}, &message));   // far off the road
   EXPECT_NE(message.find("no map point"), std::string::npos);
-  EXPECT_EQ(w.planner.Plan({10.0, 1.75, 0.0}).status, PlanStatus::kInvalidGoal);
+  EXPECT_EQ(w.planner.Plan({10.0, 1.75, 0.0}, {1.0}).status, PlanStatus::kInvalidGoal);
   EXPECT_FALSE(w.planner.SetDestination({{100.0, 1.75, M_PI}}));   // against the lane
   EXPECT_FALSE(w.planner.SetDestination({{28.0, 1.75, 0.0}}));     // in the barrel
   ASSERT_TRUE(w.planner.SetDestination({{100.0, 1.75, 0.0}}));
-  const PlanResult off = w.planner.Plan({10.0, 30.0, 0.0});   // off the road
+  const PlanResult off = w.planner.Plan({10.0, 30.0, 0.0}, {1.0});   // off the road
   EXPECT_EQ(off.status, PlanStatus::kInvalidStart);
   EXPECT_NE(off.message.find("the nearest lattice node is"), std::string::npos) << off.message;
-  EXPECT_EQ(w.planner.Plan({29.0, 1.75, 0.0}).status, PlanStatus::kInvalidStart);   // in the barrel
-  EXPECT_EQ(w.planner.Plan({10.0, 1.75, M_PI}).status, PlanStatus::kInvalidStart);  // facing backwards
+  EXPECT_EQ(w.planner.Plan({29.0, 1.75, 0.0}, {1.0}).status, PlanStatus::kInvalidStart);   // in the barrel
+  EXPECT_EQ(w.planner.Plan({10.0, 1.75, M_PI}, {1.0}).status, PlanStatus::kInvalidStart);  // facing backwards
 }
 
 TEST(LatticePlanner, TimeBudgetEndsInTimeout) {
-  LatticePlannerConfig config;
-  config.time_budget_s = 1e-9;
-  World w(map::BuildProceduralMap(testing::TwoLanes(120.0)), {}, config);
+  World w(map::BuildProceduralMap(testing::TwoLanes(120.0)));
   ASSERT_TRUE(w.planner.SetDestination({{100.0, 1.75, 0.0}}));
-  const PlanResult r = w.planner.Plan({10.0, 1.75, 0.0});
+  const PlanResult r = w.planner.Plan({10.0, 1.75, 0.0}, {1e-9});
   EXPECT_EQ(r.status, PlanStatus::kTimeout);
   EXPECT_TRUE(r.path.empty());
 }
@@ -171,9 +169,9 @@ TEST(LatticePlanner, TimeBudgetEndsInTimeout) {
 TEST(LatticePlanner, TreeIsReusedAndPlansAreDeterministic) {
   World w(map::BuildProceduralMap(testing::TwoLanes(200.0)), {Barrel(60.0, 1.75)});
   ASSERT_TRUE(w.planner.SetDestination({{150.0, 1.75, 0.0}}));
-  const PlanResult a = w.planner.Plan({10.0, 1.75, 0.0});
-  const PlanResult b = w.planner.Plan({10.0, 1.75, 0.0});
-  const PlanResult c = w.planner.Plan({20.0, 5.25, 0.0});   // another start, same tree
+  const PlanResult a = w.planner.Plan({10.0, 1.75, 0.0}, {1.0});
+  const PlanResult b = w.planner.Plan({10.0, 1.75, 0.0}, {1.0});
+  const PlanResult c = w.planner.Plan({20.0, 5.25, 0.0}, {1.0});   // another start, same tree
   ASSERT_TRUE(a.IsSolutionUsable());
   ASSERT_EQ(a.path.size(), b.path.size());
   for (std::size_t i = 0; i < a.path.size(); ++i) {
@@ -218,7 +216,7 @@ TEST(LatticePlanner, PlansAcrossKarlsruheBetweenLaneletsFarApartByRoad) {
   const map::Lane& gl = w.map.lanes[goal_lane];
   const map::Lane& sl = w.map.lanes[start_lane];
   const Pose2 start = w.map.point(start_lane, sl.num_points / 2).pose;
-  const PlanResult r = w.planner.Plan(start);
+  const PlanResult r = w.planner.Plan(start, {1.0});
   w.ExpectPathValid(r, false);
   RecordProperty("start", sl.source_id);
   RecordProperty("goal", gl.source_id);

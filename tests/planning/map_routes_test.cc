@@ -32,7 +32,7 @@ struct MapWorld {
   MapWorld(const std::string& file, const map::Lanelet2Options& options)
       : map(map::LoadLanelet2Map(config::ReadTextFile(file), file, options)), index(map), checker(vehicle, {}) {
     stack = config::LoadControllerConfig(std::string(AUTOPATH_SOURCE_DIR) + "/controllers/autopath.yaml").corridor_mpc;
-    graph = BuildLattice(map, vehicle, stack.lattice);
+    graph = BuildLattice(map, vehicle, stack.planning.lattice);
   }
   VehicleParams vehicle;
   control::MpcStackConfig stack;
@@ -84,12 +84,13 @@ void ExpectEveryRoutePlans(const char* name, const std::string& file, const map:
   double road_m = 0.0, max_curvature = 0.0;
   for (const MapRoute& route : routes) {
     const Destination goal{route.goal(w.map)};
-    LatticePlanner lattice(w.graph, w.index, w.checker, w.vehicle, w.stack.lattice, w.stack.lattice_planner);
+    LatticePlanner lattice(w.graph, w.index, w.checker, w.vehicle, w.stack.planning.lattice, {});
     ASSERT_TRUE(lattice.SetDestination(goal)) << testing::Describe(w.map, route);
-    const PlanResult lr = lattice.Plan(route.start(w.map));
-    HybridPlanner hybrid(w.graph, w.index, w.checker, w.vehicle, w.stack.lattice, w.stack.hybrid_planner);
+    const PlanResult lr = lattice.Plan(route.start(w.map), {1.0});
+    const planning::PlannerSpec& spec = w.stack.planning.planner;
+    HybridPlanner hybrid(w.graph, w.index, w.checker, w.vehicle, w.stack.planning.lattice, spec.hybrid);
     ASSERT_TRUE(hybrid.SetDestination(goal)) << testing::Describe(w.map, route);
-    const HybridPlanResult hr = hybrid.Plan(route.start(w.map));
+    const PlanResult hr = hybrid.Plan(route.start(w.map), spec.Budget());
     max_curvature = std::max({max_curvature, ExpectRoutePlanned(w, route, lr, "lattice", &tight),
                               ExpectRoutePlanned(w, route, hr, "hybrid", &tight)});
     lattice_found += lr.IsSolutionUsable();

@@ -22,7 +22,7 @@ PlanResult PlanScenario(const std::string& name) {
   LatticePlanner planner(graph, index, checker, vehicle, lattice, {});
   std::string message;
   EXPECT_TRUE(planner.SetDestination(DestinationOf(s.goal), &message)) << message;
-  PlanResult r = planner.Plan(s.start);
+  PlanResult r = planner.Plan(s.start, {1.0});
   for (const PathPoint& p : r.path) EXPECT_TRUE(checker.IsPoseFree(p.pose));
   return r;
 }

@@ -165,7 +165,7 @@ TEST(ParkPlanning, TheLatticeParksInSlot3FromTheLaneBeforeTheLot) {
   EXPECT_LT(planner.reverse_tree().cost_to_go(c.map.lanes[1].first_point), ReverseTree::kInfinity);
 
   const Pose2 start = c.map.point(0, 95).pose;   // on the near lane, about 30 m before the slot
-  const PlanResult r = planner.Plan(start);
+  const PlanResult r = planner.Plan(start, {1.0});
   ASSERT_EQ(r.status, PlanStatus::kFound) << r.message;
   EXPECT_EQ(r.lane_changes, 1);
   const Pose2& end = r.path.back().pose;
@@ -179,7 +179,7 @@ TEST(ParkPlanning, TheLatticeParksInSlot3FromTheLaneBeforeTheLot) {
   // Park edges are checked for collision as every edge: a barrel at the slot's mouth blocks them.
   const Vec2 mouth = c.map.parking_lots[0].slots[3].pose.Transform(-2.0, 0.0);
   c.checker.SetObstacles({autopath::testing::MakeBarrel(mouth.x(), mouth.y())});
-  const PlanResult blocked = planner.Plan(start);
+  const PlanResult blocked = planner.Plan(start, {1.0});
   EXPECT_EQ(blocked.status, PlanStatus::kNoPath) << blocked.message;
   EXPECT_GE(blocked.edges_in_collision, 1);
 }
@@ -190,7 +190,7 @@ TEST(ParkPlanning, BadParkingGoalsSayWhy) {
   auto why = [&](Destination d) {
     std::string message;
     EXPECT_FALSE(planner.SetDestination(d, &message));
-    EXPECT_EQ(planner.Plan(c.s.start).status, PlanStatus::kInvalidGoal);
+    EXPECT_EQ(planner.Plan(c.s.start, {1.0}).status, PlanStatus::kInvalidGoal);
     return message;
   };
   Destination d = DestinationOf(c.s.goal);
@@ -224,18 +224,17 @@ TEST(ParkPlanning, TheHybridPlannerDrivesTheCourseWhereTheLatticeFails) {
   c.checker.SetObstacles(c.s.obstacles);
   LatticePlanner lattice(c.graph, c.index, c.checker, c.vehicle, c.lattice, {});
   ASSERT_TRUE(lattice.SetDestination(DestinationOf(c.s.goal)));
-  const PlanResult baseline = lattice.Plan(c.s.start);
+  const PlanResult baseline = lattice.Plan(c.s.start, {1.0});
   EXPECT_EQ(baseline.status, PlanStatus::kNoPath) << baseline.message;
 
   HybridPlannerConfig config;
   config.stop_rule = HybridPlannerConfig::StopRule::kFirstSolution;
-  config.time_budget_s = 30.0;
   config.max_batches = 40;
   config.seed = c.s.seed;
   HybridPlanner hybrid(c.graph, c.index, c.checker, c.vehicle, c.lattice, config);
   std::string message;
   ASSERT_TRUE(hybrid.SetDestination(DestinationOf(c.s.goal), &message)) << message;
-  const HybridPlanResult r = hybrid.Plan(c.s.start);
+  const PlanResult r = hybrid.Plan(c.s.start, {30.0});
   ASSERT_EQ(r.status, PlanStatus::kFound) << r.message;
   EXPECT_GT(r.samples_added, 0);
   EXPECT_NEAR(r.path.back().pose.x_m, c.s.goal.pose.x_m, 0.01);

@@ -50,7 +50,7 @@ constexpr double kRoadWidth = 7.0;
 // The planner's safety margin on either side of the footprint (controllers/autopath.yaml).
 double PlannerMargin() {
   return config::LoadControllerConfig(std::string(AUTOPATH_SOURCE_DIR) + "/controllers/" + kStack + ".yaml")
-      .corridor_mpc.collision.safety_margin_m;
+      .corridor_mpc.planning.collision.safety_margin_m;
 }
 
 // testing::StraightRoad with the obstructions' road: narrow_gap.yaml's speed limit and sensor, the goal

@@ -54,8 +54,8 @@ TEST(ClosedLoop, LaneFollowerDrivesTheDemoRoadOnMujoco) {
   ExpectWithinTableII(m);
 }
 
-TEST(ClosedLoop, LatticeTrackerChangesLanesAroundScenarioAItemsOnMujoco) {
-  const RunMetrics m = RunScenario("paper_a", "lattice_tracker", true);
+TEST(ClosedLoop, LatticePursuitChangesLanesAroundScenarioAItemsOnMujoco) {
+  const RunMetrics m = RunScenario("paper_a", "lattice_pursuit", true);
   EXPECT_TRUE(m.success()) << m.end_reason;
   EXPECT_EQ(m.collisions, 0);
   // The planning margin on the footprint, kept while tracking; the clearance is the body's, which may
@@ -64,8 +64,8 @@ TEST(ClosedLoop, LatticeTrackerChangesLanesAroundScenarioAItemsOnMujoco) {
   ExpectWithinTableII(m);
 }
 
-TEST(ClosedLoop, LatticeTrackerOnTheBicyclePlant) {
-  const RunMetrics m = RunScenario("paper_a", "lattice_tracker", false);
+TEST(ClosedLoop, LatticePursuitOnTheBicyclePlant) {
+  const RunMetrics m = RunScenario("paper_a", "lattice_pursuit", false);
   EXPECT_TRUE(m.success()) << m.end_reason;
   ExpectWithinTableII(m);
 }
@@ -113,9 +113,9 @@ TEST(ClosedLoop, AutopathStackParksInTheInCarCoursesSlot3OnMujoco) {
   for (int k = 0; k < static_cast<int>(slots.size()); ++k) EXPECT_EQ(map::InSlot(slots[k], rear_axle), k == 3) << k;
 }
 
-TEST(ClosedLoop, LatticeTrackerStopsInFrontOfScenarioBsBlockedRoad) {
+TEST(ClosedLoop, LatticePursuitStopsInFrontOfScenarioBsBlockedRoad) {
   // No lattice path passes the 2 m gap: the stack must stop before the obstructions, not hit them.
-  const RunMetrics m = RunScenario("paper_b", "lattice_tracker", true);
+  const RunMetrics m = RunScenario("paper_b", "lattice_pursuit", true);
   EXPECT_FALSE(m.reached_goal);
   EXPECT_EQ(m.collisions, 0);
   EXPECT_EQ(m.end_reason.rfind("stopped: controller failed:", 0), 0u) << m.end_reason;

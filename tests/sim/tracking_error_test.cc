@@ -95,7 +95,7 @@ TEST_P(TrackingError, TheTrackedBodyDepartsFromThePlannedFootprintAsMeasured) {
               "max %.3f m within 1 m of an obstacle; min clearance %.3f m (planner margin %.2f m, MPC margin %.2f m)\n",
               GetParam(), departure.Quantile(0.5), departure.Quantile(0.95), departure.Quantile(1.0),
               departure.ticks_m.size(), departure.near_obstacle_m, r.metrics.min_obstacle_distance_m,
-              cc.corridor_mpc.collision.safety_margin_m, cc.corridor_mpc.mpc.margin_m);
+              cc.corridor_mpc.planning.collision.safety_margin_m, cc.corridor_mpc.mpc.margin_m);
   // Measured 0.00 to 0.29 (the course, parking) and 0.42 to 1.03 since the planner prefers a 0.4 m
   // margin (control/tiered_planner.h): its path keeps further from the barrels than the MPC's line.
   EXPECT_LE(departure.Quantile(0.5), 0.35);

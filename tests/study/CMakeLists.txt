@@ -1,1 +1,3 @@
 autopath_test(study_test SOURCES study_test.cc DEPS autopath::study autopath::sim autopath::config)
+# The studies as functions (issue 14, item 2): stand-in trial runners and Table I's planner runs.
+autopath_test(study_runs_test SOURCES study_runs_test.cc DEPS autopath::study_runs autopath::controller_config)
