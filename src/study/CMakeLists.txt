@@ -1,5 +1,5 @@
-# The paper's studies (sections IV-A and V): scenario perturbations, safety ranks and summaries. The
-# bench commands (src/cli/bench_studies.cc) run them through the closed-loop runner.
+# The studies' pieces: scenario perturbations, safety ranks and summaries. Below sim (its runs use the
+# perturbations).
 autopath_module(study
   SOURCES perturbation.cc statistics.cc
   PUBLIC_DEPS autopath::common autopath::scenario autopath::map)
