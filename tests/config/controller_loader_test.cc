@@ -47,11 +47,11 @@ InputError ErrorOf(const std::string& text) {
 class ControllerLoader : public ::testing::Test {
  protected:
   const std::string autopath_ = ReadTextFile(kDir + "autopath.yaml");
-  const std::string lattice_tracker_ = ReadTextFile(kDir + "lattice_tracker.yaml");
+  const std::string lattice_pursuit_ = ReadTextFile(kDir + "lattice_pursuit.yaml");
 };
 
 TEST_F(ControllerLoader, EveryShippedStackLoads) {
-  for (const char* name : {"autopath", "lattice", "lattice_tracker", "lane_follower"}) {
+  for (const char* name : {"autopath", "lattice", "lattice_pursuit", "lane_follower"}) {
     EXPECT_NO_THROW(LoadControllerConfig(kDir + name + ".yaml")) << name;
   }
 }
@@ -61,7 +61,7 @@ TEST_F(ControllerLoader, AnUnknownTypeNamesTheChoices) {
   EXPECT_EQ(e.file(), "stack.yaml");
   EXPECT_EQ(e.line(), LineOf(autopath_, "type: corridor_mpc"));
   EXPECT_EQ(e.key(), "type");
-  EXPECT_THAT(e.message(), HasSubstr("must be one of {corridor_mpc, lane_follower, lattice_tracker}"));
+  EXPECT_THAT(e.message(), HasSubstr("must be one of {corridor_mpc, lane_follower, lattice_pursuit}"));
 }
 
 TEST_F(ControllerLoader, MissingAndUnknownKeysAreRefusedWhereTheyAre) {
@@ -111,9 +111,9 @@ TEST_F(ControllerLoader, AnOutOfRangeValueIsReportedAtItsKeyByTheConfigsOwnRule)
 
 TEST_F(ControllerLoader, RulesBetweenFieldsAreReportedAtTheFieldThatBreaksThem) {
   // The tracker's stopping deceleration may not exceed its braking limit.
-  const InputError stop = ErrorOf(Replace(lattice_tracker_, "    stop_decel_mps2: 1.2", "    stop_decel_mps2: 2.9"));
-  EXPECT_EQ(stop.key(), "lattice_tracker.tracker.stop_decel_mps2");
-  EXPECT_EQ(stop.line(), LineOf(lattice_tracker_, "    stop_decel_mps2: 1.2"));
+  const InputError stop = ErrorOf(Replace(lattice_pursuit_, "    stop_decel_mps2: 1.2", "    stop_decel_mps2: 2.9"));
+  EXPECT_EQ(stop.key(), "lattice_pursuit.tracker.stop_decel_mps2");
+  EXPECT_EQ(stop.line(), LineOf(lattice_pursuit_, "    stop_decel_mps2: 1.2"));
   EXPECT_THAT(stop.message(), HasSubstr("in (0, 2.5]"));
   // The command's latency is at most one control period (50 ms at 20 Hz).
   const InputError latency = ErrorOf(Replace(autopath_, "fixed_s: 0.02}", "fixed_s: 0.08}"));
