@@ -167,10 +167,7 @@ PathSupervisor::Update PathSupervisor::Step(double t_s, const plant::Measurement
   Update u;
   taken_latency_s_.reset();
   // A plan in flight did not know of an obstacle seen now: it is replanned for once the worker is free.
-  if (std::string change = Remember(t_s, m.pose, perceived); !change.empty()) {
-    pending_new_obstacle_ = true;
-    obstacle_change_ = std::move(change);
-  }
+  if (std::string change = Remember(t_s, m.pose, perceived); !change.empty()) pending_obstacle_change_ = std::move(change);
   TakeDueResult(t_s, m.pose.position(), &u);
   const bool interval_passed = t_s - last_plan_t_s_ >= config_.min_replan_interval_s;
   const auto [distance, nearest] = path_.empty() ? std::pair<double, int>{0.0, 0} : Nearest(m.pose.position());
@@ -178,16 +175,16 @@ PathSupervisor::Update PathSupervisor::Step(double t_s, const plant::Measurement
   std::string why;
   if (path_.empty()) {
     if (plans_ == 0) why = "first plan";
-    else if (interval_passed || pending_new_obstacle_) why = "no path yet";
-  } else if (pending_new_obstacle_) {
-    why = obstacle_change_;
+    else if (interval_passed || !pending_obstacle_change_.empty()) why = "no path yet";
+  } else if (!pending_obstacle_change_.empty()) {
+    why = pending_obstacle_change_;
   } else if (strayed && interval_passed) {
     why = "strayed " + std::to_string(distance) + " m from the path";
   }
   if (!why.empty() && !worker_.busy()) {
-    request_ = {why, pending_new_obstacle_, nearest, ReplanStart(m, nearest, strayed)};
+    request_ = {why, !pending_obstacle_change_.empty(), nearest, ReplanStart(m, nearest, strayed)};
     worker_.Submit(t_s, request_.start.pose, known_list_);
-    pending_new_obstacle_ = false;
+    pending_obstacle_change_.clear();
     ++plans_;
     last_plan_t_s_ = t_s;
     TakeDueResult(t_s, m.pose.position(), &u);   // due at once with no latency

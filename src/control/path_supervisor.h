@@ -144,9 +144,9 @@ class PathSupervisor {
   int plans_ = 0;
   std::optional<double> taken_latency_s_;
   Request request_;                  // the plan in flight, if worker_.busy()
-  std::string pending_why_;          // a reason to replan that came while one was in flight
-  bool pending_new_obstacle_ = false;
-  std::string obstacle_change_;      // why the obstacles changed, for the replan's message
+  // Why the remembered obstacles changed since the last plan was asked for ("" if they did not): a
+  // plan in flight did not know of it, so it is replanned for once the worker is free.
+  std::string pending_obstacle_change_;
   PlannerWorker worker_;             // last: its thread stops before the state above goes
 };
 

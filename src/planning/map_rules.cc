@@ -42,9 +42,8 @@ bool MapRules::IsLaneChange(int from, int to) const {
 }
 
 bool MapRules::CanEnter(int from, int to) const {
-  if (from == to) return true;
+  if (!IsLaneChange(from, to)) return true;
   const map::Lane& a = index_->map().lanes[from];
-  if (Contains(a.successors, to) || Contains(a.predecessors, to)) return true;
   return (a.left_neighbour.lane == to && a.left.lane_change_allowed) ||
          (a.right_neighbour.lane == to && a.right.lane_change_allowed);
 }
