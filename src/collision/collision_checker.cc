@@ -10,16 +10,8 @@
 namespace autopath::collision {
 
 bool CollisionConfig::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& m) {
-    return InvalidConfig(error, m);
-  };
-  if (!(safety_margin_m >= 0.0 && safety_margin_m < 5.0)) {
-    return fail("CollisionConfig::safety_margin_m = " + std::to_string(safety_margin_m) + ". Violated constraint: 0 <= x < 5");
-  }
-  if (!(edge_resolution_m > 0.0 && edge_resolution_m <= 2.0)) {
-    return fail("CollisionConfig::edge_resolution_m = " + std::to_string(edge_resolution_m) + ". Violated constraint: 0 < x <= 2");
-  }
-  return true;
+  return InRange(error, "CollisionConfig", "safety_margin_m", safety_margin_m, Range{0.0, 5.0, false, true}) &&
+         InRange(error, "CollisionConfig", "edge_resolution_m", edge_resolution_m, Range::OpenClosed(0.0, 2.0));
 }
 
 CollisionChecker::CollisionChecker(const VehicleParams& vehicle, const CollisionConfig& config)

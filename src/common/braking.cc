@@ -32,12 +32,8 @@ bool Advance(double& v, double& d, double a, double jerk, double t) {
 }  // namespace
 
 bool BrakeLimits::IsValid(std::string* error) const {
-  const auto fail = [error](const std::string& what) {
-    return InvalidConfig(error, "BrakeLimits::" + what);
-  };
-  if (!(decel_mps2 > 0.0)) return fail("decel_mps2 = " + std::to_string(decel_mps2) + ". Violated constraint: x > 0");
-  if (!(jerk_mps3 > 0.0)) return fail("jerk_mps3 = " + std::to_string(jerk_mps3) + ". Violated constraint: x > 0");
-  return true;
+  return InRange(error, "BrakeLimits", "decel_mps2", decel_mps2, Range::Positive()) &&
+         InRange(error, "BrakeLimits", "jerk_mps3", jerk_mps3, Range::Positive());
 }
 
 double BrakingDistance(double v_mps, double accel_mps2, const BrakeLimits& brake, double release_jerk_mps3) {

@@ -31,7 +31,8 @@ bool InvalidConfig(std::string* error, std::string_view type, std::string_view f
 
 bool InRange(std::string* error, std::string_view type, std::string_view field, double value, const Range& range) {
   if (std::isfinite(value) && range.Contains(value)) return true;
-  return InvalidConfig(error, type, field, value, range.Describe());
+  const std::string rule = range.Describe();
+  return InvalidConfig(error, type, field, value, std::isfinite(value) || rule == "finite" ? rule : "finite and " + rule);
 }
 
 std::string InvalidField(std::string_view message) {

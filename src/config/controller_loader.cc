@@ -41,16 +41,14 @@ planning::LatticeConfig ReadLattice(YamlMap m) {
   return c;
 }
 
-// LatticePlannerConfig's and HybridPlannerConfig's IsValid do not hold these ranges yet (issue 14,
-// item 4); the file's ranges stay here, and IsValid runs after them.
 // A lattice planner section; its time_budget_s is the spec's budget.
 planning::PlannerSpec ReadPlanner(YamlMap m) {
   planning::PlannerSpec spec;
   spec.kind = planning::PlannerKind::kLattice;
   planning::LatticePlannerConfig& c = spec.lattice;
-  spec.time_budget_s = m.GetDouble("time_budget_s", Range{0.0, 60.0, true, false});
-  c.connect_radius_m = m.GetDouble("connect_radius_m", Range{0.0, 100.0, true, false});
-  c.connect_max_heading_rad = m.GetDouble("connect_max_heading_rad", Range{0.0, M_PI, true, false});
+  spec.time_budget_s = m.GetDouble("time_budget_s");
+  c.connect_radius_m = m.GetDouble("connect_radius_m");
+  c.connect_max_heading_rad = m.GetDouble("connect_max_heading_rad");
   m.Finish();
   CheckValid(spec, m);
   return spec;
@@ -90,7 +88,7 @@ control::CommandLatency ReadCommandLatency(YamlMap m) {
   control::CommandLatency c;
   c.mode = m.GetEnum("mode", std::map<std::string, Mode>{
                                  {"zero", Mode::kZero}, {"fixed", Mode::kFixed}, {"measured", Mode::kMeasured}});
-  if (c.mode == Mode::kFixed) c.fixed_s = m.GetDouble("fixed_s", Range::Closed(0.0, 1.0));
+  if (c.mode == Mode::kFixed) c.fixed_s = m.GetDouble("fixed_s");
   m.Finish();
   return c;
 }
@@ -144,22 +142,22 @@ planning::PlannerSpec ReadHybridPlanner(YamlMap m) {
   planning::PlannerSpec spec;
   spec.kind = planning::PlannerKind::kHybrid;
   planning::HybridPlannerConfig& c = spec.hybrid;
-  spec.time_budget_s = m.GetDouble("time_budget_s", Range{0.0, 60.0, true, false});
+  spec.time_budget_s = m.GetDouble("time_budget_s");
   c.stop_rule = m.GetEnum("stop_rule", std::map<std::string, planning::HybridPlannerConfig::StopRule>{
                                            {"budget", planning::HybridPlannerConfig::StopRule::kBudget},
                                            {"first_solution", planning::HybridPlannerConfig::StopRule::kFirstSolution},
                                            {"no_improvement", planning::HybridPlannerConfig::StopRule::kNoImprovement}});
-  c.no_improvement_s = m.GetDouble("no_improvement_s", Range{0.0, 60.0, true, false});
-  c.lattice_preference = m.GetDoubleOr("lattice_preference", c.lattice_preference, Range{0.0, 0.5, false, true});
-  c.connect_radius_m = m.GetDouble("connect_radius_m", Range{0.0, 100.0, true, false});
-  c.connect_max_heading_rad = m.GetDouble("connect_max_heading_rad", Range{0.0, M_PI, true, false});
-  c.sample_radius_m = m.GetDouble("sample_radius_m", Range{0.0, 100.0, true, false});
-  c.sample_max_heading_rad = m.GetDouble("sample_max_heading_rad", Range{0.0, M_PI, true, false});
-  c.max_connections = m.GetInt("max_connections", Range::Closed(1, 1000));
-  c.samples_per_batch = m.GetInt("samples_per_batch", Range::Closed(1, 100000));
-  c.uniform_share = m.GetDouble("uniform_share", Range::Closed(0.0, 1.0));
-  c.max_batches = m.GetInt("max_batches", Range::Closed(0, 100000));
-  c.max_samples = m.GetInt("max_samples", Range::Closed(1, 10000000));
+  c.no_improvement_s = m.GetDouble("no_improvement_s");
+  c.lattice_preference = m.GetDoubleOr("lattice_preference", c.lattice_preference);
+  c.connect_radius_m = m.GetDouble("connect_radius_m");
+  c.connect_max_heading_rad = m.GetDouble("connect_max_heading_rad");
+  c.sample_radius_m = m.GetDouble("sample_radius_m");
+  c.sample_max_heading_rad = m.GetDouble("sample_max_heading_rad");
+  c.max_connections = m.GetInt("max_connections");
+  c.samples_per_batch = m.GetInt("samples_per_batch");
+  c.uniform_share = m.GetDouble("uniform_share");
+  c.max_batches = m.GetInt("max_batches");
+  c.max_samples = m.GetInt("max_samples");
   c.sampler = ReadSampler(m.Child("sampler"));
   m.Finish();
   CheckValid(spec, m);
@@ -192,16 +190,13 @@ control::ControllerConfig LoadControllerConfigFromString(const std::string& text
                                     {"lane_follower", control::ControllerConfig::Type::kLaneFollower},
                                     {"lattice_pursuit", control::ControllerConfig::Type::kLatticePursuit},
                                     {"corridor_mpc", control::ControllerConfig::Type::kCorridorMpc}});
-  c.rate_hz = root.GetDouble("rate_hz", Range::Closed(1.0, 200.0));
+  c.rate_hz = root.GetDouble("rate_hz");
   c.command_latency = ReadCommandLatency(root.Child("command_latency"));
-  if (c.command_latency.fixed_s > 1.0 / c.rate_hz) {
-    root.Fail("command_latency", "fixed_s must not exceed the control period (1 / rate_hz)");
-  }
   switch (c.type) {
     case control::ControllerConfig::Type::kLaneFollower: {
       YamlMap lf = root.Child("lane_follower");
       c.lane_follower.tracker = ReadTracker(lf.Child("tracker"));
-      c.lane_follower.max_start_offset_m = lf.GetDouble("max_start_offset_m", Range{0.0, 20.0, true, false});
+      c.lane_follower.max_start_offset_m = lf.GetDouble("max_start_offset_m");
       lf.Finish();
       break;
     }
@@ -212,7 +207,7 @@ control::ControllerConfig LoadControllerConfigFromString(const std::string& text
       t.planning.lattice = ReadLattice(lt.Child("lattice"));
       t.planning.planner = ReadPlanner(lt.Child("planner"));
       t.planning.collision = ReadCollision(lt.Child("collision"));
-      t.planning.preferred_margin_m = lt.GetDoubleOr("preferred_margin_m", 0.0, Range::Closed(0.0, 2.0));
+      t.planning.preferred_margin_m = lt.GetDoubleOr("preferred_margin_m", 0.0);
       t.planning.supervisor = ReadSupervisor(lt.Child("supervisor"));
       t.governor = ReadGovernor(lt.Child("stop_governor"));
       lt.Finish();
@@ -228,19 +223,20 @@ control::ControllerConfig LoadControllerConfigFromString(const std::string& text
       t.planning.planner = planner == planning::PlannerKind::kLattice ? ReadPlanner(cm.Child("lattice_planner"))
                                                                       : ReadHybridPlanner(cm.Child("hybrid_planner"));
       t.planning.collision = ReadCollision(cm.Child("collision"));
-      t.planning.preferred_margin_m = cm.GetDoubleOr("preferred_margin_m", 0.0, Range::Closed(0.0, 2.0));
+      t.planning.preferred_margin_m = cm.GetDoubleOr("preferred_margin_m", 0.0);
       t.planning.supervisor = ReadSupervisor(cm.Child("supervisor"));
       t.corridor = ReadCorridorConfig(cm.Child("corridor"));
       t.mpc = ReadMpcConfig(cm.Child("mpc"), VehicleParams{});
       t.speed = ReadSpeedProfile(cm.Child("speed"));
       t.governor = ReadGovernor(cm.Child("stop_governor"));
       t.fallback_tracker = ReadTracker(cm.Child("fallback_tracker"));
-      t.mpc_failure_grace_s = cm.GetDouble("mpc_failure_grace_s", Range::Closed(0.0, 10.0));
+      t.mpc_failure_grace_s = cm.GetDouble("mpc_failure_grace_s");
       cm.Finish();
       break;
     }
   }
   root.Finish();
+  CheckValid(c, root);
   return c;
 }
 

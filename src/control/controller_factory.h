@@ -21,6 +21,11 @@ struct ControllerConfig {
   LaneFollowerConfig lane_follower;    // when type == kLaneFollower
   LatticePursuitStackConfig lattice_pursuit;  // when type == kLatticePursuit
   MpcStackConfig corridor_mpc;         // when type == kCorridorMpc
+
+  // The rules on this level's own fields (the rate, the command latency within one control period,
+  // the active stack's start offset, preferred margin and MPC failure grace), each named by its key
+  // path ("command_latency.fixed_s"); the sections' own configs hold theirs.
+  bool IsValid(std::string* error) const;
 };
 
 std::unique_ptr<Controller> MakeController(const ControllerConfig& config);

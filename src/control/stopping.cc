@@ -21,17 +21,14 @@ const StopConfig& Checked(const StopConfig& config, double period_s) {
 }  // namespace
 
 bool StopConfig::IsValid(std::string* error) const {
-  const auto fail = [error](const std::string& what) {
-    return InvalidConfig(error, "StopConfig::" + what);
+  const auto fail = [error](const char* field, double value, const char* rule) {
+    return InvalidConfig(error, "StopConfig", field, value, rule);
   };
   if (!comfort.IsValid(error) || !emergency.IsValid(error) || !collision.IsValid(error)) return false;
-  if (emergency.decel_mps2 < comfort.decel_mps2) return fail("emergency.decel_mps2 = " + std::to_string(emergency.decel_mps2) + ". Violated constraint: x >= comfort.decel_mps2");
-  if (emergency.jerk_mps3 < comfort.jerk_mps3) return fail("emergency.jerk_mps3 = " + std::to_string(emergency.jerk_mps3) + ". Violated constraint: x >= comfort.jerk_mps3");
-  if (!(min_decel_mps2 > 0.0) || min_decel_mps2 > comfort.decel_mps2) {
-    return fail("min_decel_mps2 = " + std::to_string(min_decel_mps2) + ". Violated constraint: 0 < x <= comfort.decel_mps2");
-  }
-  if (!(margin_m >= 0.0)) return fail("margin_m = " + std::to_string(margin_m) + ". Violated constraint: x >= 0");
-  return true;
+  if (emergency.decel_mps2 < comfort.decel_mps2) return fail("emergency.decel_mps2", emergency.decel_mps2, ">= comfort.decel_mps2");
+  if (emergency.jerk_mps3 < comfort.jerk_mps3) return fail("emergency.jerk_mps3", emergency.jerk_mps3, ">= comfort.jerk_mps3");
+  if (!InRange(error, "StopConfig", "min_decel_mps2", min_decel_mps2, Range::OpenClosed(0.0, comfort.decel_mps2))) return false;
+  return InRange(error, "StopConfig", "margin_m", margin_m, Range::NonNegative());
 }
 
 ControlledStop::ControlledStop(const StopConfig& config, const VehicleParams& vehicle, double period_s,

@@ -4,6 +4,8 @@
 #include <string>
 #include <utility>
 
+#include "common/invalid_config.h"
+
 namespace autopath::control {
 
 TieredPlanner::TieredPlanner(const VehicleParams& vehicle, const collision::CollisionConfig& collision,
@@ -11,9 +13,8 @@ TieredPlanner::TieredPlanner(const VehicleParams& vehicle, const collision::Coll
     : condition_(std::move(condition)) {
   std::string error;
   if (!condition_.IsValid(&error)) throw std::invalid_argument("TieredPlanner: " + error);
-  if (!(preferred_margin_m >= 0.0)) {
-    throw std::invalid_argument("TieredPlanner: preferred_margin_m = " + std::to_string(preferred_margin_m) +
-                                ". Violated constraint: x >= 0");
+  if (!InRange(&error, "TieredPlanner", "preferred_margin_m", preferred_margin_m, Range::NonNegative())) {
+    throw std::invalid_argument(error);
   }
   std::vector<double> margins;
   if (preferred_margin_m > collision.safety_margin_m) margins.push_back(preferred_margin_m);

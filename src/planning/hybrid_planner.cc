@@ -63,34 +63,26 @@ struct HybridPlanner::PlanState {
   bool OutOfTime() const { return Elapsed() > condition->budget_s; }
 };
 
+// The ranges controllers/*.yaml is held to (config/controller_loader.cc reads the section through this).
 bool HybridPlannerConfig::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& m) {
-    return InvalidConfig(error, "HybridPlannerConfig::" + m);
+  auto in = [&](const char* field, double value, const Range& range) {
+    return InRange(error, "HybridPlannerConfig", field, value, range);
   };
-  auto num = [](double v) { return FormatFigure(v); };
-  if (!(no_improvement_s > 0.0)) return fail("no_improvement_s = " + num(no_improvement_s) + ". Violated constraint: x > 0");
-  if (!(lattice_preference >= 0.0 && lattice_preference < 0.5)) {
-    return fail("lattice_preference = " + num(lattice_preference) + ". Violated constraint: 0 <= x < 0.5");
-  }
-  if (!(connect_radius_m > 0.0)) return fail("connect_radius_m = " + num(connect_radius_m) + ". Violated constraint: x > 0");
-  if (!(connect_max_heading_rad > 0.0 && connect_max_heading_rad < M_PI_2)) {
-    return fail("connect_max_heading_rad = " + num(connect_max_heading_rad) + ". Violated constraint: 0 < x < pi/2");
-  }
-  if (!(sample_radius_m > 0.0)) return fail("sample_radius_m = " + num(sample_radius_m) + ". Violated constraint: x > 0");
-  if (!(sample_max_heading_rad > 0.0 && sample_max_heading_rad < M_PI_2)) {
-    return fail("sample_max_heading_rad = " + num(sample_max_heading_rad) + ". Violated constraint: 0 < x < pi/2");
-  }
-  if (max_connections < 1) return fail("max_connections = " + std::to_string(max_connections) + ". Violated constraint: x >= 1");
-  if (samples_per_batch < 1) return fail("samples_per_batch = " + std::to_string(samples_per_batch) + ". Violated constraint: x >= 1");
-  if (!(uniform_share >= 0.0 && uniform_share <= 1.0)) return fail("uniform_share = " + num(uniform_share) + ". Violated constraint: 0 <= x <= 1");
-  if (max_batches < 0) return fail("max_batches = " + std::to_string(max_batches) + ". Violated constraint: x >= 0");
-  if (max_samples < 0) return fail("max_samples = " + std::to_string(max_samples) + ". Violated constraint: x >= 0");
-  std::string sampler_error;
-  if (!sampler.IsValid(&sampler_error)) {
-    if (error) *error = sampler_error;
+  const Range radius = Range::OpenClosed(0.0, 100.0), heading{0.0, M_PI_2, true, true};
+  if (!in("no_improvement_s", no_improvement_s, Range::OpenClosed(0.0, 60.0)) ||
+      !in("lattice_preference", lattice_preference, Range{0.0, 0.5, false, true}) ||
+      !in("connect_radius_m", connect_radius_m, radius) ||
+      !in("connect_max_heading_rad", connect_max_heading_rad, heading) ||
+      !in("sample_radius_m", sample_radius_m, radius) ||
+      !in("sample_max_heading_rad", sample_max_heading_rad, heading) ||
+      !in("max_connections", max_connections, Range::Closed(1, 1000)) ||
+      !in("samples_per_batch", samples_per_batch, Range::Closed(1, 100000)) ||
+      !in("uniform_share", uniform_share, Range::Closed(0.0, 1.0)) ||
+      !in("max_batches", max_batches, Range::Closed(0, 100000)) ||
+      !in("max_samples", max_samples, Range::Closed(1, 10000000))) {
     return false;
   }
-  return true;
+  return sampler.IsValid(error);
 }
 
 HybridPlanner::HybridPlanner(const LatticeGraph& lattice, const map::MapIndex& index,

@@ -116,9 +116,6 @@ void AddParkEdges(const RoadMap& map, const VehicleParams& vehicle, const Lattic
 }  // namespace
 
 bool LatticeConfig::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& m) {
-    return InvalidConfig(error, "LatticeConfig::" + m);
-  };
   // The ranges controllers/*.yaml is held to (config/controller_loader.cc reads it through this).
   for (double l : lane_change_lengths_m) {
     if (!InRange(error, "LatticeConfig", "lane_change_lengths_m", l, Range::Closed(5.0, 200.0))) return false;
@@ -129,15 +126,10 @@ bool LatticeConfig::IsValid(std::string* error) const {
     return false;
   }
   for (double m : park_radius_margins) {
-    if (!(m >= 1.0 && m <= 10.0)) return fail("park_radius_margins has " + std::to_string(m) + ". Violated constraint: 1 <= x <= 10");
+    if (!InRange(error, "LatticeConfig", "park_radius_margins", m, Range::Closed(1.0, 10.0))) return false;
   }
-  if (!(park_transition_share >= 0.0 && park_transition_share <= 0.5)) {
-    return fail("park_transition_share = " + std::to_string(park_transition_share) + ". Violated constraint: 0 <= x <= 0.5");
-  }
-  if (!(park_min_straight_m > 0.0 && park_min_straight_m <= 20.0)) {
-    return fail("park_min_straight_m = " + std::to_string(park_min_straight_m) + ". Violated constraint: 0 < x <= 20");
-  }
-  return true;
+  return InRange(error, "LatticeConfig", "park_transition_share", park_transition_share, Range::Closed(0.0, 0.5)) &&
+         InRange(error, "LatticeConfig", "park_min_straight_m", park_min_straight_m, Range::OpenClosed(0.0, 20.0));
 }
 
 double FullLockRadius(const VehicleParams& vehicle) { return vehicle.wheelbase_m / std::tan(vehicle.max_steer_rad); }

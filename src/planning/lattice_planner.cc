@@ -98,15 +98,11 @@ std::vector<std::pair<int, double>> DestinationNodes(const LatticeGraph& graph, 
   return out;
 }
 
+// The ranges controllers/*.yaml is held to (config/controller_loader.cc reads the section through this).
 bool LatticePlannerConfig::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& m) {
-    return InvalidConfig(error, "LatticePlannerConfig::" + m);
-  };
-  if (!(connect_radius_m > 0.0)) return fail("connect_radius_m = " + std::to_string(connect_radius_m) + ". Violated constraint: x > 0");
-  if (!(connect_max_heading_rad > 0.0 && connect_max_heading_rad < M_PI_2)) {
-    return fail("connect_max_heading_rad = " + std::to_string(connect_max_heading_rad) + ". Violated constraint: 0 < x < pi/2");
-  }
-  return true;
+  return InRange(error, "LatticePlannerConfig", "connect_radius_m", connect_radius_m, Range::OpenClosed(0.0, 100.0)) &&
+         InRange(error, "LatticePlannerConfig", "connect_max_heading_rad", connect_max_heading_rad,
+                 Range{0.0, M_PI_2, true, true});
 }
 
 LatticePlanner::LatticePlanner(const LatticeGraph& graph, const map::MapIndex& index,

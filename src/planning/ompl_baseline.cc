@@ -146,13 +146,7 @@ const char* ToString(OmplPlanner planner) {
 }
 
 bool OmplBaselineConfig::IsValid(std::string* error) const {
-  auto fail = [error](const std::string& what) {
-    return InvalidConfig(error, "OmplBaselineConfig::" + what);
-  };
-  if (!(path_step_m > 0.0) || !std::isfinite(path_step_m)) {
-    return fail(Fmt("path_step_m = %g. Violated constraint: finite and > 0", path_step_m));
-  }
-  return true;
+  return InRange(error, "OmplBaselineConfig", "path_step_m", path_step_m, Range::Positive());
 }
 
 OmplBaseline::OmplBaseline(const map::MapIndex& index, const collision::CollisionChecker& checker,

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "common/format.h"
+#include "common/invalid_config.h"
 
 namespace autopath::planning {
 
@@ -14,12 +14,7 @@ double TerminationCondition::Now() const {
 }
 
 bool TerminationCondition::IsValid(std::string* error) const {
-  if (budget_s > 0.0 && std::isfinite(budget_s)) return true;
-  if (error) {
-    *error = "Invalid configuration. TerminationCondition::budget_s = " + FormatFigure(budget_s) +
-             ". Violated constraint: finite and > 0";
-  }
-  return false;
+  return InRange(error, "TerminationCondition", "budget_s", budget_s, Range::Positive());
 }
 
 PlanResult Planner::Plan(const Pose2& start, const TerminationCondition& condition) {

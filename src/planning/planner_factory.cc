@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "common/invalid_config.h"
+
 namespace autopath::planning {
 
 const char* ToString(PlannerKind kind) {
@@ -25,8 +27,9 @@ const std::map<std::string, PlannerKind>& PlannerKindNames() {
   return kNames;
 }
 
+// A budget over a minute is no planning budget for a car (the stacks replan every few seconds).
 bool PlannerSpec::IsValid(std::string* error) const {
-  if (!Budget().IsValid(error)) return false;
+  if (!InRange(error, "PlannerSpec", "time_budget_s", time_budget_s, Range::OpenClosed(0.0, 60.0))) return false;
   switch (kind) {
     case PlannerKind::kLattice: return lattice.IsValid(error);
     case PlannerKind::kHybrid: return hybrid.IsValid(error);

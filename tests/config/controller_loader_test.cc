@@ -100,6 +100,13 @@ TEST_F(ControllerLoader, AnOutOfRangeValueIsReportedAtItsKeyByTheConfigsOwnRule)
        "CorridorConfig::circle_points = 2. Violated constraint: in [3, 256]"},
       {"    lookahead_min_m: 4.0", "    lookahead_min_m: 0.1", "corridor_mpc.fallback_tracker.lookahead_min_m",
        "PathTrackerConfig::lookahead_min_m = 0.1. Violated constraint: in [0.5, 30]"},
+      {"    connect_max_heading_rad: 0.6", "    connect_max_heading_rad: 2", "corridor_mpc.hybrid_planner.connect_max_heading_rad",
+       "HybridPlannerConfig::connect_max_heading_rad = 2. Violated constraint: in (0, 1.5708)"},
+      {"    max_samples: 20000", "    max_samples: 0", "corridor_mpc.hybrid_planner.max_samples",
+       "HybridPlannerConfig::max_samples = 0. Violated constraint: in [1, 1e+07]"},
+      {"    time_budget_s: 2.0", "    time_budget_s: 90", "corridor_mpc.hybrid_planner.time_budget_s",
+       "PlannerSpec::time_budget_s = 90. Violated constraint: in (0, 60]"},
+      {"rate_hz: 20", "rate_hz: 500", "rate_hz", "ControllerConfig::rate_hz = 500. Violated constraint: in [1, 200]"},
   };
   for (const Case& c : cases) {
     const InputError e = ErrorOf(Replace(autopath_, c.from, c.to));
@@ -117,8 +124,8 @@ TEST_F(ControllerLoader, RulesBetweenFieldsAreReportedAtTheFieldThatBreaksThem) 
   EXPECT_THAT(stop.message(), HasSubstr("in (0, 2.5]"));
   // The command's latency is at most one control period (50 ms at 20 Hz).
   const InputError latency = ErrorOf(Replace(autopath_, "fixed_s: 0.02}", "fixed_s: 0.08}"));
-  EXPECT_EQ(latency.key(), "command_latency");
-  EXPECT_THAT(latency.message(), HasSubstr("must not exceed the control period"));
+  EXPECT_EQ(latency.key(), "command_latency.fixed_s");
+  EXPECT_THAT(latency.message(), HasSubstr("not more than the control period 1 / rate_hz = 0.05"));
   // The MPC's limits are no looser than the vehicle's Table II limits (a rule from another config).
   const InputError jerk = ErrorOf(Replace(autopath_, "    max_jerk_mps3: 0.9", "    max_jerk_mps3: 1.5"));
   EXPECT_EQ(jerk.key(), "corridor_mpc.mpc.max_jerk_mps3");

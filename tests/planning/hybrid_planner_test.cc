@@ -233,12 +233,12 @@ TEST(HybridPlanner, InvalidStartGoalAndConfig) {
   EXPECT_THROW(p.Plan({5.0, 1.75, 0.0}, {std::nan("")}), std::invalid_argument);
   std::string budget_error;
   EXPECT_FALSE(TerminationCondition{-1.0}.IsValid(&budget_error));
-  EXPECT_EQ(budget_error, "Invalid configuration. TerminationCondition::budget_s = -1. Violated constraint: finite and > 0");
+  EXPECT_EQ(budget_error, "Invalid configuration. TerminationCondition::budget_s = -1. Violated constraint: > 0");
   HybridPlannerConfig bad = Config();
   bad.uniform_share = 1.5;
   std::string error;
   EXPECT_FALSE(bad.IsValid(&error));
-  EXPECT_EQ(error, "Invalid configuration. HybridPlannerConfig::uniform_share = 1.5. Violated constraint: 0 <= x <= 1");
+  EXPECT_EQ(error, "Invalid configuration. HybridPlannerConfig::uniform_share = 1.5. Violated constraint: in [0, 1]");
   bad = Config();
   bad.sampler.sigma_lat_m = 0.0;
   EXPECT_THROW(HybridPlanner(w.graph, w.index, w.checker, w.vehicle, w.lattice, bad), std::invalid_argument);

@@ -179,7 +179,7 @@ TEST(OmplBaseline, RefusesABadConfig) {
   c.path_step_m = 0.0;
   std::string error;
   EXPECT_FALSE(c.IsValid(&error));
-  EXPECT_EQ(error, "Invalid configuration. OmplBaselineConfig::path_step_m = 0. Violated constraint: finite and > 0");
+  EXPECT_EQ(error, "Invalid configuration. OmplBaselineConfig::path_step_m = 0. Violated constraint: > 0");
   EXPECT_THROW(OmplBaseline(w.index, w.checker, w.vehicle, w.lattice, c), std::invalid_argument);
 }
 
