@@ -123,14 +123,17 @@ std::vector<Vec2> NormalizedPolygon(const std::vector<Vec2>& ring) {
   return pts;
 }
 
-std::vector<std::vector<Vec2>> ConvexPieces(const std::vector<Vec2>& outline) {
-  const int n = static_cast<int>(outline.size());
-  if (n < 3) return {};
-  bool convex = true;
-  for (int i = 0; i < n && convex; ++i) convex = Turn(outline[(i + n - 1) % n], outline[i], outline[(i + 1) % n]) > 0.0;
-  if (convex) return {outline};
+namespace {
 
-  // Ear clipping over a ring of indices.
+// A polygon's triangles (index rings into its outline) and the diagonals that cut them apart.
+struct Triangulation {
+  std::vector<std::vector<int>> pieces;
+  std::vector<std::pair<int, int>> diagonals;
+};
+
+// Ear clipping over a ring of indices of a simple counter-clockwise outline.
+Triangulation EarClip(const std::vector<Vec2>& outline) {
+  const int n = static_cast<int>(outline.size());
   std::vector<int> prev(n), next(n);
   for (int i = 0; i < n; ++i) {
     prev[i] = (i + n - 1) % n;
@@ -145,8 +148,7 @@ std::vector<std::vector<Vec2>> ConvexPieces(const std::vector<Vec2>& outline) {
     }
     return true;
   };
-  std::vector<std::vector<int>> pieces;
-  std::vector<std::pair<int, int>> diagonals;
+  Triangulation t;
   int remaining = n, i = 0;
   while (remaining > 3) {
     int tried = 0;
@@ -159,44 +161,52 @@ std::vector<std::vector<Vec2>> ConvexPieces(const std::vector<Vec2>& outline) {
       double best_turn = -2.0;
       int k = i;
       for (int m = 0; m < remaining; ++m, k = next[k]) {
-        const double t = Turn(outline[prev[k]], outline[k], outline[next[k]]);
-        if (t > best_turn) {
-          best_turn = t;
+        const double turn = Turn(outline[prev[k]], outline[k], outline[next[k]]);
+        if (turn > best_turn) {
+          best_turn = turn;
           best = k;
         }
       }
       i = best;
     }
-    pieces.push_back({prev[i], i, next[i]});
-    diagonals.emplace_back(prev[i], next[i]);
+    t.pieces.push_back({prev[i], i, next[i]});
+    t.diagonals.emplace_back(prev[i], next[i]);
     next[prev[i]] = next[i];
     prev[next[i]] = prev[i];
     --remaining;
     i = prev[i];
   }
-  pieces.push_back({prev[i], i, next[i]});
+  t.pieces.push_back({prev[i], i, next[i]});
+  return t;
+}
 
-  // Hertel-Mehlhorn: drop each diagonal whose two pieces merge into a convex one.
-  std::map<std::pair<int, int>, int> owner;   // directed edge -> piece
-  for (int p = 0; p < static_cast<int>(pieces.size()); ++p) {
-    for (std::size_t k = 0; k < pieces[p].size(); ++k) owner[{pieces[p][k], pieces[p][(k + 1) % pieces[p].size()]}] = p;
+// The ring's indices from `from` round to `to`, both included.
+std::vector<int> Walk(const std::vector<int>& ring, int from, int to) {
+  std::vector<int> out;
+  std::size_t k = static_cast<std::size_t>(std::find(ring.begin(), ring.end(), from) - ring.begin());
+  for (;; k = (k + 1) % ring.size()) {
+    out.push_back(ring[k]);
+    if (ring[k] == to) break;
   }
-  for (const auto& [u, v] : diagonals) {
+  return out;
+}
+
+// Hertel-Mehlhorn: drops each diagonal whose two pieces merge into a convex one; merged-away pieces
+// are left empty.
+void MergeAcrossDiagonals(const std::vector<Vec2>& outline, Triangulation& t) {
+  std::vector<std::vector<int>>& pieces = t.pieces;
+  std::map<std::pair<int, int>, int> owner;   // directed edge -> piece
+  auto own = [&](int p) {
+    for (std::size_t k = 0; k < pieces[p].size(); ++k) owner[{pieces[p][k], pieces[p][(k + 1) % pieces[p].size()]}] = p;
+  };
+  for (int p = 0; p < static_cast<int>(pieces.size()); ++p) own(p);
+  for (const auto& [u, v] : t.diagonals) {
     const auto ia = owner.find({u, v}), ib = owner.find({v, u});
     if (ia == owner.end() || ib == owner.end() || ia->second == ib->second) continue;
     const int a = ia->second, b = ib->second;
     // a holds u -> v, b holds v -> u; the merge walks a from v round to u, then b from u round to v.
-    auto walk = [](const std::vector<int>& ring, int from, int to) {
-      std::vector<int> out;
-      std::size_t k = static_cast<std::size_t>(std::find(ring.begin(), ring.end(), from) - ring.begin());
-      for (;; k = (k + 1) % ring.size()) {
-        out.push_back(ring[k]);
-        if (ring[k] == to) break;
-      }
-      return out;
-    };
-    std::vector<int> merged = walk(pieces[a], v, u);
-    const std::vector<int> rest = walk(pieces[b], u, v);
+    std::vector<int> merged = Walk(pieces[a], v, u);
+    const std::vector<int> rest = Walk(pieces[b], u, v);
     merged.insert(merged.end(), rest.begin() + 1, rest.end() - 1);
     const int m = static_cast<int>(merged.size());
     bool ok = true;
@@ -209,10 +219,22 @@ std::vector<std::vector<Vec2>> ConvexPieces(const std::vector<Vec2>& outline) {
     owner.erase({v, u});
     pieces[a] = std::move(merged);
     pieces[b].clear();
-    for (std::size_t k = 0; k < pieces[a].size(); ++k) owner[{pieces[a][k], pieces[a][(k + 1) % pieces[a].size()]}] = a;
+    own(a);
   }
+}
+
+}  // namespace
+
+std::vector<std::vector<Vec2>> ConvexPieces(const std::vector<Vec2>& outline) {
+  const int n = static_cast<int>(outline.size());
+  if (n < 3) return {};
+  bool convex = true;
+  for (int i = 0; i < n && convex; ++i) convex = Turn(outline[(i + n - 1) % n], outline[i], outline[(i + 1) % n]) > 0.0;
+  if (convex) return {outline};
+  Triangulation t = EarClip(outline);
+  MergeAcrossDiagonals(outline, t);
   std::vector<std::vector<Vec2>> out;
-  for (const std::vector<int>& piece : pieces) {
+  for (const std::vector<int>& piece : t.pieces) {
     if (piece.empty()) continue;
     std::vector<Vec2> pts;
     for (int k : piece) pts.push_back(outline[k]);

@@ -327,24 +327,31 @@ class Reader {
     ChooseDestination(id);
   }
 
-  // See the header: the planners' destination inside the region, or a stated reason there is none.
-  void ChooseDestination(const std::string& id) {
-    const map::RoadMap& map = net_.map;
-    const VehicleParams& v = options_.vehicle;
-    const double d = v.rear_axle_to_centre_m();
-    collision::CollisionChecker checker(v, collision::CollisionConfig{});
-    checker.SetObstacles(sc_.obstacles);
-    const Vec2 start_centre = sc_.start.Transform(d, 0.0);
-    struct Candidate {
-      int point = -1;
-      double depth_m = 0.0;            // of the car's centre in its area (a goal state without areas: 1 m)
-      double reach_m = 0.0;            // from the start's centre
-      bool ahead = false;
-    };
+  // A car-lane map point the destination may be: its car's centre at `depth_m` inside its goal area
+  // (a goal state without areas: 1 m), `reach_m` from the start's centre, ahead of the start or not.
+  struct Candidate {
+    int point = -1;
+    double depth_m = 0.0;
+    double reach_m = 0.0;
+    bool ahead = false;
+  };
+  // What a scan of the map's car-lane points against the goal region found: the free candidates, the
+  // point nearest any goal area (and how far outside), and how many were in an area and then also
+  // within its orientation interval (to say why none qualifies).
+  struct LanePointScan {
     std::vector<Candidate> candidates;
     double nearest_outside = std::numeric_limits<double>::infinity();
     int nearest_point = -1;
     int in_area = 0, heading_ok = 0;
+  };
+
+  LanePointScan ScanLanePoints() const {
+    const map::RoadMap& map = net_.map;
+    const double d = options_.vehicle.rear_axle_to_centre_m();
+    collision::CollisionChecker checker(options_.vehicle, collision::CollisionConfig{});
+    checker.SetObstacles(sc_.obstacles);
+    const Vec2 start_centre = sc_.start.Transform(d, 0.0);
+    LanePointScan scan;
     for (const GoalState& s : sc_.goal.region) {
       for (int i = 0; i < static_cast<int>(map.points.size()); ++i) {
         const map::MapPoint& mp = map.points[static_cast<std::size_t>(i)];
@@ -356,20 +363,24 @@ class Reader {
           outside = std::min(outside, a.DistanceOutside(c));
           depth = std::max(depth, a.Depth(c));
         }
-        if (outside < nearest_outside) {
-          nearest_outside = outside;
-          nearest_point = i;
+        if (outside < scan.nearest_outside) {
+          scan.nearest_outside = outside;
+          scan.nearest_point = i;
         }
         if (outside > 1e-9) continue;
-        ++in_area;
+        ++scan.in_area;
         if (s.orientation_rad && !scenario::AngleInInterval(*s.orientation_rad, mp.pose.yaw_rad)) continue;
-        ++heading_ok;
+        ++scan.heading_ok;
         if (!checker.IsPoseFree(mp.pose)) continue;
-        candidates.push_back({i, depth, (c - start_centre).norm(), (c - start_centre).dot(sc_.start.heading()) > 0.0});
+        scan.candidates.push_back({i, depth, (c - start_centre).norm(), (c - start_centre).dot(sc_.start.heading()) > 0.0});
       }
     }
-    // The farthest from the start (ahead of it if any is) of those at least 1 m inside their area (or half
-    // the deepest any is): the car drives through the area and stops in it, off its edge.
+    return scan;
+  }
+
+  // The farthest from the start (ahead of it if any is) of those at least 1 m inside their area (or half
+  // the deepest any is): the car drives through the area and stops in it, off its edge. Null if none.
+  static const Candidate* BestCandidate(const std::vector<Candidate>& candidates) {
     double deepest = 0.0;
     bool any_ahead = false;
     for (const Candidate& c : candidates) {
@@ -382,28 +393,41 @@ class Reader {
       if (c.depth_m < enough || (any_ahead && !c.ahead)) continue;
       if (!best || c.reach_m > best->reach_m) best = &c;
     }
+    return best;
+  }
+
+  // See the header: the planners' destination inside the region, or a stated reason there is none.
+  void ChooseDestination(const std::string& id) {
+    const LanePointScan scan = ScanLanePoints();
     scenario::Goal& goal = sc_.goal;
     double top_speed = 0.0;
     for (const GoalState& s : goal.region) top_speed = std::max(top_speed, s.speed_mps ? s.speed_mps->hi : 0.0);
     goal.max_speed_mps = top_speed > 0.0 ? std::min(top_speed, 40.0) : 1.0;
-    if (best) {
-      goal.pose = map.points[static_cast<std::size_t>(best->point)].pose;
+    if (const Candidate* best = BestCandidate(scan.candidates)) {
+      goal.pose = net_.map.points[static_cast<std::size_t>(best->point)].pose;
       goal.tolerance_m = 1.0;
       goal.yaw_tolerance_rad = 0.3;
       return;
     }
-    // No lane point qualifies: aim at the first area and say why the planners will refuse it.
+    AimAtFirstArea(scan, id);
+  }
+
+  // No lane point qualifies: aim at the first area and say why the planners will refuse it.
+  void AimAtFirstArea(const LanePointScan& scan, const std::string& id) {
+    const map::RoadMap& map = net_.map;
+    const double d = options_.vehicle.rear_axle_to_centre_m();
+    scenario::Goal& goal = sc_.goal;
     const GoalState* with_area = nullptr;
     for (const GoalState& s : goal.region) {
       if (!s.areas.empty() && !with_area) with_area = &s;
     }
     const GoalState& s = with_area ? *with_area : goal.region.front();
-    const Vec2 c = s.areas.empty() ? start_centre : s.areas.front().Centre();
+    const Vec2 c = s.areas.empty() ? sc_.start.Transform(d, 0.0) : s.areas.front().Centre();
     double yaw = sc_.start.yaw_rad;
     if (s.orientation_rad) {
       yaw = 0.5 * (s.orientation_rad->lo + s.orientation_rad->hi);
-    } else if (nearest_point >= 0) {
-      yaw = map.points[static_cast<std::size_t>(nearest_point)].pose.yaw_rad;
+    } else if (scan.nearest_point >= 0) {
+      yaw = map.points[static_cast<std::size_t>(scan.nearest_point)].pose.yaw_rad;
     }
     const Pose2 centre_pose{c.x(), c.y(), WrapAngle(yaw)};
     const Vec2 rear = centre_pose.Transform(-d, 0.0);
@@ -411,18 +435,18 @@ class Reader {
     goal.tolerance_m = std::clamp(s.areas.empty() ? 2.0 : s.areas.front().Reach(), 0.5, 50.0);
     goal.yaw_tolerance_rad = s.orientation_rad ? std::clamp(0.5 * (s.orientation_rad->hi - s.orientation_rad->lo), 0.01, 3.1) : 0.5;
     std::string why;
-    if (in_area == 0 && nearest_point >= 0) {
-      const map::MapPoint& mp = map.points[static_cast<std::size_t>(nearest_point)];
-      why = "no car-lane map point puts the car's centre in the goal area: the nearest puts it " + Fmt(nearest_outside, 1) +
-            " m outside";
+    if (scan.in_area == 0 && scan.nearest_point >= 0) {
+      const map::MapPoint& mp = map.points[static_cast<std::size_t>(scan.nearest_point)];
+      why = "no car-lane map point puts the car's centre in the goal area: the nearest puts it " +
+            Fmt(scan.nearest_outside, 1) + " m outside";
       if (s.orientation_rad) {
         why += ", heading " + Fmt(mp.pose.yaw_rad) + " rad, " + Fmt(scenario::AngleOffInterval(*s.orientation_rad, mp.pose.yaw_rad)) +
                " rad off the goal's orientation [" + Fmt(s.orientation_rad->lo) + ", " + Fmt(s.orientation_rad->hi) + "]";
       }
-    } else if (in_area == 0) {
+    } else if (scan.in_area == 0) {
       why = "the map has no car lane";
-    } else if (heading_ok == 0) {
-      why = "the " + std::to_string(in_area) + " car-lane map points that put the car's centre in the goal area all head outside its orientation interval";
+    } else if (scan.heading_ok == 0) {
+      why = "the " + std::to_string(scan.in_area) + " car-lane map points that put the car's centre in the goal area all head outside its orientation interval";
     } else {
       why = "every car-lane map point in the goal area with an allowed heading puts the car against a static obstacle";
     }
