@@ -4,10 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <utility>
-// Boost 1.74's Geometry still includes its own deprecated boost/detail headers (map_index.cc).
-#define BOOST_ALLOW_DEPRECATED_HEADERS
-#include <boost/geometry.hpp>
-#include <boost/geometry/index/rtree.hpp>
+
+#include "map/planar_rtree.h"
 
 namespace autopath::map {
 namespace {
@@ -16,10 +14,7 @@ namespace {
 // and read a rounding error as its distance.
 constexpr double kOnOutlineM = 1e-9;
 
-namespace bg = boost::geometry;
-namespace bgi = boost::geometry::index;
-using BPoint = bg::model::point<double, 2, bg::cs::cartesian>;
-using BBox = bg::model::box<BPoint>;
+using namespace planar;  // NOLINT(build/namespaces): the R-tree's point and box types (map/planar_rtree.h)
 using Value = std::pair<BBox, int>;
 
 // Even-odd crossing test; a point on an edge may land on either side (its distance is 0 anyway).

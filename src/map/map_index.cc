@@ -1,21 +1,15 @@
 #include "map/map_index.h"
 
 #include <algorithm>
-// Boost 1.74's Geometry still includes its own deprecated boost/detail headers; the pragma message it
-// prints on every build is not ours to fix.
-#define BOOST_ALLOW_DEPRECATED_HEADERS
-#include <boost/geometry.hpp>
-#include <boost/geometry/index/rtree.hpp>
 #include <iterator>
 #include <utility>
+
+#include "map/planar_rtree.h"
 
 namespace autopath::map {
 namespace {
 
-namespace bg = boost::geometry;
-namespace bgi = boost::geometry::index;
-using BPoint = bg::model::point<double, 2, bg::cs::cartesian>;
-using BBox = bg::model::box<BPoint>;
+using namespace planar;  // NOLINT(build/namespaces): the R-tree's point and box types (map/planar_rtree.h)
 using Value = std::pair<BPoint, int>;
 
 // Sorts by distance, then by index, so equal distances come out in a fixed order.

@@ -8,23 +8,17 @@
 #include <tuple>
 #include <utility>
 
-// Boost 1.74's Geometry still includes its own deprecated boost/detail headers (see map_index.cc).
-#define BOOST_ALLOW_DEPRECATED_HEADERS
-#include <boost/geometry.hpp>
-#include <boost/geometry/index/rtree.hpp>
 
 #include "common/invalid_config.h"
 #include "common/format.h"
+#include "map/planar_rtree.h"
 #include "planning/drivable_curve.h"
 #include "planning/plan_diagnosis.h"
 
 namespace autopath::planning {
 namespace {
 
-namespace bg = boost::geometry;
-namespace bgi = boost::geometry::index;
-using BPoint = bg::model::point<double, 2, bg::cs::cartesian>;
-using BBox = bg::model::box<BPoint>;
+using namespace map::planar;  // NOLINT(build/namespaces): the R-tree's point and box types (map/planar_rtree.h)
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
