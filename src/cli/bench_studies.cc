@@ -22,6 +22,7 @@
 #include "sim/runner.h"
 #include "sim/world.h"
 #include "studies/closed_loop_study.h"
+#include "studies/robustness_study.h"
 #include "study/statistics.h"
 #include "suite/run_charts.h"
 
@@ -334,6 +335,133 @@ int BenchCourse(const CourseArgs& a) {
   return 0;
 }
 
+// ------------------------------------------------------------------------------------- robustness
+
+struct RobustnessArgs {
+  std::vector<std::string> scenarios{"paper_a", "paper_b", "root_four_barrels"};
+  int seeds = 2;
+  std::vector<std::string> errors;   // empty: every error
+  std::vector<double> levels;        // with one --error: its levels
+  std::string controller = "autopath";
+  std::string plant = "bicycle";
+  std::string json;
+  std::string png_prefix;
+};
+
+std::vector<study::ErrorSweep> SweepsOf(const RobustnessArgs& a) {
+  std::vector<study::ErrorSweep> sweeps;
+  if (!a.levels.empty() && a.errors.size() != 1) throw InputError("", 0, "--levels", "needs exactly one --error");
+  for (const std::string& key : a.errors) {
+    try {
+      const study::UpstreamErrorKind& kind = study::UpstreamErrorKindOf(key);
+      sweeps.push_back({kind.key, a.levels.empty() ? kind.default_levels : a.levels});
+    } catch (const std::invalid_argument& e) {
+      throw InputError("", 0, "--error", e.what());
+    }
+  }
+  for (const study::ErrorSweep& s : sweeps) {
+    for (double level : s.levels) {
+      scenario::UpstreamErrors errors;
+      errors.*study::UpstreamErrorKindOf(s.key).field = level;
+      std::string error;
+      if (!errors.IsValid(&error)) throw InputError("", 0, "--levels", error);
+    }
+  }
+  return sweeps;
+}
+
+nlohmann::json RobustnessLevelJson(const study::RobustnessLevel& l) {
+  nlohmann::json runs = nlohmann::json::array();
+  for (const study::RobustnessRun& r : l.runs) {
+    const sim::RunMetrics& m = r.metrics;
+    runs.push_back({{"scenario", r.scenario}, {"seed", r.seed}, {"success", m.success()}, {"end_reason", m.end_reason},
+                    {"collisions", m.collisions}, {"min_distance_m", OrNull(m.min_obstacle_distance_m)},
+                    {"stopped", m.stop_margin_m.has_value()}, {"emergency_stops", m.emergency_stops},
+                    {"missed_detections", m.missed_detections}, {"false_detections", m.false_detections},
+                    {"max_localisation_error_m", m.max_localisation_error_m}, {"sim_time_s", m.sim_time_s}});
+  }
+  return {{"level", l.level},         {"runs", l.runs.size()},      {"successes", l.successes},
+          {"runs_with_contact", l.runs_with_contact}, {"stops", l.stops}, {"emergency_stops", l.emergency_stops},
+          {"clearance_m", ToJson(l.clearance_m)}, {"localisation_error_m", ToJson(l.localisation_error_m)},
+          {"per_run", runs}};
+}
+
+// One chart per error: the share of successes, and the clearance's median and minimum, against the level.
+void DrawRobustnessChart(const study::RobustnessSweep& sweep, const std::string& path) {
+  const study::UpstreamErrorKind& kind = study::UpstreamErrorKindOf(sweep.key);
+  plot::Line success{"success", {26, 150, 65}, {}, {}}, median{"median over runs", {49, 130, 189}, {}, {}},
+      least{"least over runs", {215, 25, 28}, {}, {}};
+  for (const study::RobustnessLevel& l : sweep.levels) {
+    const double n = static_cast<double>(l.runs.size());
+    success.x.push_back(l.level);
+    success.y.push_back(n > 0 ? 100.0 * l.successes / n : 0.0);
+    median.x.push_back(l.level);
+    median.y.push_back(l.clearance_m.median);
+    least.x.push_back(l.level);
+    least.y.push_back(l.clearance_m.min);
+  }
+  plot::TimeSeriesChart chart;
+  chart.title = std::string("Robustness to ") + kind.label;
+  chart.x_label = kind.label;
+  chart.panels.push_back({"success [%]", {success}, {}, true});
+  chart.panels.push_back({"min clearance [m]", {median, least}, {}, true});
+  plot::WritePng(chart, path, {1000, 700}, "--png-prefix");
+}
+
+int BenchRobustness(const RobustnessArgs& a) {
+  const std::vector<study::ErrorSweep> sweeps = SweepsOf(a);
+  CheckWritable(a.json, "--json");
+  std::vector<std::string> charts;
+  for (const study::UpstreamErrorKind& k : study::UpstreamErrorKinds()) {
+    const bool swept = sweeps.empty() || std::any_of(sweeps.begin(), sweeps.end(), [&](const auto& s) { return s.key == k.key; });
+    if (!a.png_prefix.empty() && swept) CheckWritable(a.png_prefix + k.key + ".png", "--png-prefix");
+  }
+  std::vector<scenario::Scenario> scenarios;
+  for (const std::string& name : a.scenarios) scenarios.push_back(config::LoadScenario(ResolveScenario(name, "--scenarios")));
+  for (const scenario::Scenario& sc : scenarios) {
+    if (sc.upstream_errors.any()) throw InputError(sc.source_path, 0, "upstream_errors", "the study sets the errors itself");
+  }
+  const control::ControllerConfig stack = LoadMpcController(a.controller);
+  study::RobustnessStudyConfig config;
+  config.sweeps = sweeps;
+  config.seeds.clear();
+  for (int s = 1; s <= a.seeds; ++s) config.seeds.push_back(static_cast<std::uint64_t>(s));
+  std::printf("Robustness study (issue 16): each upstream error alone over its levels, on %zu scenarios x %d seeds, "
+              "the %s stack on the %s plant\n", scenarios.size(), a.seeds, stack.name.c_str(), a.plant.c_str());
+  const study::RobustnessStudyResult r = study::RunRobustnessStudy(
+      scenarios, stack, config, OnPlant(a.plant), [](const std::string& key, double level, const study::RobustnessRun& run) {
+        const sim::RunMetrics& m = run.metrics;
+        std::printf("  %-26s %-6g %-18s seed %-3llu %s (%s), clearance %.2f m\n", key.empty() ? "(no error)" : key.c_str(),
+                    level, run.scenario.c_str(), static_cast<unsigned long long>(run.seed), m.success() ? "success" : "FAILED",
+                    m.end_reason.c_str(), m.min_obstacle_distance_m);
+        std::fflush(stdout);
+      });
+  nlohmann::json jsweeps = nlohmann::json::array();
+  for (const study::RobustnessSweep& sweep : r.sweeps) {
+    std::printf("\n%s\n%-8s %-9s %-8s %-6s %-9s %-28s %s\n", study::UpstreamErrorKindOf(sweep.key).label, "level",
+                "success", "contact", "stops", "e-stops", "clearance min / median [m]", "drift median [m]");
+    nlohmann::json jlevels = nlohmann::json::array();
+    for (const study::RobustnessLevel& l : sweep.levels) {
+      std::printf("%-8g %3d/%-5zu %-8d %-6d %-9d %6.2f / %-19.2f %.3f\n", l.level, l.successes, l.runs.size(),
+                  l.runs_with_contact, l.stops, l.emergency_stops, l.clearance_m.min, l.clearance_m.median,
+                  l.localisation_error_m.median);
+      jlevels.push_back(RobustnessLevelJson(l));
+    }
+    jsweeps.push_back({{"error", sweep.key}, {"label", study::UpstreamErrorKindOf(sweep.key).label}, {"levels", jlevels}});
+    if (!a.png_prefix.empty()) {
+      charts.push_back(a.png_prefix + sweep.key + ".png");
+      DrawRobustnessChart(sweep, charts.back());
+    }
+  }
+  if (!a.json.empty()) {
+    WriteJson(a.json, {{"study", "robustness"}, {"scenarios", r.scenarios}, {"seeds", r.seeds}, {"plant", a.plant},
+                       {"controller", stack.name}, {"sweeps", jsweeps}}, "--json");
+    std::printf("wrote %s\n", a.json.c_str());
+  }
+  for (const std::string& c : charts) std::printf("wrote %s\n", c.c_str());
+  return 0;
+}
+
 }  // namespace
 
 void AddStudyCommands(CLI::App& bench, CommandFn* run) {
@@ -360,6 +488,19 @@ void AddStudyCommands(CLI::App& bench, CommandFn* run) {
   course->add_option("--json", ca->json, "write the trials, Table III and the plotted trial's series to this JSON file");
   course->add_option("--png", ca->png, "write the paper's Fig. 10 (commands against their limits over one trial)");
   course->callback([ca, run] { *run = [ca] { return BenchCourse(*ca); }; });
+
+  auto ra = std::make_shared<RobustnessArgs>();
+  CLI::App* rob = bench.add_subcommand("robustness", "upstream errors (detection noise, misses, false detections, latency, drift) against success and clearance");
+  rob->add_option("--scenarios", ra->scenarios, "comma-separated scenarios (names in scenarios/ or files)")->delimiter(',')->capture_default_str();
+  rob->add_option("--seeds", ra->seeds, "seeds 1..N of each scenario")->check(CLI::Range(1, 1000))->capture_default_str();
+  rob->add_option("--error", ra->errors, "comma-separated errors to sweep (default: all): detection_sigma_m, miss_probability, "
+                                         "false_detections.rate_hz, detection_latency_s, drift_sigma_m")->delimiter(',');
+  rob->add_option("--levels", ra->levels, "comma-separated levels of the one --error (default: its own levels)")->delimiter(',');
+  rob->add_option("--controller", ra->controller, "corridor-MPC stack (a name in controllers/ or a file)")->capture_default_str();
+  rob->add_option("--plant", ra->plant, "vehicle plant")->check(CLI::IsMember({"bicycle", "mujoco"}))->capture_default_str();
+  rob->add_option("--json", ra->json, "write every run and the per-level figures to this JSON file");
+  rob->add_option("--png-prefix", ra->png_prefix, "write PREFIX<error>.png: success and clearance against the level, one per error");
+  rob->callback([ra, run] { *run = [ra] { return BenchRobustness(*ra); }; });
 }
 
 }  // namespace autopath::cli

@@ -237,12 +237,12 @@ scenario::GoalState ReadGoalState(YamlMap& m) {
 
 scenario::UpstreamErrors ReadUpstreamErrors(YamlMap m) {
   scenario::UpstreamErrors e;
-  e.detection_sigma_m = m.GetDoubleOr("detection_sigma_m", 0.0, Range::Closed(0.0, 5.0));
-  e.miss_probability = m.GetDoubleOr("miss_probability", 0.0, Range{0.0, 1.0, false, true});
+  e.detection_sigma_m = m.GetDoubleOr("detection_sigma_m", 0.0);
+  e.miss_probability = m.GetDoubleOr("miss_probability", 0.0);
   if (std::optional<YamlMap> f = m.OptionalChild("false_detections")) {
-    e.false_rate_hz = f->GetDouble("rate_hz", Range::Closed(0.0, 100.0));
-    e.false_size_m = f->GetDoubleOr("size_m", e.false_size_m, Range{0.0, 10.0, true, false});
-    e.false_lifetime_s = f->GetDoubleOr("lifetime_s", e.false_lifetime_s, Range{0.0, 60.0, true, false});
+    e.false_rate_hz = f->GetDouble("rate_hz");
+    e.false_size_m = f->GetDoubleOr("size_m", e.false_size_m);
+    e.false_lifetime_s = f->GetDoubleOr("lifetime_s", e.false_lifetime_s);
     f->Finish();
   }
   if (m.Has("scripted_false_detections")) {
@@ -256,9 +256,10 @@ scenario::UpstreamErrors ReadUpstreamErrors(YamlMap m) {
       e.scripted_false_detections.push_back(d);
     }
   }
-  e.detection_latency_s = m.GetDoubleOr("detection_latency_s", 0.0, Range::Closed(0.0, 2.0));
-  e.drift_sigma_m = m.GetDoubleOr("drift_sigma_m", 0.0, Range::Closed(0.0, 5.0));
+  e.detection_latency_s = m.GetDoubleOr("detection_latency_s", 0.0);
+  e.drift_sigma_m = m.GetDoubleOr("drift_sigma_m", 0.0);
   m.Finish();
+  CheckValid(e, m);
   return e;
 }
 

@@ -292,7 +292,8 @@ void WritePng(const TimeSeriesChart& chart, const std::string& path, const Image
   int colour = 0;
   for (int k = 0; k < n; ++k) {
     const Panel& panel = chart.panels[k];
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    double lo = panel.include_zero ? 0.0 : std::numeric_limits<double>::infinity();
+    double hi = panel.include_zero ? 0.0 : -std::numeric_limits<double>::infinity();
     for (const Line& l : panel.lines) {
       for (double y : l.y) {
         lo = std::min(lo, y);

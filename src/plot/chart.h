@@ -58,6 +58,7 @@ struct Panel {
   std::string y_label;
   std::vector<Line> lines;
   std::vector<LimitLine> limits;
+  bool include_zero = false;     // the y axis reaches 0 (a share, a clearance), however close the values lie
 };
 
 // Panels from top to bottom over one x axis (labelled on the bottom panel).

@@ -124,6 +124,9 @@ struct UpstreamErrors {
     return detection_sigma_m > 0.0 || miss_probability > 0.0 || false_rate_hz > 0.0 ||
            !scripted_false_detections.empty() || detection_latency_s > 0.0 || drift_sigma_m > 0.0;
   }
+  // The ranges of the scenario file's keys (scenarios/README.md), each named by its key path below
+  // `upstream_errors` ("false_detections.rate_hz"); the scripted detections' are checked where they are read.
+  bool IsValid(std::string* error) const;
 };
 
 struct Scenario {

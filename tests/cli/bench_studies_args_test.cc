@@ -1,4 +1,4 @@
-// `autopath bench scp` and `autopath bench course` refuse bad arguments with exit code 2 and a message
+// `autopath bench scp`, `bench course` and `bench robustness` refuse bad arguments with exit code 2 and a message
 // that names the problem, before anything runs.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -29,6 +29,13 @@ TEST(BenchStudies, BadArgumentsExitTwoWithAClearMessage) {
       {"bench course --controller no_such_stack", "no_such_stack"},
       {"bench course --controller lane_follower", "corridor_mpc"},
       {"bench course --png /no/such/folder/fig10.png", "does not exist"},
+      {"bench robustness --seeds 0", "--seeds"},
+      {"bench robustness --error sensor_melts", "no upstream error \"sensor_melts\""},
+      {"bench robustness --levels 0,0.1", "--levels: needs exactly one --error"},
+      {"bench robustness --error miss_probability --levels 0,1", "UpstreamErrors::miss_probability = 1"},
+      {"bench robustness --scenarios no_such_scenario", "no_such_scenario"},
+      {"bench robustness --controller lane_follower", "corridor_mpc"},
+      {"bench robustness --png-prefix /no/such/folder/rob_", "does not exist"},
   };
   for (const Case& c : cases) {
     const Outcome o = RunAutopath(c.args);

@@ -113,6 +113,41 @@ TEST(BenchScp, TwoScenariosTwoIterationCountsWriteRanksSolveTimesAndCharts) {
   fs::remove_all(dir);
 }
 
+// One error at two levels on one scenario and seed: the baseline has no drift, the drifted run reports
+// its drift, the level's figures are its runs', and one chart per swept error.
+TEST(BenchRobustness, OneErrorTwoLevelsWriteRunsFiguresAndItsChart) {
+  const fs::path dir = Fresh("autopath_bench_robustness_test");
+  fs::create_directories(dir);
+  const fs::path json = dir / "robustness.json";
+  const Outcome o = RunAutopath("bench robustness --scenarios paper_a --seeds 1 --error drift_sigma_m --levels 0,0.2 "
+                                "--plant bicycle --json " + json.string() + " --png-prefix " + (dir / "rob_").string());
+  ASSERT_EQ(o.code, 0) << o.output;
+  EXPECT_THAT(o.output, HasSubstr("localisation drift [m per sqrt(s)]"));
+  EXPECT_THAT(o.output, ::testing::Not(HasSubstr("PLPLOT")));
+  const nlohmann::json j = ReadJson(json);
+  EXPECT_EQ(j["study"], "robustness");
+  EXPECT_EQ(j["scenarios"], nlohmann::json::array({"paper_a"}));
+  ASSERT_EQ(j["sweeps"].size(), 1u);
+  const nlohmann::json& sweep = j["sweeps"][0];
+  EXPECT_EQ(sweep["error"], "drift_sigma_m");
+  ASSERT_EQ(sweep["levels"].size(), 2u);
+  for (const nlohmann::json& level : sweep["levels"]) {
+    ASSERT_EQ(level["per_run"].size(), 1u);
+    const nlohmann::json& run = level["per_run"][0];
+    EXPECT_EQ(level["successes"], run["success"].get<bool>() ? 1 : 0);
+    EXPECT_EQ(level["runs_with_contact"], run["collisions"].get<int>() > 0 ? 1 : 0);
+    EXPECT_EQ(level["stops"], run["stopped"].get<bool>() ? 1 : 0);
+    if (!run["min_distance_m"].is_null()) {
+      EXPECT_EQ(level["clearance_m"]["min"], run["min_distance_m"]);
+    }
+  }
+  EXPECT_EQ(sweep["levels"][0]["per_run"][0]["max_localisation_error_m"], 0.0);
+  EXPECT_GT(sweep["levels"][1]["per_run"][0]["max_localisation_error_m"].get<double>(), 0.0);
+  EXPECT_EQ(PngSize(dir / "rob_drift_sigma_m.png"), std::make_pair(1000, 700));
+  EXPECT_FALSE(fs::exists(dir / "rob_miss_probability.png"));   // not swept
+  fs::remove_all(dir);
+}
+
 // The maxima of a trial from its trajectory.csv, computed here as sim/metrics.h defines them.
 struct Maxima {
   double accel = 0.0, jerk = 0.0, lat = 0.0, steer = 0.0, rate = 0.0;
