@@ -117,7 +117,8 @@ void AddRunCommand(CLI::App& app, CommandFn* run) {
   cmd->add_option("--inset", v.inset, "second view in an inset: chase, top or overview");
   cmd->add_option("--size", v.size, "video frame size WxH")->capture_default_str();
   cmd->add_option("--fps", v.fps, "video frames per second")->capture_default_str();
-  cmd->add_option("--quality", v.quality, "fast or full (shadows, reflections, anti-aliasing)")->capture_default_str();
+  cmd->add_option("--quality", v.quality, "fast, review (anti-aliased) or full (also shadows, reflections)")
+      ->capture_default_str();
   cmd->add_option("--snapshot", v.snapshots, "T:FILE.png: the frame at sim time T as PNG (repeatable)");
   cmd->callback([args, run] { *run = [args] { return Run(*args); }; });
 }

@@ -20,13 +20,7 @@ RecorderOptions ToRecorderOptions(const RecorderArgs& args) {
     render.layout = Layout::kPictureInPicture;
     render.second_camera.kind = ParseCameraKind(args.inset, "--inset");
   }
-  if (args.quality == "fast") {
-    render.quality = Quality::kFast;
-  } else if (args.quality == "full") {
-    render.quality = Quality::kFull;
-  } else {
-    throw InputError("", 0, "--quality", "'" + args.quality + "' is not fast or full");
-  }
+  render.quality = ParseQuality(args.quality, "--quality");
   for (const std::string& s : args.snapshots) options.snapshots.push_back(ParseSnapshot(s, "--snapshot"));
   return options;
 }

@@ -7,7 +7,7 @@
 //   --inset chase|top|overview    a second view in a picture-in-picture inset (default none)
 //   --size WxH              frame size, even sides (default 1280x720)
 //   --fps N                 frames per second of video (default 30); video time is sim time
-//   --quality fast|full     fast: no shadows, reflections or multisampling (default fast)
+//   --quality fast|review|full   render_options.h, Quality (default review)
 //   --snapshot T:FILE.png   the frame at sim time T as PNG; repeatable
 #pragma once
 
@@ -24,7 +24,7 @@ struct RecorderArgs {
   std::string inset;
   std::string size = "1280x720";
   int fps = 30;
-  std::string quality = "fast";
+  std::string quality = "review";
   std::vector<std::string> snapshots;
 
   // Whether anything is to be recorded (a video or a snapshot).

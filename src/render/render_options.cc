@@ -76,6 +76,22 @@ void ParseSize(const std::string& text, const std::string& flag, int* width, int
   *height = h;
 }
 
+Quality ParseQuality(const std::string& text, const std::string& flag) {
+  for (Quality q : {Quality::kFull, Quality::kReview, Quality::kFast}) {
+    if (text == ToString(q)) return q;
+  }
+  throw InputError("", 0, flag, "'" + text + "' is not one of fast, review, full");
+}
+
+const char* ToString(Quality quality) {
+  switch (quality) {
+    case Quality::kFull: return "full";
+    case Quality::kReview: return "review";
+    case Quality::kFast: return "fast";
+  }
+  return "?";
+}
+
 CameraSpec::Kind ParseCameraKind(const std::string& text, const std::string& flag) {
   if (text == "chase") return CameraSpec::Kind::kChase;
   if (text == "top") return CameraSpec::Kind::kTop;

@@ -9,9 +9,18 @@
 
 namespace autopath::render {
 
-// kFull: 4x multisampling, shadows, reflections, haze. kFast: none of them (about five times
-// faster on llvmpipe; see tests/render/render_bench.cc).
-enum class Quality { kFull, kFast };
+// What a frame shows, and what it costs on llvmpipe (tests/render/render_bench.cc prints the three
+// side by side; the renderer's header has the figures):
+//   kFull:   4x multisampling, shadows, reflections, haze, textures sampled trilinearly.
+//   kReview: anti-aliased by supersampling: the scene drawn at 1.5 times the frame's width and
+//            height and filtered down to it; textures from one mip level, the sky; no shadows,
+//            reflections or haze. For watching a run: thin lane lines, the path and the car's
+//            edges neither stair-step nor break up in the distance. The default of `--video`.
+//   kFast:   as kReview but drawn at the frame's size, so aliased; about half kReview's cost.
+// Supersampling rather than multisampling for kReview: llvmpipe tests depth, blends and writes each
+// of the 4 samples of a multisampled pixel, so 4x multisampling costs about 3 times an aliased
+// frame, where 1.5 x 1.5 supersampling (2.25 samples a pixel) costs about 2.3 times.
+enum class Quality { kFull, kReview, kFast };
 
 // An axis-aligned rectangle of the ground plane, world frame, metres.
 struct WorldRect {
@@ -58,6 +67,9 @@ struct RenderOptions {
 // "WxH" (e.g. "1280x720") -> width, height. Throws InputError(key `flag`) if malformed or not in
 // [16, 8192].
 void ParseSize(const std::string& text, const std::string& flag, int* width, int* height);
+// "full" | "review" | "fast". Throws InputError(key `flag`) otherwise.
+Quality ParseQuality(const std::string& text, const std::string& flag);
+const char* ToString(Quality quality);
 // "chase" | "top" | "overview". Throws InputError(key `flag`) otherwise.
 CameraSpec::Kind ParseCameraKind(const std::string& text, const std::string& flag);
 const char* ToString(CameraSpec::Kind kind);

@@ -1,7 +1,9 @@
 #include "render/renderer.h"
 
+#define GL_GLEXT_PROTOTYPES 1  // the framebuffer-object calls, which libOSMesa exports
 #include <GL/osmesa.h>
 // osmesa.h brings GL/gl.h.
+#include <GL/glext.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -22,7 +24,6 @@ constexpr double kRadToDeg = 180.0 / M_PI;
 // frames, lights, contacts if enabled), per body and in all.
 constexpr int kDecorGeomsPerBody = 4;
 constexpr int kDecorGeomsExtra = 200;
-constexpr int kFullSamples = 4;       // 4x MSAA
 constexpr int kFullShadowSize = 4096;  // MuJoCo's default; 2048 shows acne on thin geoms (lane paint)
 constexpr double kChaseNear_m = 1.0;  // the chase camera is 12 m behind the car, in the open
 constexpr double kFar_m = 2000.0;
@@ -31,6 +32,23 @@ constexpr double kFar_m = 2000.0;
 constexpr double kSkyboxClearance = 4.0;
 constexpr double kLineThickness_m = 0.02;
 constexpr double kPlaneGridQuads = 20.0;  // grid lines across a plane's half size  // boxes of polylines: at most this thick
+
+// What each quality level draws (render_options.h says why).
+struct QualitySettings {
+  int samples = 0;           // multisampling of MuJoCo's offscreen buffer; llvmpipe has 4 or none
+  double supersample = 1.0;  // the scene is drawn at this many times the frame's width and height
+  bool shadows = false, reflections = false, haze = false;
+  bool trilinear = true;  // textures sampled between mip levels (MuJoCo's choice), else from one
+};
+
+QualitySettings SettingsFor(Quality quality) {
+  switch (quality) {
+    case Quality::kFull: return {4, 1.0, true, true, true, true};
+    case Quality::kReview: return {0, 1.5, false, false, false, false};
+    case Quality::kFast: return {0, 1.0, false, false, false, false};
+  }
+  throw std::logic_error("render: unknown quality");
+}
 
 struct ModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
@@ -50,11 +68,13 @@ void SetColor(float out[4], const Rgba& c) {
 }
 
 // One camera of the layout: its spec, the body it follows, its viewport and what the last frame
-// used (MuJoCo's mono camera, the clip planes), from which the projection is rebuilt.
+// used (MuJoCo's mono camera, the clip planes), from which the projection is rebuilt. `rect` is in
+// the pixels the scene is drawn in, `frame_rect` in the frame's (the same unless supersampled).
 struct View {
   CameraSpec spec;
   int body_id = -1;
   mjrRect rect{0, 0, 0, 0};
+  mjrRect frame_rect{0, 0, 0, 0};
   mjvGLCamera gl{};
   bool rendered = false;
 
@@ -101,6 +121,8 @@ extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so
 
 struct Renderer::Impl {
   RenderOptions options;
+  QualitySettings quality;
+  int draw_width = 0, draw_height = 0;           // the scene's pixels: the frame's times supersample
   std::unique_ptr<mjModel, ModelDeleter> model;  // the renderer's own copy
   OSMesaContext osmesa = nullptr;
   std::vector<unsigned char> osmesa_buffer;  // the context's default framebuffer, unused by MuJoCo's
@@ -108,7 +130,8 @@ struct Renderer::Impl {
   mjvScene scn;
   mjvOption opt;
   std::vector<View> views;
-  std::vector<unsigned char> bottom_up;  // mjr_readPixels' rows, bottom first
+  GLuint frame_fbo = 0, frame_rbo = 0;   // supersampled: the frame-sized buffer filtered into
+  std::vector<unsigned char> bottom_up;  // the read-back rows, bottom first
   Image frame;
   int dropped = 0;
   bool context_made = false;
@@ -118,13 +141,18 @@ struct Renderer::Impl {
     if (osmesa != nullptr) {
       OSMesaMakeCurrent(osmesa, osmesa_buffer.data(), GL_UNSIGNED_BYTE, options.width, options.height);
     }
+    if (frame_fbo != 0) glDeleteFramebuffers(1, &frame_fbo);
+    if (frame_rbo != 0) glDeleteRenderbuffers(1, &frame_rbo);
     if (scene_made) mjv_freeScene(&scn);
     if (context_made) mjr_freeContext(&con);
     if (osmesa != nullptr) OSMesaDestroyContext(osmesa);
   }
 
   void MakeContext();
+  void MakeFrameBuffer();
   void MakeScene();
+  void DrawText(const Overlay& overlay);
+  void ReadFrame();
 
   void MakeCurrent() {
     if (OSMesaGetCurrentContext() != osmesa &&
@@ -344,9 +372,31 @@ struct Renderer::Impl {
 
 namespace {
 
-// The cameras of the layout and their viewports, in OpenGL's convention (origin bottom left).
-std::vector<View> LayoutViews(const mjModel* model, const RenderOptions& options) {
-  const int w = options.width, h = options.height;
+// The viewports of the layout in a w x h buffer, in OpenGL's convention (origin bottom left).
+std::vector<mjrRect> LayoutRects(const RenderOptions& options, int w, int h) {
+  std::vector<mjrRect> rects(options.layout == Layout::kSingle ? 1 : 2);
+  switch (options.layout) {
+    case Layout::kSingle:
+      rects[0] = {0, 0, w, h};
+      break;
+    case Layout::kPictureInPicture: {
+      rects[0] = {0, 0, w, h};
+      const int iw = std::max(8, static_cast<int>(options.inset_fraction * w));
+      const int ih = std::max(8, static_cast<int>(options.inset_fraction * h));
+      const int margin = std::max(2, h / 60);
+      rects[1] = {w - iw - margin, h - ih - margin, iw, ih};
+      break;
+    }
+    case Layout::kSideBySide:
+      rects[0] = {0, 0, w / 2, h};
+      rects[1] = {w / 2, 0, w - w / 2, h};
+      break;
+  }
+  return rects;
+}
+
+// The cameras of the layout, their viewports in the drawn scene (draw_w x draw_h) and in the frame.
+std::vector<View> LayoutViews(const mjModel* model, const RenderOptions& options, int draw_w, int draw_h) {
   std::vector<CameraSpec> specs = {options.camera};
   if (options.layout != Layout::kSingle) specs.push_back(options.second_camera);
   std::vector<View> views;
@@ -362,35 +412,25 @@ std::vector<View> LayoutViews(const mjModel* model, const RenderOptions& options
     }
     views.push_back(view);
   }
-  switch (options.layout) {
-    case Layout::kSingle:
-      views[0].rect = {0, 0, w, h};
-      break;
-    case Layout::kPictureInPicture: {
-      views[0].rect = {0, 0, w, h};
-      const int iw = std::max(8, static_cast<int>(options.inset_fraction * w));
-      const int ih = std::max(8, static_cast<int>(options.inset_fraction * h));
-      const int margin = std::max(2, h / 60);
-      views[1].rect = {w - iw - margin, h - ih - margin, iw, ih};
-      break;
-    }
-    case Layout::kSideBySide:
-      views[0].rect = {0, 0, w / 2, h};
-      views[1].rect = {w / 2, 0, w - w / 2, h};
-      break;
+  const std::vector<mjrRect> drawn = LayoutRects(options, draw_w, draw_h);
+  const std::vector<mjrRect> frame = LayoutRects(options, options.width, options.height);
+  for (size_t i = 0; i < views.size(); ++i) {
+    views[i].rect = drawn[i];
+    views[i].frame_rect = frame[i];
   }
   return views;
 }
 
 // The renderer's own copy of the model, with the offscreen size, field of view and quality asked for.
-std::unique_ptr<mjModel, ModelDeleter> RenderModel(const mjModel* model, const RenderOptions& options) {
+std::unique_ptr<mjModel, ModelDeleter> RenderModel(const mjModel* model, const RenderOptions& options, int draw_w,
+                                                   int draw_h) {
   std::unique_ptr<mjModel, ModelDeleter> copy(mj_copyModel(nullptr, model));
   if (!copy) throw std::runtime_error("render: mj_copyModel failed");
   mjModel* rm = copy.get();
-  rm->vis.global.offwidth = options.width;
-  rm->vis.global.offheight = options.height;
+  rm->vis.global.offwidth = draw_w;
+  rm->vis.global.offheight = draw_h;
   rm->vis.global.fovy = static_cast<float>(options.fovy_deg);
-  rm->vis.quality.offsamples = options.quality == Quality::kFull ? kFullSamples : 0;
+  rm->vis.quality.offsamples = SettingsFor(options.quality).samples;
   rm->vis.quality.shadowsize = kFullShadowSize;
   // MuJoCo draws a plane as a grid of size[2]-spaced quads (up to hundreds a side), lit per vertex:
   // with only directional lights a coarse grid looks the same and costs a third less a frame.
@@ -408,16 +448,17 @@ std::unique_ptr<mjModel, ModelDeleter> RenderModel(const mjModel* model, const R
 
 // The OSMesa context and MuJoCo's offscreen rendering context on it, checked to be what was asked for.
 void Renderer::Impl::MakeContext() {
-  const int w = options.width, h = options.height;
   // RGBA, 24-bit depth, 8-bit stencil (the region fill needs it), 8-bit accumulation.
   osmesa = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 8, nullptr);
   if (osmesa == nullptr) throw std::runtime_error("render: OSMesaCreateContextExt failed");
-  osmesa_buffer.assign(static_cast<size_t>(w) * h * 4, 0);
-  if (!OSMesaMakeCurrent(osmesa, osmesa_buffer.data(), GL_UNSIGNED_BYTE, w, h)) {
+  osmesa_buffer.assign(static_cast<size_t>(options.width) * options.height * 4, 0);
+  if (!OSMesaMakeCurrent(osmesa, osmesa_buffer.data(), GL_UNSIGNED_BYTE, options.width, options.height)) {
     throw std::runtime_error("render: OSMesaMakeCurrent failed");
   }
+  const int w = draw_width, h = draw_height;
   mjr_defaultContext(&con);
-  mjr_makeContext(model.get(), &con, FontScaleFor(h));
+  // The text is drawn on the frame, after any supersampled scene is filtered down to it.
+  mjr_makeContext(model.get(), &con, FontScaleFor(options.height));
   context_made = true;
   mjr_setBuffer(mjFB_OFFSCREEN, &con);
   if (con.currentBuffer != mjFB_OFFSCREEN || con.offWidth < w || con.offHeight < h) {
@@ -425,7 +466,7 @@ void Renderer::Impl::MakeContext() {
                              std::to_string(con.offHeight) + ", not the " + std::to_string(w) + "x" +
                              std::to_string(h) + " asked for");
   }
-  if (options.quality != Quality::kFull) {
+  if (!quality.trilinear) {
     // MuJoCo samples textures trilinearly; on llvmpipe that is most of a textured ground's cost
     // (seen: 42 ms a 1280x720 frame against 19 ms with one mip level sampled bilinearly).
     for (int t = 0; t < con.ntexture; ++t) {
@@ -438,19 +479,36 @@ void Renderer::Impl::MakeContext() {
   GLint stencil_bits = 0;
   glGetIntegerv(GL_STENCIL_BITS, &stencil_bits);
   if (stencil_bits < 1) throw std::runtime_error("render: the offscreen framebuffer has no stencil");
+  if (quality.supersample > 1.0) MakeFrameBuffer();
+}
+
+// Supersampled: a frame-sized colour buffer the scene is filtered into (glBlitFramebuffer,
+// GL_LINEAR) and the text drawn on. At 1.5x a frame pixel's bilinear footprint spans 2x2 scene
+// pixels, so every scene pixel counts towards one to four frame pixels.
+void Renderer::Impl::MakeFrameBuffer() {
+  glGenRenderbuffers(1, &frame_rbo);
+  glBindRenderbuffer(GL_RENDERBUFFER, frame_rbo);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, options.width, options.height);
+  glGenFramebuffers(1, &frame_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, frame_fbo);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, frame_rbo);
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  mjr_setBuffer(mjFB_OFFSCREEN, &con);  // binds MuJoCo's buffer again
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    throw std::runtime_error("render: the frame buffer is incomplete (status " + std::to_string(status) + ")");
+  }
 }
 
 // The scene, with room for the model's geoms, MuJoCo's decor and the overlay, and its flags.
 void Renderer::Impl::MakeScene() {
   const mjModel* rm = model.get();
-  const bool full = options.quality == Quality::kFull;
   mjv_defaultScene(&scn);
   const int model_geoms = rm->ngeom + rm->nsite + kDecorGeomsPerBody * rm->nbody + kDecorGeomsExtra;
   mjv_makeScene(rm, &scn, model_geoms + options.max_overlay_geoms);
   scene_made = true;
-  scn.flags[mjRND_SHADOW] = full;
-  scn.flags[mjRND_REFLECTION] = full;
-  scn.flags[mjRND_HAZE] = full;
+  scn.flags[mjRND_SHADOW] = quality.shadows;
+  scn.flags[mjRND_REFLECTION] = quality.reflections;
+  scn.flags[mjRND_HAZE] = quality.haze;
   scn.flags[mjRND_SKYBOX] = 1;
   mjv_defaultOption(&opt);
 }
@@ -461,9 +519,12 @@ Renderer::Renderer(const mjModel* model, const RenderOptions& options) : impl_(s
   std::string error;
   if (!options.IsValid(&error)) throw InputError("", 0, "render", error);
   m.options = options;
-  m.views = LayoutViews(model, options);
+  m.quality = SettingsFor(options.quality);
+  m.draw_width = static_cast<int>(std::lround(m.quality.supersample * options.width));
+  m.draw_height = static_cast<int>(std::lround(m.quality.supersample * options.height));
+  m.views = LayoutViews(model, options, m.draw_width, m.draw_height);
   plant::InstallMujocoErrorHandlers();  // MuJoCo errors throw plant::MujocoError (DEPENDENCIES trap 4)
-  m.model = RenderModel(model, options);
+  m.model = RenderModel(model, options, m.draw_width, m.draw_height);
   m.MakeContext();
   m.MakeScene();
   m.frame.width = options.width;
@@ -493,31 +554,55 @@ const Image& Renderer::Render(mjData* data, const Overlay& overlay) {
     view.gl = mjv_averageCamera(&m.scn.camera[0], &m.scn.camera[1]);
     view.rendered = true;
     if (i > 0 && m.options.layout == Layout::kPictureInPicture) {
-      const int b = std::max(1, m.options.height / 360);  // a white frame around the inset
+      const int b = std::max(1, m.draw_height / 360);  // a white frame around the inset
       mjr_rectangle({view.rect.left - b, view.rect.bottom - b, view.rect.width + 2 * b, view.rect.height + 2 * b},
                     1.0f, 1.0f, 1.0f, 1.0f);
     }
     mjr_render(view.rect, &m.scn, &m.con);
     m.DrawRegions(overlay.regions, view);
-    if (m.views.size() > 1) {
-      mjr_overlay(mjFONT_SHADOW, mjGRID_BOTTOMLEFT, view.rect, ToString(view.spec.kind), nullptr, &m.con);
-    }
   }
-  if (!overlay.text.empty()) {
-    std::string labels, values;
-    for (const TextLine& line : overlay.text) {
-      labels.append(labels.empty() ? "" : "\n").append(line.label);
-      values.append(values.empty() ? "" : "\n").append(line.value);
-    }
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, m.views[0].rect, labels.c_str(), values.c_str(), &m.con);
+  if (m.frame_fbo != 0) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m.con.offFBO);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.frame_fbo);
+    glBlitFramebuffer(0, 0, m.draw_width, m.draw_height, 0, 0, m.options.width, m.options.height,
+                      GL_COLOR_BUFFER_BIT, GL_LINEAR);
+    glBindFramebuffer(GL_FRAMEBUFFER, m.frame_fbo);
   }
-  const mjrRect all{0, 0, m.options.width, m.options.height};
-  mjr_readPixels(m.bottom_up.data(), nullptr, all, &m.con);
-  const size_t row = static_cast<size_t>(m.options.width) * 3;
-  for (int y = 0; y < m.options.height; ++y) {
-    std::memcpy(m.frame.rgb.data() + y * row, m.bottom_up.data() + (m.options.height - 1 - y) * row, row);
-  }
+  m.DrawText(overlay);
+  m.ReadFrame();
   return m.frame;
+}
+
+// The views' names (when there are two) and the text block, on the frame.
+void Renderer::Impl::DrawText(const Overlay& overlay) {
+  if (views.size() > 1) {
+    for (const View& view : views) {
+      mjr_overlay(mjFONT_SHADOW, mjGRID_BOTTOMLEFT, view.frame_rect, ToString(view.spec.kind), nullptr, &con);
+    }
+  }
+  if (overlay.text.empty()) return;
+  std::string labels, values;
+  for (const TextLine& line : overlay.text) {
+    labels.append(labels.empty() ? "" : "\n").append(line.label);
+    values.append(values.empty() ? "" : "\n").append(line.value);
+  }
+  mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, views[0].frame_rect, labels.c_str(), values.c_str(), &con);
+}
+
+// The frame into `frame`, top row first: from the frame buffer when supersampled, else through
+// mjr_readPixels (which resolves the multisampled buffer first).
+void Renderer::Impl::ReadFrame() {
+  const mjrRect all{0, 0, options.width, options.height};
+  if (frame_fbo != 0) {
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glReadPixels(0, 0, all.width, all.height, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
+  } else {
+    mjr_readPixels(bottom_up.data(), nullptr, all, &con);
+  }
+  const size_t row = static_cast<size_t>(options.width) * 3;
+  for (int y = 0; y < options.height; ++y) {
+    std::memcpy(frame.rgb.data() + y * row, bottom_up.data() + (options.height - 1 - y) * row, row);
+  }
 }
 
 std::optional<Eigen::Vector2d> Renderer::ProjectToPixel(const Eigen::Vector3d& world_m, int view_index) const {
@@ -528,9 +613,12 @@ std::optional<Eigen::Vector2d> Renderer::ProjectToPixel(const Eigen::Vector3d& w
   if (-eye.z() <= view.gl.frustum_near) return std::nullopt;
   const Eigen::Vector4d clip = view.Projection() * eye;
   const Eigen::Vector2d ndc = clip.head<2>() / clip.w();
+  // In the drawn scene's pixels, then in the frame's (the filter maps the one onto the other).
   const double x = view.rect.left + 0.5 * (ndc.x() + 1.0) * view.rect.width;
   const double y_up = view.rect.bottom + 0.5 * (ndc.y() + 1.0) * view.rect.height;
-  return Eigen::Vector2d(x, impl_->options.height - y_up);
+  const double sx = static_cast<double>(impl_->options.width) / impl_->draw_width;
+  const double sy = static_cast<double>(impl_->options.height) / impl_->draw_height;
+  return Eigen::Vector2d(sx * x, impl_->options.height - sy * y_up);
 }
 
 int Renderer::dropped_geoms() const { return impl_->dropped; }

@@ -17,9 +17,27 @@
 // fan, then a blended pass over the marked pixels. The text block is mjr_overlay in the frame's
 // top-left corner.
 //
+// Quality (render_options.h): kFull multisamples MuJoCo's offscreen buffer; kReview draws the scene
+// into a buffer 1.5 times the frame's width and height and filters it down into a frame-sized one
+// (glBlitFramebuffer, GL_LINEAR), on which the text is then drawn at the frame's own font size, so
+// that it stays as sharp as in the other qualities; ProjectToPixel maps the one onto the other.
+//
 // Speed on llvmpipe (tests/render/render_bench.cc): the renderer coarsens its copy's plane grids
-// when every light is directional (same look), and in kFast quality samples textures from one mip
-// level instead of trilinearly.
+// when every light is directional (same look), and in kReview and kFast samples textures from one
+// mip level instead of trilinearly. What costs, measured at 1280x720 on the demo road, each factor
+// against its neighbour in the same run (2 cores, loaded; CPU time a frame, rendering only):
+//   kFull 4x multisampling           x3 the frame (llvmpipe depth-tests, blends, writes each sample);
+//                                    its resolve in mjr_readPixels about 20 ms of wall time
+//   kFull shadows                    ~25% (a 4096^2 depth pass and a second lit pass of every geom);
+//                                    a 1024^2 map saves only ~7%
+//   kFull reflections                ~20% (the scene again, mirrored, where the floor shows)
+//   skybox                           ~10%; haze ~1%
+//   trilinear against one mip level  ~15% of kReview (10 ms at 1920x1080)
+//   kReview's 1.5x supersampling     x2.3 of kFast's drawing, plus ~8 ms for the filter blit
+//   read-back (glReadPixels), flip   ~1 ms; the encoder's RGB to YUV conversion (sws_scale) 1.8 ms
+//   LP_NUM_THREADS (0, 1, 2, 4)      no difference on the loaded machine (llvmpipe takes one
+//                                    thread a core by default); Debian 12's libOSMesa is llvmpipe
+//                                    (linked to LLVM 15; GALLIUM_DRIVER=softpipe is the slow one)
 //
 // Not thread-safe; one Renderer per thread. Several Renderers may live in one thread: each makes
 // its OSMesa context current before drawing.

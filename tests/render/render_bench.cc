@@ -1,11 +1,17 @@
-// Rendered and encoded frames per second, the cost of a video: 1280x720 and 640x360, full and fast
-// quality, side by side in one run, on the scene a run films: the MuJoCo Bolt on the demo road
+// Rendered and encoded frames per second, the cost of a video: 1280x720 and 640x360, the full, review
+// and fast qualities side by side in one run, on the scene a run films: the MuJoCo Bolt on the demo road
 // (scenarios/demo_curve.yaml: asphalt, lane lines, the parked car) with the lane follower's path,
 // the sensor cone and the status text, the car driving along its lane. RenderAndEncode is what
 // `autopath run --video` pays per frame; RenderOnly and EncodeOnly (libx264, preset veryfast)
 // split it.
 //
 //   build/<dir>/tests/render/autopath_bench_render
+//
+// On a loaded machine, interleave repeated runs so that every variant sees the same load, and
+// compare medians:
+//
+//   autopath_bench_render --benchmark_repetitions=5 --benchmark_enable_random_interleaving=true
+//                         --benchmark_report_aggregates_only=true
 //
 // items_per_second is frames per second of wall-clock time. CPU is the whole process's CPU time
 // per frame (llvmpipe and libx264 run threads on every core), so on a shared machine
@@ -80,19 +86,21 @@ class DemoScene {
   Overlay road_;
 };
 
+constexpr Quality kQualities[] = {Quality::kFull, Quality::kReview, Quality::kFast};
+
 RenderOptions Options(const benchmark::State& state) {
   RenderOptions options;
   options.width = static_cast<int>(state.range(0));
   options.height = static_cast<int>(state.range(1));
-  options.quality = state.range(2) == 0 ? Quality::kFull : Quality::kFast;
+  options.quality = kQualities[state.range(2)];
   options.camera.kind = CameraSpec::Kind::kChase;
   options.camera.body = "chassis";
   return options;
 }
 
 void Label(benchmark::State& state) {
-  state.SetLabel(std::to_string(state.range(0)) + "x" + std::to_string(state.range(1)) +
-                 (state.range(2) == 0 ? " full" : " fast"));
+  state.SetLabel(std::to_string(state.range(0)) + "x" + std::to_string(state.range(1)) + " " +
+                 ToString(kQualities[state.range(2)]));
   state.SetItemsProcessed(state.iterations());
 }
 
@@ -146,9 +154,9 @@ void BM_EncodeOnly(benchmark::State& state) {
   Label(state);
 }
 
-// Args: width, height, quality (0 full, 1 fast).
+// Args: width, height, quality (an index into kQualities).
 void Sizes(benchmark::internal::Benchmark* b) {
-  for (int quality : {0, 1}) {
+  for (int quality : {0, 1, 2}) {
     b->Args({1280, 720, quality});
     b->Args({640, 360, quality});
   }
