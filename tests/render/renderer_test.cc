@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -35,7 +36,8 @@ RenderOptions SmallOptions(CameraSpec::Kind kind, Quality quality = Quality::kFa
 
 TEST(RendererTest, RendersANonBlankFrameLargerThanTheModelsOffscreenBuffer) {
   TestScene scene(testing::CarOnPlaneXml());  // the model asks for 64x48
-  for (Quality quality : {Quality::kFull, Quality::kFast}) {
+  for (Quality quality : {Quality::kFull, Quality::kReview, Quality::kFast}) {
+    SCOPED_TRACE(ToString(quality));
     Renderer renderer(scene.model(), SmallOptions(CameraSpec::Kind::kChase, quality));
     const Image& image = renderer.Render(scene.data(), {});
     EXPECT_EQ(image.width, kWidth);
@@ -80,35 +82,40 @@ TEST(RendererTest, TheCarMovesInTheOverviewWhereTheProjectionSays) {
   EXPECT_GT(car_second.centroid.y(), car_first.centroid.y());  // south is down
 }
 
+// In kReview the scene is drawn at 1.5 times the size and filtered down: the point lands where the
+// frame-sized pinhole camera puts it all the same.
 TEST(RendererTest, AnOverlayPointAppearsAtThePixelOfTheTopDownProjection) {
-  TestScene scene(testing::CarOnPlaneXml());
-  RenderOptions options = SmallOptions(CameraSpec::Kind::kTop);
-  options.camera.top_height_m = 20.0;
-  Renderer renderer(scene.model(), options);
-  scene.PlaceCar(3.0, -2.0, 0.3);
-  Overlay overlay;
-  const Vec2 point(6.0, 1.5);
-  PointSet set = BoundaryPoints({point}, BoundarySide::kLeft);
-  set.radius_m = 0.3;
-  set.z_m = 0.3;
-  overlay.points.push_back(set);
-  const Image& image = renderer.Render(scene.data(), overlay);
+  for (Quality quality : {Quality::kFast, Quality::kReview}) {
+    SCOPED_TRACE(ToString(quality));
+    TestScene scene(testing::CarOnPlaneXml());
+    RenderOptions options = SmallOptions(CameraSpec::Kind::kTop, quality);
+    options.camera.top_height_m = 20.0;
+    Renderer renderer(scene.model(), options);
+    scene.PlaceCar(3.0, -2.0, 0.3);
+    Overlay overlay;
+    const Vec2 point(6.0, 1.5);
+    PointSet set = BoundaryPoints({point}, BoundarySide::kLeft);
+    set.radius_m = 0.3;
+    set.z_m = 0.3;
+    overlay.points.push_back(set);
+    const Image& image = renderer.Render(scene.data(), overlay);
 
-  // Pinhole camera 20 m above the car's origin, looking down, north up, vertical field of view 45
-  // degrees: focal length in pixels = (H / 2) / tan(22.5 deg).
-  const double focal_px = 0.5 * kHeight / std::tan(0.5 * options.fovy_deg * M_PI / 180.0);
-  const double depth_m = options.camera.top_height_m - set.z_m;
-  const double expected_x = 0.5 * kWidth + (point.x() - 3.0) * focal_px / depth_m;
-  const double expected_y = 0.5 * kHeight - (point.y() - (-2.0)) * focal_px / depth_m;
+    // Pinhole camera 20 m above the car's origin, looking down, north up, vertical field of view 45
+    // degrees: focal length in pixels = (H / 2) / tan(22.5 deg).
+    const double focal_px = 0.5 * kHeight / std::tan(0.5 * options.fovy_deg * M_PI / 180.0);
+    const double depth_m = options.camera.top_height_m - set.z_m;
+    const double expected_x = 0.5 * kWidth + (point.x() - 3.0) * focal_px / depth_m;
+    const double expected_y = 0.5 * kHeight - (point.y() - (-2.0)) * focal_px / depth_m;
 
-  const Blob blob = FindPixels(image, testing::IsMagenta);
-  ASSERT_GT(blob.count, 5);
-  EXPECT_NEAR(blob.centroid.x(), expected_x, 1.0);
-  EXPECT_NEAR(blob.centroid.y(), expected_y, 1.0);
-  const auto projected = renderer.ProjectToPixel({point.x(), point.y(), set.z_m});
-  ASSERT_TRUE(projected);
-  EXPECT_NEAR(projected->x(), expected_x, 1e-3);
-  EXPECT_NEAR(projected->y(), expected_y, 1e-3);
+    const Blob blob = FindPixels(image, testing::IsMagenta);
+    ASSERT_GT(blob.count, 5);
+    EXPECT_NEAR(blob.centroid.x(), expected_x, 1.0);
+    EXPECT_NEAR(blob.centroid.y(), expected_y, 1.0);
+    const auto projected = renderer.ProjectToPixel({point.x(), point.y(), set.z_m});
+    ASSERT_TRUE(projected);
+    EXPECT_NEAR(projected->x(), expected_x, 1e-3);
+    EXPECT_NEAR(projected->y(), expected_y, 1e-3);
+  }
 }
 
 TEST(RendererTest, ProjectionMatchesMujocoInATiltedChaseView) {
@@ -178,6 +185,65 @@ TEST(RendererTest, AConcaveRegionFillsItsInsideOnlyAndHidesBehindTheCar) {
   const Blob fill = FindPixels(image, IsFill);
   const double strip_visible_m2 = 2 * 1.0 * 1.0;  // 1 m of strip on each side of the car
   EXPECT_NEAR(fill.count, (48.0 + strip_visible_m2) * px_per_m * px_per_m, 0.08 * 50.0 * px_per_m * px_per_m);
+}
+
+// A green square turned 0.3 rad, seen from above: its edges cross pixels. Anti-aliased (kReview
+// supersamples, kFull multisamples), the pixels along them take colours between the fill and the
+// ground; in kFast each pixel is one or the other.
+TEST(RendererTest, ReviewAndFullFramesAreAntiAliasedUnlikeFast) {
+  TestScene scene(testing::CarOnPlaneXml());
+  scene.PlaceCar(-15.0, -10.0, 0.0);  // out of the way
+  Region square;
+  const Pose2 centre{0.0, 0.0, 0.3};
+  for (const auto& [x, y] : {std::pair{-4.0, -4.0}, {4.0, -4.0}, {4.0, 4.0}, {-4.0, 4.0}}) {
+    square.vertices_m.push_back(centre.Transform(x, y));
+  }
+  square.fill = {0.0f, 1.0f, 0.0f, 1.0f};
+  Overlay overlay;
+  overlay.regions = {square};
+  // Greenness g - (r + b) / 2: about 255 inside the fill, about 0 on the grey ground.
+  auto partly_green = [](std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+    const double greenness = g - 0.5 * (r + b);
+    return greenness > 20.0 && greenness < 235.0;
+  };
+  // Partly green pixels as a fraction of the square's perimeter in pixels (4 sqrt(area), ~300).
+  auto edge_fraction = [&](Quality quality) {
+    RenderOptions options = SmallOptions(CameraSpec::Kind::kOverview, quality);
+    options.camera.overview = {{-8.0, -8.0}, {8.0, 8.0}};
+    Renderer renderer(scene.model(), options);
+    const Image& image = renderer.Render(scene.data(), overlay);
+    const int inside = FindPixels(image, IsFill).count;
+    EXPECT_GT(inside, 4000) << ToString(quality);  // 64 m^2 at ~9.5 px/m
+    return FindPixels(image, partly_green).count / (4.0 * std::sqrt(inside));
+  };
+  EXPECT_LT(edge_fraction(Quality::kFast), 0.03);
+  EXPECT_GT(edge_fraction(Quality::kReview), 0.5);
+  EXPECT_GT(edge_fraction(Quality::kFull), 0.5);
+}
+
+// The ground's checker texture shows in every quality: two grey tones, each over a good part of a
+// patch of ground seen from above.
+TEST(RendererTest, TheGroundIsTexturedInEveryQuality) {
+  TestScene scene(testing::CarOnPlaneXml());
+  scene.PlaceCar(-30.0, 0.0, 0.0);  // out of the view
+  for (Quality quality : {Quality::kFull, Quality::kReview, Quality::kFast}) {
+    SCOPED_TRACE(ToString(quality));
+    RenderOptions options = SmallOptions(CameraSpec::Kind::kOverview, quality);
+    options.camera.overview = {{-10.0, -10.0}, {10.0, 10.0}};
+    Renderer renderer(scene.model(), options);
+    const Image& image = renderer.Render(scene.data(), {});
+    // The checker's squares are 2 m (texrepeat 50 over 200 m, 2 x 2 squares a tile): many in view.
+    std::vector<int> grey;
+    for (int y = 20; y < kHeight - 20; ++y) {
+      for (int x = 40; x < kWidth - 40; ++x) {
+        const std::uint8_t* p = image.at(x, y);
+        grey.push_back((p[0] + p[1] + p[2]) / 3);
+      }
+    }
+    std::sort(grey.begin(), grey.end());
+    const int dark = grey[grey.size() / 5], light = grey[4 * grey.size() / 5];
+    EXPECT_GT(light - dark, 10);  // the two tones differ by 0.1 of full scale before lighting
+  }
 }
 
 TEST(RendererTest, PictureInPictureShowsTheSecondCameraInTheTopRightInset) {
@@ -282,6 +348,16 @@ TEST(RenderOptionsTest, ParsesSizesAndCameras) {
     EXPECT_THROW(ParseSize(bad, "--size", &w, &h), InputError) << bad;
   }
   EXPECT_EQ(ParseCameraKind("top", "--camera"), CameraSpec::Kind::kTop);
+  for (Quality q : {Quality::kFull, Quality::kReview, Quality::kFast}) {
+    EXPECT_EQ(ParseQuality(ToString(q), "--quality"), q);
+  }
+  try {
+    ParseQuality("ultra", "--quality");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.key(), "--quality");
+    EXPECT_THAT(e.message(), HasSubstr("fast, review, full"));
+  }
   try {
     ParseCameraKind("drone", "--camera");
     FAIL();

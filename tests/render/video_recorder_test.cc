@@ -239,6 +239,7 @@ TEST(RecorderArgsTest, FlagsBecomeOptionsOrNamedErrors) {
   ASSERT_EQ(o.snapshots.size(), 1u);
   EXPECT_DOUBLE_EQ(o.snapshots[0].t_s, 2.5);
   EXPECT_EQ(o.snapshots[0].path, "a.png");
+  EXPECT_EQ(ToRecorderOptions(RecorderArgs{}).render.quality, Quality::kReview);  // the default
 
   auto key_of = [](RecorderArgs a) {
     try {
