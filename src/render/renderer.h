@@ -35,9 +35,11 @@
 //   trilinear against one mip level  ~15% of kReview (10 ms at 1920x1080)
 //   kReview's 1.5x supersampling     x2.3 of kFast's drawing, plus ~8 ms for the filter blit
 //   read-back (glReadPixels), flip   ~1 ms; the encoder's RGB to YUV conversion (sws_scale) 1.8 ms
-//   LP_NUM_THREADS (0, 1, 2, 4)      no difference on the loaded machine (llvmpipe takes one
-//                                    thread a core by default); Debian 12's libOSMesa is llvmpipe
-//                                    (linked to LLVM 15; GALLIUM_DRIVER=softpipe is the slow one)
+//   LP_NUM_THREADS (0, 1, 2, 4)      no difference in CPU time or, on the loaded machine, in wall
+//                                    time (llvmpipe takes one thread a core by default)
+//   GALLIUM_DRIVER=softpipe          8x llvmpipe's CPU time; llvmpipe is what Debian 12's
+//                                    libOSMesa (Mesa 22.3, linked to LLVM 15) picks by default
+// So kFull stays several times kReview: its multisampling alone triples an aliased frame.
 //
 // Not thread-safe; one Renderer per thread. Several Renderers may live in one thread: each makes
 // its OSMesa context current before drawing.
