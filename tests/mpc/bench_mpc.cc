@@ -6,11 +6,13 @@
 // thread's CPU time per tick (ms), mean SCP and Ipopt iterations per tick, ticks that were not
 // solved, and SCP iterations whose corridor violation exceeded the previous iterate's.
 //
-// Run: build/<dir>/tests/mpc/autopath_bench_mpc
+// Run: build/<dir>/tests/mpc/autopath_bench_mpc [--rows=k4,conv,...] (default: every row; e.g. --rows=k4
+// to profile one configuration under perf)
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -40,6 +42,17 @@ MpcState Advance(const MpcResult& r, double distance_m, double step_m) {
   s.speed_mps = a.speed_mps + t * (b.speed_mps - a.speed_mps);
   s.steer_rad = b.steer_rad;
   return s;
+}
+
+// The rows --rows= names (empty: all).
+std::vector<std::string>& SelectedRows() {
+  static std::vector<std::string> rows;
+  return rows;
+}
+
+bool Selected(const std::string& name) {
+  const std::vector<std::string>& rows = SelectedRows();
+  return rows.empty() || std::find(rows.begin(), rows.end(), name) != rows.end();
 }
 
 struct Run {
@@ -108,13 +121,19 @@ void BM_MpcTick(benchmark::State& st) {
   mumps_k4.linear_solver = LinearSolver::kMumps;
   MpcConfig mumps_conv = mumps_k4;
   mumps_conv.stop_when_converged = true;
+  for (const std::string& row : SelectedRows()) {
+    if (row != "k4" && row != "conv" && row != "mumps_k4" && row != "mumps_conv") {
+      st.SkipWithError(("--rows: unknown row " + row + " (k4, conv, mumps_k4, mumps_conv)").c_str());
+      return;
+    }
+  }
   constexpr int kTicks = 200;
   for (auto _ : st) {
     std::vector<std::pair<std::string, Run>> runs;
-    runs.emplace_back("k4", Run(eigen_k4));
-    runs.emplace_back("conv", Run(eigen_conv));
-    runs.emplace_back("mumps_k4", Run(mumps_k4));
-    runs.emplace_back("mumps_conv", Run(mumps_conv));
+    for (const auto& [name, config] : {std::pair<std::string, MpcConfig>{"k4", eigen_k4}, {"conv", eigen_conv},
+                                       {"mumps_k4", mumps_k4}, {"mumps_conv", mumps_conv}}) {
+      if (Selected(name)) runs.emplace_back(name, Run(config));
+    }
     for (int t = 0; t < kTicks; ++t) {
       for (auto& [name, run] : runs) run.Tick(corridor, speed);
     }
@@ -130,9 +149,16 @@ void BM_MpcTick(benchmark::State& st) {
       st.counters[name + "_end_x_m"] = run.state.pose.x_m;
     }
     // MUMPS over Eigen's LDL^T, median CPU time per tick, same ticks, same load.
-    st.counters["mumps_over_eigen_k4"] = Percentile(runs[2].second.cpu_ms, 0.5) / Percentile(runs[0].second.cpu_ms, 0.5);
-    st.counters["mumps_over_eigen_conv"] =
-        Percentile(runs[3].second.cpu_ms, 0.5) / Percentile(runs[1].second.cpu_ms, 0.5);
+    const auto median_cpu = [&](const std::string& name) {
+      for (const auto& [n, run] : runs) {
+        if (n == name) return Percentile(run.cpu_ms, 0.5);
+      }
+      return 0.0;
+    };
+    for (const char* row : {"k4", "conv"}) {
+      const double eigen = median_cpu(row), mumps = median_cpu(std::string("mumps_") + row);
+      if (eigen > 0.0 && mumps > 0.0) st.counters[std::string("mumps_over_eigen_") + row] = mumps / eigen;
+    }
   }
 }
 BENCHMARK(BM_MpcTick)->Iterations(1)->Unit(benchmark::kMillisecond);
@@ -140,4 +166,21 @@ BENCHMARK(BM_MpcTick)->Iterations(1)->Unit(benchmark::kMillisecond);
 }  // namespace
 }  // namespace autopath::mpc
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  // --rows=a,b before Google Benchmark sees the arguments.
+  std::vector<char*> rest;
+  for (int i = 0; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("--rows=", 0) == 0) {
+      std::stringstream list(arg.substr(7));
+      for (std::string row; std::getline(list, row, ',');) autopath::mpc::SelectedRows().push_back(row);
+    } else {
+      rest.push_back(argv[i]);
+    }
+  }
+  int rest_argc = static_cast<int>(rest.size());
+  benchmark::Initialize(&rest_argc, rest.data());
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
