@@ -6,6 +6,7 @@
 #include <IpStdAugSystemSolver.hpp>
 #include <IpTNLPAdapter.hpp>
 #include <IpTSymLinearSolver.hpp>
+#include <IpUtils.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -13,8 +14,23 @@
 #include <exception>
 #include <stdexcept>
 
+#include "common/cpu_time.h"
 #include "mpc/corridor_nlp.h"
 #include "mpc/eigen_ldlt_solver.h"
+
+// Ipopt 3.11 times every task it runs (each function evaluation, each linear solve, the convergence
+// check) with Ipopt::CpuTime and Ipopt::SysTime, two getrusage(RUSAGE_SELF) calls each, whatever the
+// options (print_timing_statistics only chooses whether the totals are printed; 3.11 has no
+// timing_statistics option). perf on autopath_bench_mpc put a quarter of a tick in those system calls
+// (issue 17). libipopt calls both through its PLT, so these definitions, linked into the program,
+// take their place for every Ipopt solve in it: the timing statistics read 0, and the one decision
+// Ipopt took on them, max_cpu_time, is the NLP's own check instead (CorridorNlp::cpu_deadline_s, one
+// clock read an iteration, on the solving thread's CPU time rather than the whole process's).
+// corridor_mpc_test checks that they are in force.
+namespace Ipopt {
+Number CpuTime() { return 0.0; }
+Number SysTime() { return 0.0; }
+}  // namespace Ipopt
 
 namespace autopath::mpc {
 namespace {
@@ -87,10 +103,32 @@ struct CorridorMpc::Solver {
   // object for the MPC's lifetime, so its symbolic analysis carries over between solves). With MUMPS:
   // null until the first solve makes Ipopt's default builder.
   Ipopt::SmartPtr<Ipopt::AlgorithmBuilder> builder;
+  // The last accepted solution and its multipliers (the warm start of the next tick).
+  PrimalDual warm;
+  // The options of the last Configure (-1: none yet).
+  int configured_warm = -1;
+  int configured_max_iter = -1;
 
-  Ipopt::ApplicationReturnStatus Optimize() {
+  // The options that differ between a solve from a primal-dual warm start and a cold one, and the
+  // iteration limit; set only when they change (the rest are set once, in the constructor).
+  void Configure(bool warm_start, int max_iterations) {
+    Ipopt::OptionsList& o = *app->Options();
+    if (max_iterations != configured_max_iter) o.SetIntegerValue("max_iter", max_iterations);
+    configured_max_iter = max_iterations;
+    if (static_cast<int>(warm_start) == configured_warm) return;
+    configured_warm = warm_start;
+    o.SetStringValue("warm_start_init_point", warm_start ? "yes" : "no");
+    o.SetStringValue("mehrotra_algorithm", warm_start ? "yes" : "no");
+    o.SetNumericValue("mu_init", warm_start ? 1e-6 : 0.1);
+  }
+
+  // One Ipopt solve of `nlp` within `cpu_s` of the calling thread's CPU time.
+  Ipopt::ApplicationReturnStatus Optimize(double cpu_s) {
+    nlp->cpu_deadline_s = ThreadCpuSeconds() + cpu_s;
+    nlp->out_of_time = false;
     const Ipopt::SmartPtr<Ipopt::NLP> adapter = new Ipopt::TNLPAdapter(Ipopt::GetRawPtr(nlp), Ipopt::ConstPtr(app->Jnlst()));
-    return app->OptimizeNLP(adapter, builder);
+    const Ipopt::ApplicationReturnStatus status = app->OptimizeNLP(adapter, builder);
+    return nlp->out_of_time ? Ipopt::Maximum_CpuTime_Exceeded : status;
   }
 };
 
@@ -106,13 +144,15 @@ CorridorMpc::CorridorMpc(const MpcConfig& config) : config_(config) {
     Ipopt::SmartPtr<Ipopt::SymLinearSolver> linear = new Ipopt::TSymLinearSolver(new EigenLdltSolver(), nullptr);
     solver_->builder = new Ipopt::AlgorithmBuilder(new Ipopt::StdAugSystemSolver(*linear));
   }
-  const bool options_ok = o.SetStringValue("sb", "yes") && o.SetIntegerValue("print_level", 0) &&
-                          o.SetStringValue("hessian_approximation", "exact") &&
-                          o.SetStringValue("linear_solver", eigen ? "custom" : "mumps") &&
-                          o.SetIntegerValue("mumps_mem_percent", 5) &&
-                          o.SetStringValue("resto.mehrotra_algorithm", "no") &&
-                          o.SetIntegerValue("max_iter", config_.max_solver_iterations) &&
-                          o.SetNumericValue("max_cpu_time", config_.max_solver_time_s);
+  bool options_ok = o.SetStringValue("sb", "yes") && o.SetIntegerValue("print_level", 0) &&
+                    o.SetStringValue("hessian_approximation", "exact") &&
+                    o.SetStringValue("linear_solver", eigen ? "custom" : "mumps") &&
+                    o.SetIntegerValue("mumps_mem_percent", 5) && o.SetStringValue("resto.mehrotra_algorithm", "no");
+  // Used by warm solves only (warm_start_init_point yes).
+  for (const char* name : {"warm_start_bound_push", "warm_start_mult_bound_push", "warm_start_bound_frac",
+                           "warm_start_slack_bound_push", "warm_start_slack_bound_frac"}) {
+    options_ok = options_ok && o.SetNumericValue(name, 1e-6);
+  }
   if (!options_ok) throw std::runtime_error("Ipopt refused an option");
   if (solver_->app->Initialize("") != Ipopt::Solve_Succeeded) {
     throw std::runtime_error("Ipopt failed to initialise");
@@ -226,7 +266,7 @@ bool CorridorMpc::ShiftWarmStart(const MpcState& start) {
   if (best > kWarmStartMaxOffsetM || tau > N - 2) return false;
   CorridorNlp& nlp = *solver_->nlp;
   const int j0 = static_cast<int>(tau);
-  const double th_ref = j0 == 0 ? nlp.start[2] : warm_x_[V::kStageVars * (j0 - 1) + V::kTheta];
+  const double th_ref = j0 == 0 ? nlp.start[2] : solver_->warm.x[V::kStageVars * (j0 - 1) + V::kTheta];
   if (std::abs(WrapAngle(start.pose.yaw_rad - th_ref)) > 0.5) return false;
   const double d = config_.step_m, L = config_.wheelbase_m;
   // New stage k is old stage k + tau, interpolated (primal and multipliers alike); past the old
@@ -241,10 +281,10 @@ bool CorridorMpc::ShiftWarmStart(const MpcState& start) {
       }
     }
   };
-  blend(warm_x_, &nlp.x0, V::kStageVars);
-  blend(warm_z_l_, &nlp.z_l0, V::kStageVars);
-  blend(warm_z_u_, &nlp.z_u0, V::kStageVars);
-  blend(warm_lambda_, &nlp.lambda0, V::kStageCons);
+  blend(solver_->warm.x, &nlp.x0, V::kStageVars);
+  blend(solver_->warm.z_l, &nlp.z_l0, V::kStageVars);
+  blend(solver_->warm.z_u, &nlp.z_u0, V::kStageVars);
+  blend(solver_->warm.lambda, &nlp.lambda0, V::kStageCons);
   for (int k = 0; k < N; ++k) {
     if (k + tau <= N - 1) continue;
     double* s = nlp.x0.data() + V::kStageVars * k;
@@ -325,172 +365,178 @@ MpcResult CorridorMpc::Solve(const MpcState& start, double previous_accel_mps2,
   return cold;
 }
 
-MpcResult CorridorMpc::SolveOnce(const MpcState& start_in, double previous_accel_mps2,
+std::string CorridorMpc::CheckInput(const MpcState& start, double previous_accel_mps2,
+                                    const std::vector<ReferencePoint>& reference,
+                                    const corridor::Corridor& corridor) const {
+  if (!corridor.has_path()) return "the corridor has no path";
+  if (static_cast<int>(reference.size()) != config_.horizon) {
+    return "the reference has " + std::to_string(reference.size()) + " points, the horizon is " +
+           std::to_string(config_.horizon);
+  }
+  if (!Finite(start) || !std::isfinite(previous_accel_mps2)) return "the start state is not finite";
+  for (const ReferencePoint& r : reference) {
+    if (!std::isfinite(r.pose.x_m) || !std::isfinite(r.pose.y_m) || !std::isfinite(r.pose.yaw_rad) ||
+        !std::isfinite(r.speed_mps)) {
+      return "the reference is not finite";
+    }
+  }
+  return "";
+}
+
+MpcState CorridorMpc::SetUpProblem(const MpcState& start_in, double previous_accel_mps2,
+                                   const std::vector<ReferencePoint>& reference, bool* warm_started) {
+  CorridorNlp& nlp = *solver_->nlp;
+  MpcState start = start_in;
+  start.speed_mps = std::clamp(start.speed_mps, 0.0, config_.max_speed_mps);
+  start.steer_rad = std::clamp(start.steer_rad, -config_.max_steer_rad, config_.max_steer_rad);
+  *warm_started = have_warm_ && ShiftWarmStart(start);
+  if (*warm_started) {
+    // Keep the heading continuous with the (unwrapped) warm start.
+    const double th_next = nlp.x0[V::kTheta];
+    start.pose.yaw_rad = th_next + WrapAngle(start.pose.yaw_rad - th_next);
+  } else {
+    ColdGuess(start, reference);
+  }
+  nlp.start[0] = start.pose.x_m;
+  nlp.start[1] = start.pose.y_m;
+  nlp.start[2] = start.pose.yaw_rad;
+  nlp.start[3] = start.speed_mps;
+  nlp.start[4] = start.steer_rad;
+  nlp.previous_accel = std::clamp(previous_accel_mps2, -config_.max_accel_mps2, config_.max_accel_mps2);
+  for (int k = 0; k < config_.horizon; ++k) {
+    CorridorNlp::Stage& s = nlp.stages[k];
+    s.x_ref = reference[k].pose.x_m;
+    s.y_ref = reference[k].pose.y_m;
+    s.v_ref = std::clamp(reference[k].speed_mps, config_.min_speed_mps, config_.max_speed_mps);
+    s.track = reference[k].track;
+  }
+  return start;
+}
+
+int CorridorMpc::SetHalfPlanes(const std::vector<corridor::CorridorStep>& steps, const std::vector<Pose2>& centres,
+                               const std::vector<double>& at) {
+  const corridor::Footprint fp = MpcFootprint(config_);
+  int relaxed = 0;
+  for (int k = 0; k < config_.horizon; ++k) {
+    CorridorNlp::Stage& s = solver_->nlp->stages[k];
+    const auto set = [&](const corridor::HalfPlane& h, double* alpha, double* beta, double* gamma) {
+      *alpha = h.alpha;
+      *beta = h.beta;
+      *gamma = h.gamma;
+      if (h.active && corridor::FootprintExcess(h, centres[k], fp) > config_.buffer_m) {
+        const double* z = at.data() + V::kStageVars * k;
+        *gamma = CorridorNlp::Support(config_, h.alpha, h.beta, z[V::kX], z[V::kY], z[V::kTheta]) - config_.buffer_m;
+        ++relaxed;
+      }
+    };
+    set(steps[k].left, &s.alpha_l, &s.beta_l, &s.gamma_l);
+    set(steps[k].right, &s.alpha_r, &s.beta_r, &s.gamma_r);
+  }
+  return relaxed;
+}
+
+MpcStatus CorridorMpc::SolveNlp(int max_iterations, const MpcState& start, double start_excess_m,
+                                MpcIteration* record) {
+  CorridorNlp& nlp = *solver_->nlp;
+  solver_->Configure(nlp.warm, max_iterations);
+  const auto ts = Clock::now();
+  const Ipopt::ApplicationReturnStatus status = solver_->Optimize(config_.max_solver_time_s);
+  record->solve_time_s = Seconds(ts);
+  record->solver_status = IpoptStatusName(status);
+  const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = solver_->app->Statistics();
+  if (Ipopt::IsValid(stats)) record->solver_iterations = stats->IterationCount();
+  const MpcStatus code = StatusOf(status);
+  if (code != MpcStatus::kSolved) return code;
+  const Excess e = CommittedExcess(nlp.x, start.speed_mps, start_excess_m);
+  record->elastic_m = e.elastic_m;
+  if (e.committed_stage < 0) return MpcStatus::kSolved;
+  const long ahead_m = std::lround((e.committed_stage + 1) * config_.step_m);
+  record->solver_status = "the corridor is infeasible " + std::to_string(ahead_m) + " m ahead (the car's rectangle " +
+                          std::to_string(e.beyond_m).substr(0, 5) + " m beyond its hard edge)";
+  return MpcStatus::kInfeasible;
+}
+
+void CorridorMpc::RunScp(const MpcState& start, const corridor::Corridor& corridor, Clock::time_point t_tick,
+                         MpcResult* result) {
+  CorridorNlp& nlp = *solver_->nlp;
+  const double inset = config_.margin_m + config_.buffer_m;
+  const corridor::Footprint fp = MpcFootprint(config_);
+  std::vector<double> accepted = nlp.x0;
+  std::vector<Pose2> centres = Centres(accepted);
+  std::vector<corridor::CorridorStep> steps = corridor.Linearize(centres, fp, inset);
+  result->initial_violation_m = Violation(centres, steps);
+  // How far the car itself is beyond the corridor's hard edge now: a plan may take that long to leave.
+  const std::vector<Pose2> start_centre = {FootprintCentre(config_, start.pose)};
+  const double start_excess_m = std::max(0.0, Violation(start_centre, corridor.Linearize(start_centre, fp, inset)));
+  bool solved_any = false;
+  for (int it = 0; it < config_.scp_iterations; ++it) {
+    if (solved_any && BudgetSpent(t_tick)) {
+      result->message = std::to_string(it) + " SCP iteration(s), stopped at the tick budget";
+      break;
+    }
+    MpcIteration record;
+    record.relaxed_sides = SetHalfPlanes(steps, centres, accepted);
+    // The tick's first solve from the previous tick's solution: capped (mpc_config.h).
+    const int max_iterations = it == 0 && result->warm_started ? config_.max_warm_solver_iterations
+                                                                : config_.max_solver_iterations;
+    const MpcStatus code = SolveNlp(max_iterations, start, start_excess_m, &record);
+    if (code != MpcStatus::kSolved) {
+      result->iterations.push_back(record);
+      if (!solved_any) {
+        result->status = code;
+        result->message = std::string("SCP iteration 1 ended in ") + record.solver_status;
+      } else {
+        result->message = "SCP iteration " + std::to_string(it + 1) + " ended in " + record.solver_status +
+                          "; kept iteration " + std::to_string(it);
+      }
+      break;
+    }
+    solved_any = true;
+    const std::vector<Pose2> new_centres = Centres(nlp.x);
+    steps = corridor.Linearize(new_centres, fp, inset);
+    record.violation_m = Violation(new_centres, steps);
+    record.moved_m = Moved(accepted, nlp.x);
+    result->iterations.push_back(record);
+    accepted = nlp.x;
+    centres = new_centres;
+    solver_->warm = nlp.Solution();
+    nlp.StartFrom(solver_->warm);
+    if (config_.stop_when_converged && record.moved_m < config_.converged_tol_m) {
+      result->converged = true;
+      break;
+    }
+  }
+  have_warm_ = solved_any;
+  if (!solved_any) return;
+  result->status = MpcStatus::kSolved;
+  if (result->message.empty()) {
+    result->message = std::to_string(result->iterations.size()) + " SCP iteration(s)" +
+                      (result->converged ? ", converged" : "");
+  }
+  Fill(accepted, start, result);
+  result->corridor = steps;
+  result->centres = centres;
+  warm_positions_.clear();
+  for (const MpcState& s : result->trajectory) warm_positions_.push_back(s.pose.position());
+}
+
+MpcResult CorridorMpc::SolveOnce(const MpcState& start, double previous_accel_mps2,
                                  const std::vector<ReferencePoint>& reference, const corridor::Corridor& corridor,
                                  Clock::time_point t_tick) {
   const auto t0 = Clock::now();
   MpcResult result;
-  const int N = config_.horizon;
-  const auto invalid = [&](const std::string& why) {
+  result.message = CheckInput(start, previous_accel_mps2, reference, corridor);
+  if (!result.message.empty()) {
     result.status = MpcStatus::kInvalidInput;
-    result.message = why;
-    result.solve_time_s = Seconds(t0);
-    return result;
-  };
-  if (!corridor.has_path()) return invalid("the corridor has no path");
-  if (static_cast<int>(reference.size()) != N) {
-    return invalid("the reference has " + std::to_string(reference.size()) + " points, the horizon is " +
-                   std::to_string(N));
-  }
-  if (!Finite(start_in) || !std::isfinite(previous_accel_mps2)) return invalid("the start state is not finite");
-  for (const ReferencePoint& r : reference) {
-    if (!std::isfinite(r.pose.x_m) || !std::isfinite(r.pose.y_m) || !std::isfinite(r.pose.yaw_rad) ||
-        !std::isfinite(r.speed_mps)) {
-      return invalid("the reference is not finite");
+  } else {
+    try {
+      const MpcState clamped = SetUpProblem(start, previous_accel_mps2, reference, &result.warm_started);
+      RunScp(clamped, corridor, t_tick, &result);
+    } catch (const std::exception& e) {
+      have_warm_ = false;
+      result.status = MpcStatus::kSolverFailure;
+      result.message = std::string("exception in the solver: ") + e.what();
     }
-  }
-  try {
-    CorridorNlp& nlp = *solver_->nlp;
-    MpcState start = start_in;
-    start.speed_mps = std::clamp(start.speed_mps, 0.0, config_.max_speed_mps);
-    start.steer_rad = std::clamp(start.steer_rad, -config_.max_steer_rad, config_.max_steer_rad);
-    result.warm_started = have_warm_ && ShiftWarmStart(start);
-    if (result.warm_started) {
-      // Keep the heading continuous with the (unwrapped) warm start.
-      const double th_next = nlp.x0[V::kTheta];
-      start.pose.yaw_rad = th_next + WrapAngle(start.pose.yaw_rad - th_next);
-    } else {
-      ColdGuess(start, reference);
-    }
-    nlp.start[0] = start.pose.x_m;
-    nlp.start[1] = start.pose.y_m;
-    nlp.start[2] = start.pose.yaw_rad;
-    nlp.start[3] = start.speed_mps;
-    nlp.start[4] = start.steer_rad;
-    nlp.previous_accel = std::clamp(previous_accel_mps2, -config_.max_accel_mps2, config_.max_accel_mps2);
-    for (int k = 0; k < N; ++k) {
-      CorridorNlp::Stage& s = nlp.stages[k];
-      s.x_ref = reference[k].pose.x_m;
-      s.y_ref = reference[k].pose.y_m;
-      s.v_ref = std::clamp(reference[k].speed_mps, config_.min_speed_mps, config_.max_speed_mps);
-      s.track = reference[k].track;
-    }
-
-    const double inset = config_.margin_m + config_.buffer_m;
-    const corridor::Footprint fp = MpcFootprint(config_);
-    std::vector<double> accepted = nlp.x0;
-    std::vector<Pose2> centres = Centres(accepted);
-    std::vector<corridor::CorridorStep> steps = corridor.Linearize(centres, fp, inset);
-    result.initial_violation_m = Violation(centres, steps);
-    // How far the car itself is beyond the corridor's hard edge now: a plan may take that long to leave.
-    const std::vector<Pose2> start_centre = {FootprintCentre(config_, start.pose)};
-    const double start_excess_m = std::max(0.0, Violation(start_centre, corridor.Linearize(start_centre, fp, inset)));
-    bool solved_any = false;
-    Ipopt::OptionsList& o = *solver_->app->Options();
-    for (int it = 0; it < config_.scp_iterations; ++it) {
-      if (solved_any && BudgetSpent(t_tick)) {
-        result.message = std::to_string(it) + " SCP iteration(s), stopped at the tick budget";
-        break;
-      }
-      MpcIteration record;
-      for (int k = 0; k < N; ++k) {
-        CorridorNlp::Stage& s = nlp.stages[k];
-        const auto set = [&](const corridor::HalfPlane& h, double* alpha, double* beta, double* gamma) {
-          *alpha = h.alpha;
-          *beta = h.beta;
-          *gamma = h.gamma;
-          if (h.active && corridor::FootprintExcess(h, centres[k], fp) > config_.buffer_m) {
-            const double* z = accepted.data() + V::kStageVars * k;
-            *gamma = CorridorNlp::Support(config_, h.alpha, h.beta, z[V::kX], z[V::kY], z[V::kTheta]) - config_.buffer_m;
-            ++record.relaxed_sides;
-          }
-        };
-        set(steps[k].left, &s.alpha_l, &s.beta_l, &s.gamma_l);
-        set(steps[k].right, &s.alpha_r, &s.beta_r, &s.gamma_r);
-      }
-      // The tick's first solve from the previous tick's solution: capped (mpc_config.h).
-      o.SetIntegerValue("max_iter", it == 0 && result.warm_started ? config_.max_warm_solver_iterations
-                                                                   : config_.max_solver_iterations);
-      if (nlp.warm) {
-        o.SetStringValue("warm_start_init_point", "yes");
-        o.SetStringValue("mehrotra_algorithm", "yes");
-        for (const char* name : {"warm_start_bound_push", "warm_start_mult_bound_push", "warm_start_bound_frac",
-                                 "warm_start_slack_bound_push", "warm_start_slack_bound_frac", "mu_init"}) {
-          o.SetNumericValue(name, 1e-6);
-        }
-      } else {
-        o.SetStringValue("warm_start_init_point", "no");
-        o.SetStringValue("mehrotra_algorithm", "no");
-        o.SetNumericValue("mu_init", 0.1);
-      }
-      const auto ts = Clock::now();
-      const Ipopt::ApplicationReturnStatus status = solver_->Optimize();
-      record.solve_time_s = Seconds(ts);
-      record.solver_status = IpoptStatusName(status);
-      const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = solver_->app->Statistics();
-      if (Ipopt::IsValid(stats)) record.solver_iterations = stats->IterationCount();
-      MpcStatus code = StatusOf(status);
-      if (code == MpcStatus::kSolved) {
-        const Excess e = CommittedExcess(nlp.x, start.speed_mps, start_excess_m);
-        record.elastic_m = e.elastic_m;
-        if (e.committed_stage >= 0) {
-          code = MpcStatus::kInfeasible;
-          const long ahead_m = std::lround((e.committed_stage + 1) * config_.step_m);
-          record.solver_status = "the corridor is infeasible " + std::to_string(ahead_m) +
-                                 " m ahead (the car's rectangle " + std::to_string(e.beyond_m).substr(0, 5) +
-                                 " m beyond its hard edge)";
-        }
-      }
-      if (code != MpcStatus::kSolved) {
-        result.iterations.push_back(record);
-        if (!solved_any) {
-          result.status = code;
-          result.message = std::string("SCP iteration 1 ended in ") + record.solver_status;
-        } else {
-          result.message = "SCP iteration " + std::to_string(it + 1) + " ended in " + record.solver_status +
-                           "; kept iteration " + std::to_string(it);
-        }
-        break;
-      }
-      solved_any = true;
-      const std::vector<Pose2> new_centres = Centres(nlp.x);
-      steps = corridor.Linearize(new_centres, fp, inset);
-      record.violation_m = Violation(new_centres, steps);
-      record.moved_m = Moved(accepted, nlp.x);
-      result.iterations.push_back(record);
-      accepted = nlp.x;
-      centres = new_centres;
-      warm_x_ = nlp.x;
-      warm_z_l_ = nlp.z_l;
-      warm_z_u_ = nlp.z_u;
-      warm_lambda_ = nlp.lambda;
-      nlp.x0 = nlp.x;
-      nlp.z_l0 = nlp.z_l;
-      nlp.z_u0 = nlp.z_u;
-      nlp.lambda0 = nlp.lambda;
-      nlp.warm = true;
-      if (config_.stop_when_converged && record.moved_m < config_.converged_tol_m) {
-        result.converged = true;
-        break;
-      }
-    }
-    have_warm_ = solved_any;
-    if (solved_any) {
-      result.status = MpcStatus::kSolved;
-      if (result.message.empty()) {
-        result.message = std::to_string(result.iterations.size()) + " SCP iteration(s)" +
-                         (result.converged ? ", converged" : "");
-      }
-      Fill(accepted, start, &result);
-      result.corridor = steps;
-      result.centres = centres;
-      warm_positions_.clear();
-      for (const MpcState& s : result.trajectory) warm_positions_.push_back(s.pose.position());
-    }
-  } catch (const std::exception& e) {
-    have_warm_ = false;
-    result.status = MpcStatus::kSolverFailure;
-    result.message = std::string("exception in the solver: ") + e.what();
   }
   result.solve_time_s = Seconds(t0);
   return result;

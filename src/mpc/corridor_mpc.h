@@ -44,10 +44,14 @@
 //   where the previous tick's solution had relaxed half-planes (recovery, below) and its multipliers
 //   left Ipopt at 100 iterations with a large dual infeasibility every other tick, and the car, its
 //   command reset by each failure, never moved off. So a failed warm solve is retried cold at once.
-// - The Ipopt wall-time limit (max_solver_time_s) is the one decision that depends on time; it is set
-//   well above a normal solve so results are reproducible.
+// - The solver's time limit (max_solver_time_s, of the solving thread's CPU time, checked once an
+//   Ipopt iteration by the NLP: corridor_mpc.cc replaces Ipopt 3.11's getrusage timing, a quarter of
+//   a tick in perf) is the one decision that depends on time; it is set well above a normal solve so
+//   results are reproducible.
 //
-// Ipopt is created and initialised once per CorridorMpc (Initialize(""), so no ipopt.opt is read).
+// Ipopt is created and initialised once per CorridorMpc (Initialize(""), so no ipopt.opt is read); its
+// options are set once there, but for the few that differ between a warm and a cold solve and the
+// iteration limit, which are set when they change.
 // Linear solver (config linear_solver): Eigen's simplicial LDL^T through Ipopt's custom-solver hook
 // (eigen_ldlt_solver.h), or MUMPS; autopath_bench_mpc times both side by side. Not perturb_always_cd:
 // regularising the constraint block in every iteration (which would spare LDL^T its failed first
@@ -175,6 +179,23 @@ class CorridorMpc {
   MpcResult SolveOnce(const MpcState& start, double previous_accel_mps2, const std::vector<ReferencePoint>& reference,
                       const corridor::Corridor& corridor, std::chrono::steady_clock::time_point t_tick);
   bool BudgetSpent(std::chrono::steady_clock::time_point t_tick) const;
+  // Why the inputs cannot be solved ("": they can).
+  std::string CheckInput(const MpcState& start, double previous_accel_mps2, const std::vector<ReferencePoint>& reference,
+                         const corridor::Corridor& corridor) const;
+  // Fills the NLP's start, reference and starting point (the warm start shifted, or a cold guess);
+  // returns the start state as solved (speed and steering clamped, heading unwrapped).
+  MpcState SetUpProblem(const MpcState& start, double previous_accel_mps2, const std::vector<ReferencePoint>& reference,
+                        bool* warm_started);
+  // The SCP loop from the NLP's starting point, into `result`.
+  void RunScp(const MpcState& start, const corridor::Corridor& corridor,
+              std::chrono::steady_clock::time_point t_tick, MpcResult* result);
+  // Sets the NLP's half-planes from `steps` (linearised about `at`, whose footprint centres are
+  // `centres`), moving out for recovery those `at` lies beyond; returns how many were moved.
+  int SetHalfPlanes(const std::vector<corridor::CorridorStep>& steps, const std::vector<Pose2>& centres,
+                    const std::vector<double>& at);
+  // One Ipopt solve of the NLP as set up, recorded in `record`; a solution that leaves the corridor
+  // where the car is committed is kInfeasible.
+  MpcStatus SolveNlp(int max_iterations, const MpcState& start, double start_excess_m, MpcIteration* record);
   // Where a solution `z` takes the car's exact rectangle beyond the hard edge (gamma + buffer) of the
   // half-planes it was solved with (a side moved out for recovery where it was moved to) by more than
   // the car's own excess `start_excess_m` now, in a stage the car is committed to (see the header):
@@ -195,9 +216,8 @@ class CorridorMpc {
   MpcConfig config_;
   double tick_budget_s_ = 0.0;
   std::unique_ptr<Solver> solver_;
-  // The last accepted solution and its multipliers (the warm start of the next tick).
+  // Whether the last accepted solution and its multipliers (Solver::warm) warm-start the next tick.
   bool have_warm_ = false;
-  std::vector<double> warm_x_, warm_z_l_, warm_z_u_, warm_lambda_;
   std::vector<Vec2> warm_positions_;            // rear-axle positions of states 0..N
 };
 

@@ -5,6 +5,8 @@
 #include <map>
 #include <utility>
 
+#include "common/cpu_time.h"
+
 namespace autopath::mpc {
 namespace {
 
@@ -353,6 +355,22 @@ void CorridorNlp::finalize_solution(Ipopt::SolverReturn, Ipopt::Index, const Ipo
   std::copy(z_U, z_U + n_, z_u.begin());
   std::copy(lambda_in, lambda_in + m_, lambda.begin());
   objective = obj_value;
+}
+
+bool CorridorNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number, Ipopt::Number,
+                                        Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
+                                        Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
+                                        Ipopt::IpoptCalculatedQuantities*) {
+  out_of_time = ThreadCpuSeconds() > cpu_deadline_s;
+  return !out_of_time;
+}
+
+void CorridorNlp::StartFrom(const PrimalDual& p) {
+  x0 = p.x;
+  z_l0 = p.z_l;
+  z_u0 = p.z_u;
+  lambda0 = p.lambda;
+  warm = true;
 }
 
 }  // namespace autopath::mpc

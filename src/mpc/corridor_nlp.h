@@ -39,11 +39,17 @@
 
 #include <IpTNLP.hpp>
 
+#include <limits>
 #include <vector>
 
 #include "mpc/mpc_config.h"
 
 namespace autopath::mpc {
+
+// A primal-dual point of the NLP: variables, bound multipliers and constraint multipliers.
+struct PrimalDual {
+  std::vector<double> x, z_l, z_u, lambda;
+};
 
 class CorridorNlp : public Ipopt::TNLP {
  public:
@@ -75,6 +81,15 @@ class CorridorNlp : public Ipopt::TNLP {
   // Written by finalize_solution.
   std::vector<double> x, z_l, z_u, lambda;
   double objective = 0.0;
+  // The solve's limit on the calling thread's CPU time (ThreadCpuSeconds, common/cpu_time.h; +inf:
+  // none), checked once an Ipopt iteration by intermediate_callback, which stops the solve
+  // (User_Requested_Stop) and sets out_of_time once it has passed.
+  double cpu_deadline_s = std::numeric_limits<double>::infinity();
+  bool out_of_time = false;
+
+  PrimalDual Solution() const { return {x, z_l, z_u, lambda}; }
+  // The next solve starts from `p`, multipliers included (warm).
+  void StartFrom(const PrimalDual& p);
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g, Ipopt::Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override;
@@ -94,6 +109,11 @@ class CorridorNlp : public Ipopt::TNLP {
                          const Ipopt::Number* z_U, Ipopt::Index m, const Ipopt::Number* g,
                          const Ipopt::Number* lambda_in, Ipopt::Number obj_value, const Ipopt::IpoptData* ip_data,
                          Ipopt::IpoptCalculatedQuantities* ip_cq) override;
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Ipopt::Index iter, Ipopt::Number obj_value,
+                             Ipopt::Number inf_pr, Ipopt::Number inf_du, Ipopt::Number mu, Ipopt::Number d_norm,
+                             Ipopt::Number regularization_size, Ipopt::Number alpha_du, Ipopt::Number alpha_pr,
+                             Ipopt::Index ls_trials, const Ipopt::IpoptData* ip_data,
+                             Ipopt::IpoptCalculatedQuantities* ip_cq) override;
 
   // The smoothed support of the footprint at a stage pose in the direction (alpha, beta) (the left
   // side of a corridor constraint without its slack), as the NLP sees it.

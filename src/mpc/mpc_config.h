@@ -54,7 +54,7 @@ struct MpcConfig {
   // retry (corridor_mpc.h) instead of running on. Later SCP iterations of a tick use
   // max_solver_iterations.
   int max_warm_solver_iterations = 30;
-  double max_solver_time_s = 0.5;           // Ipopt max_cpu_time per SCP iteration
+  double max_solver_time_s = 0.5;           // CPU time limit of one SCP iteration's solve (its thread's)
   LinearSolver linear_solver = LinearSolver::kEigenLdlt;
   MpcWeights weights;
 

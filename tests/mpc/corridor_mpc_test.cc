@@ -1,9 +1,13 @@
 #include "mpc/corridor_mpc.h"
 
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+
+#include "mpc/corridor_nlp.h"
 
 #include "mpc/reference.h"
 #include "tests/corridor/test_road.h"
@@ -70,6 +74,34 @@ TEST_F(CorridorMpcTest, ReportsTheCpuTimeLimitAndTheIterationLimitApart) {
   const MpcResult i = out_of_iterations.Solve(start, 0.0, Reference(start, few), corridor_);
   EXPECT_EQ(i.status, MpcStatus::kMaxIterations) << i.message;
   EXPECT_EQ(i.message, "SCP iteration 1 ended in Maximum_Iterations_Exceeded");
+}
+
+// corridor_mpc.cc replaces Ipopt's getrusage timing (Ipopt::CpuTime, Ipopt::SysTime) for every solve
+// in a program that links the MPC: Ipopt's own CPU-time statistics then read 0, while its wall-clock
+// statistics (not replaced) still count, and the iterations are those of the solve.
+TEST(IpoptTiming, TheLibrarysCpuTimeCallsReachTheMpcsReplacement) {
+  MpcConfig config;
+  config.horizon = 8;
+  Ipopt::SmartPtr<CorridorNlp> nlp = new CorridorNlp(config);
+  const double start[5] = {0.0, 0.0, 0.0, 5.0, 0.0};
+  std::copy(start, start + 5, nlp->start);
+  for (int k = 0; k < config.horizon; ++k) {
+    nlp->stages[k] = {0.0, 1.0, 2.0, 0.0, -1.0, 2.0, k + 1.0, 0.0, 5.0, false};
+    double* s = nlp->x0.data() + CorridorNlp::kStageVars * k;
+    s[CorridorNlp::kX] = k + 1.0;
+    s[CorridorNlp::kV] = 5.0;
+  }
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetStringValue("sb", "yes");
+  app->Options()->SetIntegerValue("print_level", 0);
+  ASSERT_EQ(app->Initialize(""), Ipopt::Solve_Succeeded);
+  ASSERT_EQ(app->OptimizeTNLP(Ipopt::GetRawPtr(nlp)), Ipopt::Solve_Succeeded);
+  const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
+  ASSERT_TRUE(Ipopt::IsValid(stats));
+  EXPECT_GT(stats->IterationCount(), 0);
+  EXPECT_EQ(stats->TotalCpuTime(), 0.0);
+  EXPECT_EQ(stats->TotalSysTime(), 0.0);
+  EXPECT_GT(stats->TotalWallclockTime(), 0.0);
 }
 
 TEST_F(CorridorMpcTest, BarrelInTheLaneStaysOutsideTheBuffer) {
