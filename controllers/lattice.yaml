@@ -54,6 +54,7 @@ corridor_mpc:
     max_warm_solver_iterations: 30  # a warm start not converged by then is retried cold
     max_solver_time_s: 0.5
     linear_solver: eigen_ldlt       # Eigen's LDL^T under Ipopt; mumps: Ipopt's MUMPS
+    first_linearization: previous_solution   # or planner_path (the paper's III-C; controllers/README.md)
     weights: {speed: 1.0, steer: 1.0, accel: 1.0, steer_step: 200.0, tracking: 0.5, slack_left: 50.0, slack_right: 50.0}
   speed:
     cruise_mps: 10.0

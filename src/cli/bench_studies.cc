@@ -92,6 +92,7 @@ struct ScpArgs {
   int max_iterations = 5;
   std::uint64_t seed = 1;
   std::string plant = "bicycle";
+  std::string first_linearization;   // "": the controller's (controllers/autopath.yaml)
   std::string json;
   std::string png_prefix;
 };
@@ -169,12 +170,19 @@ int BenchScp(const ScpArgs& a) {
   CheckWritable(fig6, "--png-prefix");
   CheckWritable(fig7, "--png-prefix");
   const scenario::Scenario root = config::LoadScenario(ResolveScenario(kScpScenario, "scenario"));
-  const control::ControllerConfig base = LoadMpcController("autopath");
+  control::ControllerConfig base = LoadMpcController("autopath");
+  mpc::MpcConfig& mpc_config = base.corridor_mpc.mpc;
+  if (!a.first_linearization.empty()) {
+    mpc_config.first_linearization = a.first_linearization == "planner_path" ? mpc::FirstLinearization::kPlannerPath
+                                                                              : mpc::FirstLinearization::kPreviousSolution;
+  }
+  const bool planner_path = mpc_config.first_linearization == mpc::FirstLinearization::kPlannerPath;
   const int K = a.max_iterations;
   std::printf("SCP study (section IV-A): %d scenarios from %s, each barrel moved by N(0, 1) m in x and y "
               "(redrawn until on the road), seed %llu; the %s stack on the %s plant with k = 1..%d SCP iterations, "
-              "fixed\n", a.scenarios, root.name.c_str(), static_cast<unsigned long long>(a.seed), base.name.c_str(),
-              a.plant.c_str(), K);
+              "fixed, each tick's first linearised about the %s\n", a.scenarios, root.name.c_str(),
+              static_cast<unsigned long long>(a.seed), base.name.c_str(), a.plant.c_str(), K,
+              planner_path ? "planner's path (planner_path)" : "previous solution (previous_solution)");
   std::printf("per scenario and k: minimum clearance to any obstacle [m], (safety rank), C = collision, "
               "F = goal not reached\n%-10s", "scenario");
   for (int k = 1; k <= K; ++k) std::printf(" %-16s", ("k=" + std::to_string(k)).c_str());
@@ -208,6 +216,7 @@ int BenchScp(const ScpArgs& a) {
                            {"seed", a.seed},
                            {"plant", a.plant},
                            {"controller", base.name},
+                           {"first_linearization", planner_path ? "planner_path" : "previous_solution"},
                            {"perturbation", "N(0, 1) m in x and y per barrel, redrawn until on the road"},
                            {"iteration_counts", K},
                            {"scenarios", scenarios},
@@ -343,6 +352,10 @@ void AddStudyCommands(CLI::App& bench, CommandFn* run) {
   scp->add_option("--max-iterations", sa->max_iterations, "SCP iteration counts 1..this")->check(CLI::Range(1, 10))->capture_default_str();
   scp->add_option("--seed", sa->seed, "seed of the perturbations (the planner: seed + scenario)")->capture_default_str();
   scp->add_option("--plant", sa->plant, "vehicle plant")->check(CLI::IsMember({"bicycle", "mujoco"}))->capture_default_str();
+  scp->add_option("--first-linearization", sa->first_linearization,
+                  "what each tick's first SCP iteration linearises the corridor about (default: the controller's "
+                  "mpc.first_linearization)")
+      ->check(CLI::IsMember({"planner_path", "previous_solution"}));
   scp->add_option("--json", sa->json, "write every run and the per-k figures to this JSON file");
   scp->add_option("--png-prefix", sa->png_prefix, "write PREFIXfig6_safety_ranks.png and PREFIXfig7_solve_time.png");
   scp->callback([sa, run] { *run = [sa] { return BenchScp(*sa); }; });

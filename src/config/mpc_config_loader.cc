@@ -47,6 +47,10 @@ mpc::MpcConfig ReadMpcConfig(YamlMap m, const VehicleParams& vehicle) {
   c.max_solver_time_s = m.GetDouble("max_solver_time_s");
   c.linear_solver = m.GetEnum<mpc::LinearSolver>(
       "linear_solver", {{"eigen_ldlt", mpc::LinearSolver::kEigenLdlt}, {"mumps", mpc::LinearSolver::kMumps}});
+  c.first_linearization = m.GetEnumOr<mpc::FirstLinearization>(
+      "first_linearization", c.first_linearization,
+      {{"previous_solution", mpc::FirstLinearization::kPreviousSolution},
+       {"planner_path", mpc::FirstLinearization::kPlannerPath}});
   c.wheelbase_m = vehicle.wheelbase_m;
   c.centre_offset_m = vehicle.rear_axle_to_centre_m();
   c.half_length_m = 0.5 * vehicle.length_m;

@@ -456,13 +456,28 @@ MpcStatus CorridorMpc::SolveNlp(int max_iterations, const MpcState& start, doubl
   return MpcStatus::kInfeasible;
 }
 
-void CorridorMpc::RunScp(const MpcState& start, const corridor::Corridor& corridor, Clock::time_point t_tick,
-                         MpcResult* result) {
+void CorridorMpc::RunScp(const MpcState& start, const std::vector<ReferencePoint>& reference,
+                         const corridor::Corridor& corridor, Clock::time_point t_tick, MpcResult* result) {
   CorridorNlp& nlp = *solver_->nlp;
   const double inset = config_.margin_m + config_.buffer_m;
   const corridor::Footprint fp = MpcFootprint(config_);
   std::vector<double> accepted = nlp.x0;
-  std::vector<Pose2> centres = Centres(accepted);
+  // The first linearisation point (config first_linearization), as stage variables of which x, y and
+  // theta are read.
+  std::vector<double> at = accepted;
+  if (config_.first_linearization == FirstLinearization::kPlannerPath) {
+    for (int k = 0; k < config_.horizon; ++k) {
+      double* z = at.data() + V::kStageVars * k;
+      z[V::kX] = reference[k].pose.x_m;
+      z[V::kY] = reference[k].pose.y_m;
+      z[V::kTheta] = reference[k].pose.yaw_rad;
+    }
+  }
+  for (int k = 0; k < config_.horizon; ++k) {
+    const double* z = at.data() + V::kStageVars * k;
+    result->first_linearization.push_back({z[V::kX], z[V::kY], z[V::kTheta]});
+  }
+  std::vector<Pose2> centres = Centres(at);
   std::vector<corridor::CorridorStep> steps = corridor.Linearize(centres, fp, inset);
   result->initial_violation_m = Violation(centres, steps);
   // How far the car itself is beyond the corridor's hard edge now: a plan may take that long to leave.
@@ -475,7 +490,7 @@ void CorridorMpc::RunScp(const MpcState& start, const corridor::Corridor& corrid
       break;
     }
     MpcIteration record;
-    record.relaxed_sides = SetHalfPlanes(steps, centres, accepted);
+    record.relaxed_sides = SetHalfPlanes(steps, centres, at);
     // The tick's first solve from the previous tick's solution: capped (mpc_config.h).
     const int max_iterations = it == 0 && result->warm_started ? config_.max_warm_solver_iterations
                                                                 : config_.max_solver_iterations;
@@ -498,6 +513,7 @@ void CorridorMpc::RunScp(const MpcState& start, const corridor::Corridor& corrid
     record.moved_m = Moved(accepted, nlp.x);
     result->iterations.push_back(record);
     accepted = nlp.x;
+    at = nlp.x;
     centres = new_centres;
     solver_->warm = nlp.Solution();
     nlp.StartFrom(solver_->warm);
@@ -531,7 +547,7 @@ MpcResult CorridorMpc::SolveOnce(const MpcState& start, double previous_accel_mp
   } else {
     try {
       const MpcState clamped = SetUpProblem(start, previous_accel_mps2, reference, &result.warm_started);
-      RunScp(clamped, corridor, t_tick, &result);
+      RunScp(clamped, reference, corridor, t_tick, &result);
     } catch (const std::exception& e) {
       have_warm_ = false;
       result.status = MpcStatus::kSolverFailure;

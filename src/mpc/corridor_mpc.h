@@ -13,8 +13,11 @@
 //   margin_m + buffer inside the boundary point nearest the rectangle, with the slack letting it into
 //   the buffer at a linear cost. (A first version constrained the centre with the half width: on
 //   MuJoCo the yawed chassis then grazed scenario B's barricade at 1 cm clearance.)
-// - The corridor is first linearised about the warm start (the previous solution shifted), or, on a
-//   cold start, about the reference path (the planner's path, "the raw planner solution").
+// - What the corridor is first linearised about is config first_linearization (mpc_config.h): the
+//   warm start (the previous solution shifted; on a cold start, the cold guess, a rollout towards the
+//   reference), the default, or, as the paper's section III-C, the planner's path at the reference's
+//   stations ("the raw planner solution") every tick, Ipopt still starting from the warm start. Where
+//   the first point lies beyond a hard edge, the recovery below moves the half-plane out to it.
 // - Recovery from an infeasible start: where the linearisation point lies beyond a half-plane's hard
 //   edge (gamma + buffer), that half-plane is moved out to pass through the point for this iteration
 //   (counted in MpcIteration::relaxed_sides), so the NLP stays feasible and the slack cost pulls the
@@ -120,6 +123,8 @@ struct MpcResult {
   std::vector<MpcInput> inputs;                 // N inputs, [0] the one to apply
   std::vector<corridor::CorridorStep> corridor; // the half-planes of the last accepted solve, per state 1..N
   std::vector<Pose2> centres;                   // footprint centre poses of states 1..N
+  std::vector<Pose2> first_linearization;       // the rear-axle poses of states 1..N the first SCP
+                                                // iteration linearised the corridor about
   double initial_violation_m = 0.0;             // violation of the first linearisation point
   std::vector<MpcIteration> iterations;         // every SCP iteration run, the failed one included
   bool converged = false;                       // stopped because the plan moved < converged_tol_m
@@ -187,7 +192,7 @@ class CorridorMpc {
   MpcState SetUpProblem(const MpcState& start, double previous_accel_mps2, const std::vector<ReferencePoint>& reference,
                         bool* warm_started);
   // The SCP loop from the NLP's starting point, into `result`.
-  void RunScp(const MpcState& start, const corridor::Corridor& corridor,
+  void RunScp(const MpcState& start, const std::vector<ReferencePoint>& reference, const corridor::Corridor& corridor,
               std::chrono::steady_clock::time_point t_tick, MpcResult* result);
   // Sets the NLP's half-planes from `steps` (linearised about `at`, whose footprint centres are
   // `centres`), moving out for recovery those `at` lies beyond; returns how many were moved.

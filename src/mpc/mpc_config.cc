@@ -48,6 +48,11 @@ bool MpcConfig::IsValid(std::string* error) const {
       !In(error, "max_solver_time_s", max_solver_time_s, Range::OpenClosed(0.0, 10.0))) {
     return false;
   }
+  if (first_linearization != FirstLinearization::kPreviousSolution &&
+      first_linearization != FirstLinearization::kPlannerPath) {
+    return Fail(error, "first_linearization", static_cast<double>(first_linearization),
+                "is kPreviousSolution or kPlannerPath");
+  }
   const std::pair<const char*, double> weights_list[] = {
       {"weights.speed", weights.speed},           {"weights.steer", weights.steer},
       {"weights.accel", weights.accel},           {"weights.steer_step", weights.steer_step},

@@ -27,6 +27,13 @@ struct MpcWeights {
 // custom-solver hook (eigen_ldlt_solver.h), or Ipopt's MUMPS.
 enum class LinearSolver { kEigenLdlt, kMumps };
 
+// What a tick's first SCP iteration linearises the corridor about (corridor_mpc.h). kPreviousSolution:
+// the previous tick's solution shifted forward (on a cold start, the cold guess), so each tick inherits
+// the earlier ticks' iterations. kPlannerPath: the paper's section III-C, "Initially, the corridor is
+// linearized with respect to the raw planner solution": the planner's path at the reference's
+// stations, every tick. Either way Ipopt starts from the warm start.
+enum class FirstLinearization { kPreviousSolution, kPlannerPath };
+
 struct MpcConfig {
   int horizon = 40;                         // N, steps
   double step_m = 1.0;                      // d, distance between consecutive points of the solution
@@ -56,6 +63,7 @@ struct MpcConfig {
   int max_warm_solver_iterations = 30;
   double max_solver_time_s = 0.5;           // CPU time limit of one SCP iteration's solve (its thread's)
   LinearSolver linear_solver = LinearSolver::kEigenLdlt;
+  FirstLinearization first_linearization = FirstLinearization::kPreviousSolution;
   MpcWeights weights;
 
   // Ceres style (common/invalid_config.h): false and "Invalid configuration. MpcConfig::x = v. Violated

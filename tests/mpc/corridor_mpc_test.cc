@@ -104,6 +104,51 @@ TEST(IpoptTiming, TheLibrarysCpuTimeCallsReachTheMpcsReplacement) {
   EXPECT_GT(stats->TotalWallclockTime(), 0.0);
 }
 
+// mpc.first_linearization (issue 17, item 4): a warm-started tick of a car 0.4 m off the centreline
+// linearises its first SCP iteration about the previous solution shifted (previous_solution, which
+// starts where the car is, off the path) or about the planner's path, here the centreline
+// (planner_path); the first tick, cold, likewise about the cold guess or the path.
+TEST_F(CorridorMpcTest, TheFirstLinearizationIsThePreviousSolutionOrThePlannersPath) {
+  SetPath(CentrelinePath(0, 120));
+  const MpcState start{{0.0, 1.75 + 0.4, 0.0}, 8.0, 0.0};
+  for (const FirstLinearization first : {FirstLinearization::kPreviousSolution, FirstLinearization::kPlannerPath}) {
+    MpcConfig config;
+    config.first_linearization = first;
+    CorridorMpc mpc(config);
+    const std::vector<ReferencePoint> ref0 = Reference(start, config);
+    const MpcResult r0 = mpc.Solve(start, 0.0, ref0, corridor_);
+    ASSERT_TRUE(r0.IsSolutionUsable()) << r0.message;
+    MpcState next = r0.trajectory[1];
+    next.pose.x_m -= 0.6;   // the car moved 0.4 m of the 1 m step
+    next.pose.y_m = r0.trajectory[0].pose.y_m + 0.4 * (r0.trajectory[1].pose.y_m - r0.trajectory[0].pose.y_m);
+    const std::vector<ReferencePoint> ref1 = Reference(next, config);
+    const MpcResult r1 = mpc.Solve(next, r0.accel_command_mps2(), ref1, corridor_);
+    ASSERT_TRUE(r1.IsSolutionUsable()) << r1.message;
+    ASSERT_TRUE(r1.warm_started);
+    for (const auto& [r, ref] : {std::pair{&r0, &ref0}, std::pair{&r1, &ref1}}) {
+      ASSERT_EQ(static_cast<int>(r->first_linearization.size()), config.horizon);
+      double worst = 0.0;   // the largest distance of the linearisation point from the planner's path
+      for (int k = 0; k < config.horizon; ++k) {
+        const Pose2& p = r->first_linearization[k];
+        const Pose2& q = (*ref)[k].pose;
+        worst = std::max(worst, std::hypot(p.x_m - q.x_m, p.y_m - q.y_m));
+        if (first == FirstLinearization::kPlannerPath) {
+          EXPECT_EQ(p.x_m, q.x_m) << k;
+          EXPECT_EQ(p.y_m, q.y_m) << k;
+          EXPECT_EQ(p.yaw_rad, q.yaw_rad) << k;
+        }
+      }
+      if (first == FirstLinearization::kPreviousSolution) {
+        EXPECT_GT(worst, 0.2);   // it starts 0.4 m off the centreline
+      }
+    }
+    // The stage the car is at is the shifted previous solution's (previous_solution).
+    if (first == FirstLinearization::kPreviousSolution) {
+      EXPECT_NEAR(r1.first_linearization[0].x_m, r0.trajectory[1].pose.x_m + 0.4, 0.05);
+    }
+  }
+}
+
 TEST_F(CorridorMpcTest, BarrelInTheLaneStaysOutsideTheBuffer) {
   const Obstacle barrel = testing::MakeBarrel(30.0, 2.2);
   SetPath(DetourPath(0, 120), {barrel});

@@ -89,5 +89,22 @@ TEST(MpcConfigLoader, RefusesMissingUnknownAndOutOfRangeKeys) {
   ExpectError(Replace(kMpc, "circle_points: 12", "circle_points: 2"), "corridor.circle_points");
 }
 
+// mpc.first_linearization (issue 17, item 4): optional, previous_solution when absent; planner_path
+// read; anything else an error naming the key.
+TEST(MpcConfigLoader, ReadsTheFirstLinearization) {
+  const auto read = [](const std::string& text) {
+    YamlMap root = YamlMap::LoadString(text, "stack.yaml");
+    return ReadMpcConfig(root.Child("mpc"), VehicleParams{}).first_linearization;
+  };
+  EXPECT_EQ(read(kMpc), mpc::FirstLinearization::kPreviousSolution);
+  EXPECT_EQ(read(Replace(kMpc, "  linear_solver: mumps\n", "  linear_solver: mumps\n  first_linearization: planner_path\n")),
+            mpc::FirstLinearization::kPlannerPath);
+  EXPECT_EQ(
+      read(Replace(kMpc, "  linear_solver: mumps\n", "  linear_solver: mumps\n  first_linearization: previous_solution\n")),
+      mpc::FirstLinearization::kPreviousSolution);
+  ExpectError(Replace(kMpc, "  linear_solver: mumps\n", "  linear_solver: mumps\n  first_linearization: path\n"),
+              "stack.yaml:21: mpc.first_linearization: must be one of");
+}
+
 }  // namespace
 }  // namespace autopath::config
