@@ -1,9 +1,13 @@
 #include "mpc/corridor_mpc.h"
 
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+
+#include "mpc/corridor_nlp.h"
 
 #include "mpc/reference.h"
 #include "tests/corridor/test_road.h"
@@ -70,6 +74,79 @@ TEST_F(CorridorMpcTest, ReportsTheCpuTimeLimitAndTheIterationLimitApart) {
   const MpcResult i = out_of_iterations.Solve(start, 0.0, Reference(start, few), corridor_);
   EXPECT_EQ(i.status, MpcStatus::kMaxIterations) << i.message;
   EXPECT_EQ(i.message, "SCP iteration 1 ended in Maximum_Iterations_Exceeded");
+}
+
+// corridor_mpc.cc replaces Ipopt's getrusage timing (Ipopt::CpuTime, Ipopt::SysTime) for every solve
+// in a program that links the MPC: Ipopt's own CPU-time statistics then read 0, while its wall-clock
+// statistics (not replaced) still count, and the iterations are those of the solve.
+TEST(IpoptTiming, TheLibrarysCpuTimeCallsReachTheMpcsReplacement) {
+  MpcConfig config;
+  config.horizon = 8;
+  Ipopt::SmartPtr<CorridorNlp> nlp = new CorridorNlp(config);
+  const double start[5] = {0.0, 0.0, 0.0, 5.0, 0.0};
+  std::copy(start, start + 5, nlp->start);
+  for (int k = 0; k < config.horizon; ++k) {
+    nlp->stages[k] = {0.0, 1.0, 2.0, 0.0, -1.0, 2.0, k + 1.0, 0.0, 5.0, false};
+    double* s = nlp->x0.data() + CorridorNlp::kStageVars * k;
+    s[CorridorNlp::kX] = k + 1.0;
+    s[CorridorNlp::kV] = 5.0;
+  }
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetStringValue("sb", "yes");
+  app->Options()->SetIntegerValue("print_level", 0);
+  ASSERT_EQ(app->Initialize(""), Ipopt::Solve_Succeeded);
+  ASSERT_EQ(app->OptimizeTNLP(Ipopt::GetRawPtr(nlp)), Ipopt::Solve_Succeeded);
+  const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
+  ASSERT_TRUE(Ipopt::IsValid(stats));
+  EXPECT_GT(stats->IterationCount(), 0);
+  EXPECT_EQ(stats->TotalCpuTime(), 0.0);
+  EXPECT_EQ(stats->TotalSysTime(), 0.0);
+  EXPECT_GT(stats->TotalWallclockTime(), 0.0);
+}
+
+// mpc.first_linearization (issue 17, item 4): a warm-started tick of a car 0.4 m off the centreline
+// linearises its first SCP iteration about the previous solution shifted (previous_solution, which
+// starts where the car is, off the path) or about the planner's path, here the centreline
+// (planner_path); the first tick, cold, likewise about the cold guess or the path.
+TEST_F(CorridorMpcTest, TheFirstLinearizationIsThePreviousSolutionOrThePlannersPath) {
+  SetPath(CentrelinePath(0, 120));
+  const MpcState start{{0.0, 1.75 + 0.4, 0.0}, 8.0, 0.0};
+  for (const FirstLinearization first : {FirstLinearization::kPreviousSolution, FirstLinearization::kPlannerPath}) {
+    MpcConfig config;
+    config.first_linearization = first;
+    CorridorMpc mpc(config);
+    const std::vector<ReferencePoint> ref0 = Reference(start, config);
+    const MpcResult r0 = mpc.Solve(start, 0.0, ref0, corridor_);
+    ASSERT_TRUE(r0.IsSolutionUsable()) << r0.message;
+    MpcState next = r0.trajectory[1];
+    next.pose.x_m -= 0.6;   // the car moved 0.4 m of the 1 m step
+    next.pose.y_m = r0.trajectory[0].pose.y_m + 0.4 * (r0.trajectory[1].pose.y_m - r0.trajectory[0].pose.y_m);
+    const std::vector<ReferencePoint> ref1 = Reference(next, config);
+    const MpcResult r1 = mpc.Solve(next, r0.accel_command_mps2(), ref1, corridor_);
+    ASSERT_TRUE(r1.IsSolutionUsable()) << r1.message;
+    ASSERT_TRUE(r1.warm_started);
+    for (const auto& [r, ref] : {std::pair{&r0, &ref0}, std::pair{&r1, &ref1}}) {
+      ASSERT_EQ(static_cast<int>(r->first_linearization.size()), config.horizon);
+      double worst = 0.0;   // the largest distance of the linearisation point from the planner's path
+      for (int k = 0; k < config.horizon; ++k) {
+        const Pose2& p = r->first_linearization[k];
+        const Pose2& q = (*ref)[k].pose;
+        worst = std::max(worst, std::hypot(p.x_m - q.x_m, p.y_m - q.y_m));
+        if (first == FirstLinearization::kPlannerPath) {
+          EXPECT_EQ(p.x_m, q.x_m) << k;
+          EXPECT_EQ(p.y_m, q.y_m) << k;
+          EXPECT_EQ(p.yaw_rad, q.yaw_rad) << k;
+        }
+      }
+      if (first == FirstLinearization::kPreviousSolution) {
+        EXPECT_GT(worst, 0.2);   // it starts 0.4 m off the centreline
+      }
+    }
+    // The stage the car is at is the shifted previous solution's (previous_solution).
+    if (first == FirstLinearization::kPreviousSolution) {
+      EXPECT_NEAR(r1.first_linearization[0].x_m, r0.trajectory[1].pose.x_m + 0.4, 0.05);
+    }
+  }
 }
 
 TEST_F(CorridorMpcTest, BarrelInTheLaneStaysOutsideTheBuffer) {
