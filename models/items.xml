@@ -13,6 +13,7 @@
     <material name="item_car_paint" rgba="0.15 0.3 0.6 1" specular="0.6" reflectance="0.1"/>
     <material name="item_car_glass" rgba="0.08 0.1 0.14 1" specular="0.9"/>
     <material name="item_concrete" rgba="0.68 0.66 0.62 1" specular="0.1"/>
+    <material name="item_moving" rgba="0.85 0.75 0.1 1" specular="0.3"/>
   </asset>
   <default>
     <default class="item">
@@ -50,6 +51,10 @@
            mesh per convex piece of its outline, from the ground to its height; the pieces tile the
            outline exactly, so the solid is the polygon's prism (src/common/polygon.h). -->
       <default class="polygon_collision"><geom type="mesh" material="item_concrete"/></default>
+      <!-- Moving items (issue 16, item 2): kinematic (mocap) bodies the plant moves every step. A
+           pedestrian is an upright cylinder, a cyclist and a car boxes (common/moving_obstacle.h). -->
+      <default class="pedestrian_collision"><geom type="cylinder" material="item_moving"/></default>
+      <default class="moving_box_collision"><geom type="box" material="item_moving"/></default>
     </default>
   </default>
 </mujoco>

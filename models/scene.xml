@@ -3,7 +3,8 @@
        car_file, items_file  the two model files (absolute paths; MujocoPlantConfig::car_file, items_file)
        obstacle_assets       a mesh per convex piece of each polygon item
        floor_size            the floor plane's half sizes and grid spacing (floor_half_size_m)
-       obstacle_bodies       one static body per obstacle of the scenario, its geoms sized from it
+       obstacle_bodies       one static body per obstacle of the scenario, its geoms sized from it, and one
+                             kinematic (mocap) body per moving item, moved by the plant every step
      The floor meets the body (contype bit 1) and the tyres (bit 2); obstacles meet only the body. -->
 <mujoco model="autopath_scene">
   <include file="{{car_file}}"/>

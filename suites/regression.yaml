@@ -5,7 +5,8 @@
 # aUToPath reaches every goal; the lattice-only baseline reaches the goals whose lane is open and,
 # where an obstacle blocks the lane it would have to leave the lattice to pass (paper_b: the paper's
 # Table I; the barrels of root_four_barrels, the course and kashiwanoha_barrel), stops before it with
-# no contact; narrow_gap is a stop for both (the gap is narrower than the car).
+# no contact; narrow_gap is a stop for both (the gap is narrower than the car). The pedestrian
+# scenarios (issue 16) are aUToPath's, each with at least 0.5 m to the pedestrians.
 description: every shipped scenario, both stacks, MuJoCo and the bicycle model, seeds 1-3
 wall_limit_s: 900
 cases:
@@ -25,6 +26,11 @@ cases:
     plants: [mujoco, bicycle]
     seed_range: {from: 1, to: 3}
     expect: stop
+  - scenarios: [../scenarios/pedestrian_between_parked_cars.yaml, ../scenarios/in_car_course_pedestrians.yaml]
+    controllers: [autopath]
+    plants: [mujoco, bicycle]
+    seed_range: {from: 1, to: 3}
+    metrics: {min_moving_clearance_m: {min: 0.5}}
   - scenarios: [../scenarios/narrow_gap.yaml]
     controllers: [autopath, lattice]
     plants: [mujoco, bicycle]

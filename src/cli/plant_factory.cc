@@ -10,7 +10,8 @@ namespace autopath::cli {
 std::vector<std::string> PlantNames() { return {"mujoco", "bicycle", "dbw"}; }
 
 std::unique_ptr<plant::Plant> MakePlant(const std::string& name, const scenario::Scenario& scenario) {
-  if (name == "mujoco") return std::make_unique<plant::MujocoPlant>(plant::MujocoPlantConfig{}, scenario.obstacles);
+  if (name == "mujoco") return std::make_unique<plant::MujocoPlant>(plant::MujocoPlantConfig{}, scenario.obstacles,
+                                                                       scenario.moving_obstacles);
   if (name == "bicycle") return std::make_unique<plant::BicyclePlant>();
   if (name == "dbw") return MakeDbwPlant();
   throw InputError("", 0, "--plant", "unknown plant '" + name + "'");

@@ -17,6 +17,9 @@ const char* ToString(ObstacleKind kind) {
     case ObstacleKind::kParkedCar: return "parked_car";
     case ObstacleKind::kPillar: return "pillar";
     case ObstacleKind::kPolygon: return "polygon";
+    case ObstacleKind::kPedestrian: return "pedestrian";
+    case ObstacleKind::kCyclist: return "cyclist";
+    case ObstacleKind::kCar: return "car";
   }
   return "unknown";
 }

@@ -11,7 +11,8 @@
 
 namespace autopath {
 
-enum class ObstacleKind { kBarrel, kCone, kBarricade, kSign, kParkedCar, kPillar, kPolygon };
+// kPedestrian, kCyclist and kCar are moving items (common/moving_obstacle.h); the others stand still.
+enum class ObstacleKind { kBarrel, kCone, kBarricade, kSign, kParkedCar, kPillar, kPolygon, kPedestrian, kCyclist, kCar };
 
 enum class ObstacleShape { kCylinder, kBox, kPolygon };
 
@@ -19,7 +20,8 @@ inline ObstacleShape ShapeOf(ObstacleKind kind) {
   switch (kind) {
     case ObstacleKind::kBarrel:
     case ObstacleKind::kCone:
-    case ObstacleKind::kPillar: return ObstacleShape::kCylinder;
+    case ObstacleKind::kPillar:
+    case ObstacleKind::kPedestrian: return ObstacleShape::kCylinder;
     case ObstacleKind::kPolygon: return ObstacleShape::kPolygon;
     default: return ObstacleShape::kBox;
   }
@@ -45,6 +47,8 @@ struct Obstacle {
   double height_m = 0.0;
   std::vector<Vec2> outline = {};
   std::vector<std::vector<Vec2>> pieces = {};
+  // A moving item's velocity (world frame, m/s) as perception reports it; zero for a static item.
+  Vec2 velocity = Vec2::Zero();
 };
 
 // A polygon item over the world-frame ring `points` (any orientation, closed or not; see

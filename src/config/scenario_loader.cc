@@ -7,6 +7,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "common/moving_obstacle.h"
 #include "common/polygon.h"
 #include "common/text_file.h"
 #include "commonroad/commonroad_scenario.h"
@@ -40,6 +41,12 @@ ItemSize DefaultSize(ObstacleKind kind) {
     case ObstacleKind::kParkedCar: return {0.0, 4.50, 1.85, 1.50};
     case ObstacleKind::kPillar: return {0.25, 0.0, 0.0, 1.00};       // a bollard or post
     case ObstacleKind::kPolygon: return {0.0, 0.0, 0.0, 1.00};       // a wall; its outline is always given
+    case ObstacleKind::kPedestrian:
+    case ObstacleKind::kCyclist:
+    case ObstacleKind::kCar: {
+      const MovingObstacle m = DefaultMovingSize(kind);
+      return {m.radius_m, m.length_m, m.width_m, m.height_m};
+    }
   }
   return {};
 }
@@ -183,6 +190,56 @@ Obstacle ReadObstacle(YamlMap& m) {
   return o;
 }
 
+const std::map<std::string, ObstacleKind> kMovingKinds = {
+    {"pedestrian", ObstacleKind::kPedestrian}, {"cyclist", ObstacleKind::kCyclist}, {"car", ObstacleKind::kCar}};
+
+// One of `moving_obstacles` (common/moving_obstacle.h; scenarios/README.md has the keys).
+MovingObstacle ReadMovingObstacle(YamlMap& m) {
+  MovingObstacle o;
+  o.id = m.GetString("id");
+  o.kind = m.GetEnum("kind", kMovingKinds);
+  const ItemSize size = DefaultSize(o.kind);
+  const Range kSize = Range::Closed(0.02, 30.0);
+  o.height_m = m.GetDoubleOr("height_m", size.height_m, kSize);
+  if (ShapeOf(o.kind) == ObstacleShape::kCylinder) {
+    o.radius_m = m.GetDoubleOr("radius_m", size.radius_m, kSize);
+  } else {
+    o.length_m = m.GetDoubleOr("length_m", size.length_m, kSize);
+    o.width_m = m.GetDoubleOr("width_m", size.width_m, kSize);
+  }
+  o.waypoints = ReadPoints(m, "path");
+  if (o.waypoints.size() < 2) m.Fail("path", "needs at least two waypoints");
+  for (std::size_t i = 1; i < o.waypoints.size(); ++i) {
+    if ((o.waypoints[i] - o.waypoints[i - 1]).norm() < 1e-6) m.Fail("path", "waypoint " + std::to_string(i) + " repeats the one before");
+  }
+  if (m.Has("speed_mps") == m.Has("times_s")) m.Fail("speed_mps", "exactly one of 'speed_mps' and 'times_s' must be given");
+  if (m.Has("speed_mps")) {
+    o.speed_mps = m.GetDouble("speed_mps", Range{0.0, 40.0, true, false});
+  } else {
+    o.times_s = m.GetDoubleList("times_s", Range::Closed(0.0, 3600.0));
+    if (o.times_s.size() != o.waypoints.size()) {
+      m.Fail("times_s", "needs one time per waypoint (" + std::to_string(o.waypoints.size()) + "), got " +
+                            std::to_string(o.times_s.size()));
+    }
+    if (o.times_s[0] != 0.0) m.Fail("times_s", "the first waypoint's time must be 0 (times count from the trigger)");
+    for (std::size_t i = 1; i < o.times_s.size(); ++i) {
+      if (!(o.times_s[i] > o.times_s[i - 1])) m.Fail("times_s", "must increase strictly");
+    }
+  }
+  if (std::optional<YamlMap> t = m.OptionalChild("trigger")) {
+    if (t->Has("at_s") == t->Has("within_m")) t->Fail("at_s", "exactly one of 'at_s' and 'within_m' must be given");
+    if (t->Has("at_s")) {
+      o.trigger.t_s = t->GetDouble("at_s", Range::Closed(0.0, 3600.0));
+    } else {
+      o.trigger.kind = MovingTrigger::Kind::kDistance;
+      o.trigger.distance_m = t->GetDouble("within_m", Range{0.0, 1000.0, true, true});
+    }
+    t->Finish();
+  }
+  m.Finish();
+  return o;
+}
+
 scenario::GoalArea ReadArea(YamlMap& m) {
   scenario::GoalArea a;
   a.shape = m.GetEnum("shape", std::map<std::string, scenario::GoalArea::Shape>{{"rectangle", scenario::GoalArea::Shape::kRectangle},
@@ -307,12 +364,19 @@ scenario::Scenario LoadScenarioFromString(const std::string& text, const std::st
   }
   goal.Finish();
 
+  std::set<std::string> ids;
   if (root.Has("obstacles")) {
-    std::set<std::string> ids;
     for (YamlMap& m : root.ChildList("obstacles")) {
       Obstacle o = ReadObstacle(m);
       if (!ids.insert(o.id).second) m.Fail("id", "duplicate obstacle id '" + o.id + "'");
       s.obstacles.push_back(o);
+    }
+  }
+  if (root.Has("moving_obstacles")) {
+    for (YamlMap& m : root.ChildList("moving_obstacles")) {
+      MovingObstacle o = ReadMovingObstacle(m);
+      if (!ids.insert(o.id).second) m.Fail("id", "duplicate obstacle id '" + o.id + "'");
+      s.moving_obstacles.push_back(o);
     }
   }
 

@@ -66,6 +66,30 @@ void Item(YAML::Emitter& out, const Obstacle& o) {
   out << YAML::EndMap;
 }
 
+void MovingItem(YAML::Emitter& out, const MovingObstacle& o) {
+  out << YAML::BeginMap;
+  out << YAML::Key << "id" << YAML::Value << YAML::DoubleQuoted << o.id << YAML::Key << "kind" << YAML::Value << ToString(o.kind);
+  if (ShapeOf(o.kind) == ObstacleShape::kCylinder) {
+    out << YAML::Key << "radius_m" << YAML::Value << o.radius_m;
+  } else {
+    out << YAML::Key << "length_m" << YAML::Value << o.length_m << YAML::Key << "width_m" << YAML::Value << o.width_m;
+  }
+  out << YAML::Key << "height_m" << YAML::Value << o.height_m << YAML::Key << "path" << YAML::Value;
+  Points(out, o.waypoints);
+  if (o.speed_mps > 0.0) {
+    out << YAML::Key << "speed_mps" << YAML::Value << o.speed_mps;
+  } else {
+    out << YAML::Key << "times_s" << YAML::Value << YAML::Flow << o.times_s;
+  }
+  out << YAML::Key << "trigger" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  if (o.trigger.kind == MovingTrigger::Kind::kTime) {
+    out << YAML::Key << "at_s" << YAML::Value << o.trigger.t_s;
+  } else {
+    out << YAML::Key << "within_m" << YAML::Value << o.trigger.distance_m;
+  }
+  out << YAML::EndMap << YAML::EndMap;
+}
+
 void Strings(YAML::Emitter& out, const char* key, const std::vector<std::string>& v) {
   if (v.empty()) return;
   out << YAML::Key << key << YAML::Value << YAML::BeginSeq;
@@ -152,6 +176,11 @@ std::string ScenarioToYaml(const scenario::Scenario& s, const std::string& yaml_
   if (!s.obstacles.empty()) {
     out << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
     for (const Obstacle& o : s.obstacles) Item(out, o);
+    out << YAML::EndSeq;
+  }
+  if (!s.moving_obstacles.empty()) {
+    out << YAML::Key << "moving_obstacles" << YAML::Value << YAML::BeginSeq;
+    for (const MovingObstacle& o : s.moving_obstacles) MovingItem(out, o);
     out << YAML::EndSeq;
   }
   out << YAML::Key << "sensor" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "range_m" << YAML::Value

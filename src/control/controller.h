@@ -36,6 +36,9 @@ struct TickInput {
   double t_s = 0.0;
   plant::Measurement measurement;
   std::vector<Obstacle> perceived;               // obstacles inside the sensor cone, not occluded
+  // Moving items (pedestrians, cyclists, cars: issue 16, item 2) seen under the same rules, with their
+  // velocities (Obstacle::velocity); a list of their own, never remembered as static obstacles.
+  std::vector<Obstacle> moving = {};
 };
 
 struct ControllerStatus {

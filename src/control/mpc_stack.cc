@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "control/command_limits.h"
+#include "control/moving_prediction.h"
 
 namespace autopath::control {
 namespace {
@@ -13,6 +14,9 @@ constexpr double kRealTimeBudgetShare = 0.6;   // of the control period, for the
 // limit crawls a few hundredths above it through the goal region (demo_curve with seed 2 ran out its
 // time 1.3 m from the goal at 1.01 m/s for a limit of 1.0): it aims a fifth below the limit.
 constexpr double kArrivalSpeedShare = 0.8;
+// A yield to a moving item (moving_prediction.h) that a comfort stop misses by more than this is left
+// to the minimum-risk stop: the tick-to-tick error of a car already braking for it stays below it.
+constexpr double kYieldTolerance_m = 0.3;
 
 void CopyVisuals(const mpc::TrackerOutput& t, Visuals* v) {
   v->path = t.path;
@@ -105,8 +109,23 @@ TickOutput MpcStack::Step(const TickInput& input) {
   if (!mpc_->SetPlan(supervisor.path(), supervisor.known_obstacles(), &message)) {
     return Fallback(input, "the corridor refused the path: " + message);
   }
-  const StopPoint stop = governor_->Limit(supervisor.known_obstacles(), path_poses_,
-                                          mpc_->corridor().ProjectS(m.pose.position()), m.pose, last_command_.accel_mps2);
+  mpc_->SetMoving(input.moving);
+  const double s_car_m = mpc_->corridor().ProjectS(m.pose.position());
+  StopPoint stop = governor_->Limit(supervisor.known_obstacles(), path_poses_, s_car_m, m.pose, last_command_.accel_mps2);
+  if (!input.moving.empty()) {
+    // Yield to the moving items' swept predictions where they come before the static limit.
+    std::vector<Obstacle> with_moving = supervisor.known_obstacles();
+    for (Obstacle& o : SweptPrediction(input.moving)) with_moving.push_back(std::move(o));
+    const StopPoint yield = governor_->Limit(with_moving, path_poses_, s_car_m, m.pose, last_command_.accel_mps2);
+    if (yield.s_m < stop.s_m) {
+      if (BrakingDistance(m.speed_mps, last_command_.accel_mps2, config_.governor.brake) > yield.s_m - s_car_m + kYieldTolerance_m) {
+        TickOutput out;
+        out.status = {ControllerStatus::Code::kFailed, "a moving item's predicted path is nearer than a comfort stop"};
+        return out;
+      }
+      stop = yield;
+    }
+  }
   const mpc::TrackerOutput t = mpc_->Tick({m.pose, m.speed_mps, m.steer_rad}, last_command_.accel_mps2, stop);
   // A failed solve took its time too; a tick that stops outside the MPC ran none.
   const std::optional<double> solve_time_s = t.mpc.iterations.empty() ? std::nullopt : std::optional(t.mpc.solve_time_s);

@@ -296,36 +296,58 @@ void Corridor::AddSlotLines(int lot, int slot) {
   }
 }
 
+// An obstacle's candidate points: `circle_points` on a cylinder's circle; a box's or a polygon's corners
+// and points every `edge_spacing_m` along its edges.
+static std::vector<Vec2> ObstaclePoints(const Obstacle& ob, int circle_points, double edge_spacing_m) {
+  std::vector<Vec2> points;
+  if (ShapeOf(ob.kind) == ObstacleShape::kCylinder) {
+    for (int k = 0; k < circle_points; ++k) {
+      const double a = 2.0 * M_PI * k / circle_points;
+      points.push_back(ob.pose.position() + ob.radius_m * Vec2(std::cos(a), std::sin(a)));
+    }
+    return points;
+  }
+  std::vector<Vec2> corners;
+  if (ShapeOf(ob.kind) == ObstacleShape::kPolygon) {
+    corners = ToWorld(ob, ob.outline);
+  } else {
+    const double hl = 0.5 * ob.length_m, hw = 0.5 * ob.width_m;
+    corners = {ob.pose.Transform(hl, hw), ob.pose.Transform(-hl, hw), ob.pose.Transform(-hl, -hw), ob.pose.Transform(hl, -hw)};
+  }
+  for (std::size_t c = 0; c < corners.size(); ++c) Densify(corners[c], corners[(c + 1) % corners.size()], edge_spacing_m, &points);
+  return points;
+}
+
 void Corridor::AddObstaclePoints(const std::vector<Obstacle>& obstacles) {
   BoundaryPoint bp;
   bp.source = BoundaryPoint::Source::kObstacle;
   for (std::size_t o = 0; o < obstacles.size(); ++o) {
-    const Obstacle& ob = obstacles[o];
     bp.obstacle = static_cast<int>(o);
-    if (ShapeOf(ob.kind) == ObstacleShape::kCylinder) {
-      for (int k = 0; k < config_.circle_points; ++k) {
-        const double a = 2.0 * M_PI * k / config_.circle_points;
-        bp.position = ob.pose.position() + ob.radius_m * Vec2(std::cos(a), std::sin(a));
-        AddPoint(bp);
-      }
-      continue;
-    }
-    std::vector<Vec2> corners;
-    if (ShapeOf(ob.kind) == ObstacleShape::kPolygon) {
-      corners = ToWorld(ob, ob.outline);
-    } else {
-      const double hl = 0.5 * ob.length_m, hw = 0.5 * ob.width_m;
-      corners = {ob.pose.Transform(hl, hw), ob.pose.Transform(-hl, hw), ob.pose.Transform(-hl, -hw), ob.pose.Transform(hl, -hw)};
-    }
-    std::vector<Vec2> points;
-    for (std::size_t c = 0; c < corners.size(); ++c) {
-      Densify(corners[c], corners[(c + 1) % corners.size()], config_.box_edge_spacing_m, &points);
-    }
-    for (const Vec2& p : points) {
+    for (const Vec2& p : ObstaclePoints(obstacles[o], config_.circle_points, config_.box_edge_spacing_m)) {
       bp.position = p;
       AddPoint(bp);
     }
   }
+}
+
+std::vector<BoundaryPoint> Corridor::MovingPoints(const Pose2& q, double dt_s) const {
+  std::vector<BoundaryPoint> out;
+  BoundaryPoint bp;
+  bp.source = BoundaryPoint::Source::kObstacle;
+  const double r = config_.search_radius_m;
+  for (const Obstacle& item : moving_) {
+    const Obstacle at = PredictedAt(item, std::clamp(dt_s, 0.0, kMovingHorizon_s));
+    for (const Vec2& p : ObstaclePoints(at, config_.circle_points, config_.box_edge_spacing_m)) {
+      if ((p - q.position()).squaredNorm() > r * r) continue;
+      const Projection pr = Project(p);
+      bp.position = p;
+      bp.side = Cross(pr.tangent, p - (path_[pr.segment].pose.position() + (pr.s_m - s_[pr.segment]) * pr.tangent)) >= 0.0
+                    ? Side::kLeft
+                    : Side::kRight;
+      out.push_back(bp);
+    }
+  }
+  return out;
 }
 
 double FootprintExcess(const HalfPlane& h, const Pose2& centre, const Footprint& footprint) {
@@ -338,7 +360,7 @@ double FootprintExcess(const HalfPlane& h, const Pose2& centre, const Footprint&
 }
 
 HalfPlane Corridor::Plane(const Pose2& q, const Footprint& footprint, double s_q, const Vec2& side_normal, Side side,
-                          int path_point, double inset_m) const {
+                          int path_point, double inset_m, const std::vector<BoundaryPoint>& moving_points) const {
   const std::vector<int>& limits = limits_[path_point];
   const double r = config_.search_radius_m;
   const auto first = std::lower_bound(points_s_.begin(), points_s_.end(), s_q - r);
@@ -364,9 +386,22 @@ HalfPlane Corridor::Plane(const Pose2& q, const Footprint& footprint, double s_q
       best_separation = separation;
     }
   }
+  // The moving items' points at this step (index points_.size() + j for the j-th).
+  for (std::size_t j = 0; j < moving_points.size(); ++j) {
+    if (moving_points[j].side != side) continue;
+    double depth = 0.0;
+    const Vec2 separation = Separation(q, footprint, moving_points[j].position, &depth);
+    const double key = depth > 0.0 ? -depth : separation.squaredNorm();
+    if (key < best_key) {
+      best_key = key;
+      best = static_cast<int>(points_.size() + j);
+      best_separation = separation;
+    }
+  }
   HalfPlane h;
   if (best < 0) return h;
-  const Vec2 b = points_[best].position;
+  const bool moving = best >= static_cast<int>(points_.size());
+  const Vec2 b = moving ? moving_points[best - points_.size()].position : points_[best].position;
   Vec2 n = side_normal;
   if (best_separation.dot(side_normal) > 1e-9) {
     n = best_separation.normalized();
@@ -377,23 +412,26 @@ HalfPlane Corridor::Plane(const Pose2& q, const Footprint& footprint, double s_q
   h.alpha = n.x();
   h.beta = n.y();
   h.gamma = n.dot(b) - inset_m;
-  h.point = best;
+  h.point = moving ? -1 : best;
   return h;
 }
 
-std::vector<CorridorStep> Corridor::Linearize(const std::vector<Pose2>& query, const Footprint& footprint,
-                                              double inset_m) const {
+std::vector<CorridorStep> Corridor::Linearize(const std::vector<Pose2>& query, const Footprint& footprint, double inset_m,
+                                              const std::vector<double>& step_times_s) const {
   std::vector<CorridorStep> steps;
   if (!has_path()) return steps;
   steps.reserve(query.size());
-  for (const Pose2& q : query) {
+  const bool with_moving = !moving_.empty() && step_times_s.size() == query.size();
+  for (std::size_t k = 0; k < query.size(); ++k) {
+    const Pose2& q = query[k];
+    const std::vector<BoundaryPoint> moving_points = with_moving ? MovingPoints(q, step_times_s[k]) : std::vector<BoundaryPoint>{};
     const Projection pr = Project(q.position());
     const double s = std::clamp(pr.s_m, 0.0, s_.back());
     const int i = pr.segment + (s - s_[pr.segment] > s_[pr.segment + 1] - s ? 1 : 0);
     const Vec2 left_normal(-pr.tangent.y(), pr.tangent.x());
     CorridorStep step;
-    step.left = Plane(q, footprint, s, left_normal, Side::kLeft, i, inset_m);
-    step.right = Plane(q, footprint, s, -left_normal, Side::kRight, i, inset_m);
+    step.left = Plane(q, footprint, s, left_normal, Side::kLeft, i, inset_m, moving_points);
+    step.right = Plane(q, footprint, s, -left_normal, Side::kRight, i, inset_m, moving_points);
     steps.push_back(step);
   }
   return steps;

@@ -54,6 +54,13 @@
 //   outside the corridor), that normal would flip; the half-plane then falls back to the path's side
 //   normal, i.e. the boundary's inward normal (shared/MPC-IPOPT.md). A zero footprint is a point.
 // - A side with no candidate within `search_radius_m` has no constraint (active = false).
+// - Moving items (issue 16, item 2; control/moving_prediction.h): SetMoving gives the items as
+//   perception reports them, and Linearize, given the time the plan reaches each query
+//   (`step_times_s`), adds to query k's candidates each item's points (as an obstacle's: circle or box
+//   edges) at its constant-velocity position at step_times_s[k] (at most kMovingHorizon_s ahead), each
+//   on the side of the planner's path it lies on then. The planner's path ignores them; where an item
+//   is predicted across the path the half-planes pinch there, and the speed governor has the car stop
+//   before that (the MPC's committed stages, within its stop, never reach it).
 //
 // The map and index given to the constructor must outlive the Corridor. No file I/O; never throws
 // after construction.
@@ -64,6 +71,7 @@
 #include <vector>
 
 #include "common/geometry.h"
+#include "common/moving_obstacle.h"
 #include "common/obstacle.h"
 #include "map/map_index.h"
 #include "map/road_map.h"
@@ -151,11 +159,18 @@ class Corridor {
                std::string* message);
   bool has_path() const { return path_.size() >= 2; }
 
+  // The moving items perception reports now (with their velocities); none by default.
+  void SetMoving(std::vector<Obstacle> moving) { moving_ = std::move(moving); }
+  bool has_moving() const { return !moving_.empty(); }
+  static constexpr double kMovingHorizon_s = 3.0;   // control/moving_prediction.h's horizon
+
   // One step per query pose (the footprint centres of a trajectory): the half-planes through the left
   // and right candidates nearest the footprint about that pose, each moved inward by `inset_m` (a
-  // margin plus the safety buffer). Empty if there is no path.
-  std::vector<CorridorStep> Linearize(const std::vector<Pose2>& query, const Footprint& footprint,
-                                      double inset_m) const;
+  // margin plus the safety buffer). With `step_times_s` (one per query: when the plan is there) the
+  // moving items' predicted points are candidates too (see the choices). A half-plane through a moving
+  // item's point has point = -1. Empty if there is no path.
+  std::vector<CorridorStep> Linearize(const std::vector<Pose2>& query, const Footprint& footprint, double inset_m,
+                                      const std::vector<double>& step_times_s = {}) const;
 
   // Whether eq. (5) tracks path point `i`: it lies on a lane centreline (within off_centre_m of the
   // map point of its own lane) or on a park manoeuvre.
@@ -185,7 +200,9 @@ class Corridor {
   bool CrossedByPark(const BoundaryPoint& point) const;
   void AddPoint(BoundaryPoint point);
   HalfPlane Plane(const Pose2& q, const Footprint& footprint, double s_q, const Vec2& side_normal, Side side,
-                  int path_point, double inset_m) const;
+                  int path_point, double inset_m, const std::vector<BoundaryPoint>& moving_points) const;
+  // The moving items' points at `dt_s` ahead, classified by side, within search_radius_m of `q`.
+  std::vector<BoundaryPoint> MovingPoints(const Pose2& q, double dt_s) const;
 
   const map::RoadMap* map_;
   const map::MapIndex* index_;
@@ -200,6 +217,7 @@ class Corridor {
   std::vector<double> points_s_;               // arc length of each point's projection on the path
   Vec2 box_min_ = Vec2::Zero();                // the path's bounding box grown by search_radius_m
   Vec2 box_max_ = Vec2::Zero();
+  std::vector<Obstacle> moving_;               // SetMoving
 };
 
 }  // namespace autopath::corridor

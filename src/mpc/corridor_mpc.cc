@@ -66,6 +66,25 @@ bool Finite(const MpcState& s) {
          std::isfinite(s.speed_mps) && std::isfinite(s.steer_rad);
 }
 
+// When the plan `z` reaches each stage, from `start_speed_mps` (issue 16, item 2: the corridor places
+// the moving items' predictions there): each step of `step_m` at the mean of its two speeds, at least
+// kMinStepSpeed_mps (a standing plan's times run past the prediction horizon, where the corridor caps
+// them). Empty when `corridor` has no moving items.
+std::vector<double> StepTimes(const corridor::Corridor& corridor, const std::vector<double>& z, int horizon,
+                              double step_m, double start_speed_mps) {
+  constexpr double kMinStepSpeed_mps = 0.1;
+  if (!corridor.has_moving()) return {};
+  std::vector<double> t(horizon);
+  double before = start_speed_mps, at = 0.0;
+  for (int k = 0; k < horizon; ++k) {
+    const double v = z[V::kStageVars * k + V::kV];
+    at += step_m / std::max(0.5 * (before + v), kMinStepSpeed_mps);
+    t[k] = at;
+    before = v;
+  }
+  return t;
+}
+
 }  // namespace
 
 const char* ToString(MpcStatus status) {
@@ -380,7 +399,8 @@ MpcResult CorridorMpc::SolveOnce(const MpcState& start_in, double previous_accel
     const corridor::Footprint fp = MpcFootprint(config_);
     std::vector<double> accepted = nlp.x0;
     std::vector<Pose2> centres = Centres(accepted);
-    std::vector<corridor::CorridorStep> steps = corridor.Linearize(centres, fp, inset);
+    std::vector<corridor::CorridorStep> steps =
+        corridor.Linearize(centres, fp, inset, StepTimes(corridor, accepted, N, config_.step_m, start.speed_mps));
     result.initial_violation_m = Violation(centres, steps);
     // How far the car itself is beyond the corridor's hard edge now: a plan may take that long to leave.
     const std::vector<Pose2> start_centre = {FootprintCentre(config_, start.pose)};
@@ -454,7 +474,7 @@ MpcResult CorridorMpc::SolveOnce(const MpcState& start_in, double previous_accel
       }
       solved_any = true;
       const std::vector<Pose2> new_centres = Centres(nlp.x);
-      steps = corridor.Linearize(new_centres, fp, inset);
+      steps = corridor.Linearize(new_centres, fp, inset, StepTimes(corridor, nlp.x, N, config_.step_m, start.speed_mps));
       record.violation_m = Violation(new_centres, steps);
       record.moved_m = Moved(accepted, nlp.x);
       result.iterations.push_back(record);

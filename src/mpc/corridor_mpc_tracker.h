@@ -59,6 +59,8 @@ class CorridorMpcTracker {
   bool SetPlan(const std::vector<planning::PathPoint>& path, const std::vector<Obstacle>& obstacles,
                std::string* message);
   bool has_plan() const { return corridor_->has_path(); }
+  // The moving items perceived now, for the corridor's per-step predictions (Corridor::SetMoving).
+  void SetMoving(std::vector<Obstacle> moving) { corridor_->SetMoving(std::move(moving)); }
 
   // One control tick from the measured state; `previous_accel_mps2` is the acceleration commanded
   // last tick; `stop` caps the speed reference (BuildReference), its arc length along the plan's path.

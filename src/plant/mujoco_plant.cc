@@ -32,6 +32,8 @@ constexpr double kMaxSpeedMps = 100.0;
 constexpr double kMinUpZ = 0.3;               // below this the car has rolled over
 constexpr const char* kSceneFileName = "autopath_scene.xml";
 constexpr std::array<const char*, 4> kWheelSuffix = {"fl", "fr", "rl", "rr"};
+constexpr const char* kObstaclePrefix = "obstacle/";
+constexpr const char* kMovingPrefix = "moving/";
 
 std::string Num(double v) {
   std::ostringstream os;
@@ -89,11 +91,14 @@ void Geom(std::ostringstream& os, const char* cls, const std::string& size, doub
      << "/>\n";
 }
 
-void ObstacleBody(std::ostringstream& os, const Obstacle& o, std::size_t index) {
+// A static obstacle's body ("obstacle/ID"), or a moving item's kinematic one ("moving/ID", mocap) at its
+// start.
+void ObstacleBody(std::ostringstream& os, const Obstacle& o, std::size_t index, bool moving = false) {
   const double half_yaw = 0.5 * o.pose.yaw_rad;
-  os << "    <body name=\"obstacle/" << EscapeMarkup(o.id.empty() ? std::to_string(index) : o.id) << "\" pos=\""
-     << Vec3(o.pose.x_m, o.pose.y_m, 0.0) << "\" quat=\"" << Num(std::cos(half_yaw)) << " 0 0 "
-     << Num(std::sin(half_yaw)) << "\" childclass=\"item\">\n";
+  os << "    <body name=\"" << (moving ? kMovingPrefix : kObstaclePrefix)
+     << EscapeMarkup(o.id.empty() ? std::to_string(index) : o.id) << "\" pos=\"" << Vec3(o.pose.x_m, o.pose.y_m, 0.0)
+     << "\" quat=\"" << Num(std::cos(half_yaw)) << " 0 0 " << Num(std::sin(half_yaw)) << "\"" << (moving ? " mocap=\"true\"" : "")
+     << " childclass=\"item\">\n";
   const double r = o.radius_m, h = o.height_m, l = o.length_m, w = o.width_m;
   switch (o.kind) {
     case ObstacleKind::kBarrel:
@@ -137,6 +142,13 @@ void ObstacleBody(std::ostringstream& os, const Obstacle& o, std::size_t index) 
       for (std::size_t k = 0; k < o.pieces.size(); ++k) {
         os << "      <geom class=\"polygon_collision\" mesh=\"" << MeshName(index, k) << "\"/>\n";
       }
+      break;
+    case ObstacleKind::kPedestrian:
+      Geom(os, "pedestrian_collision", Num(r) + " " + Num(0.5 * h), 0, 0, 0.5 * h);
+      break;
+    case ObstacleKind::kCyclist:
+    case ObstacleKind::kCar:
+      Geom(os, "moving_box_collision", Vec3(0.5 * l, 0.5 * w, 0.5 * h), 0, 0, 0.5 * h);
       break;
     case ObstacleKind::kParkedCar: {
       Geom(os, "parked_car_collision", Vec3(0.5 * l, 0.5 * w, 0.5 * h), 0, 0, 0.5 * h);
@@ -204,7 +216,8 @@ bool MujocoPlantConfig::IsValid(std::string* error) const {
   return true;
 }
 
-std::string BuildSceneXml(const MujocoPlantConfig& config, const std::vector<Obstacle>& obstacles) {
+std::string BuildSceneXml(const MujocoPlantConfig& config, const std::vector<Obstacle>& obstacles,
+                          const std::vector<MovingObstacle>& moving) {
   const std::filesystem::path dir(config.model_dir);
   std::ostringstream assets, bodies;
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
@@ -212,6 +225,11 @@ std::string BuildSceneXml(const MujocoPlantConfig& config, const std::vector<Obs
     if (obstacles[i].kind == ObstacleKind::kPolygon) PolygonMeshes(assets, obstacles[i], i);
   }
   for (std::size_t i = 0; i < obstacles.size(); ++i) ObstacleBody(bodies, obstacles[i], i);
+  for (std::size_t i = 0; i < moving.size(); ++i) {
+    const Obstacle start = MovingBodyAt(moving[i], -1.0);
+    CheckObstacle(start, i);
+    ObstacleBody(bodies, start, i, true);
+  }
   const std::string scene = (dir / config.scene_file).string();
   return FillTemplate(ReadTextFile(scene), scene,
                       {{"car_file", EscapeMarkup((dir / config.car_file).string())},
@@ -241,7 +259,9 @@ struct MujocoPlant::Impl {
   PlantStatus status;
   bool frozen = false;
   std::int64_t steps = 0;
-  std::vector<char> is_obstacle_body;      // per body: one of the scenario's obstacles
+  std::vector<char> is_obstacle_body;      // per body: one of the scenario's obstacles or moving items
+  std::vector<int> moving_mocap;           // per moving item: its body's mocap index
+  const MovingWorld* moving_world = nullptr;
   std::int64_t obstacle_contact_steps = 0;
   bool touching_obstacle = false;          // the last step had an obstacle contact
   Pose2 obstacle_contact_pose;
@@ -259,7 +279,8 @@ struct MujocoPlant::Impl {
     if (m) mj_deleteModel(m);
   }
 
-  void Load(const std::vector<Obstacle>& obstacles);
+  void Load(const std::vector<Obstacle>& obstacles, const std::vector<MovingObstacle>& moving);
+  void MoveItems();
   void CountObstacleContacts();
   void Resolve();
   void CheckAgainstParams() const;
@@ -299,7 +320,7 @@ struct MujocoPlant::Impl {
   }
 };
 
-void MujocoPlant::Impl::Load(const std::vector<Obstacle>& obstacles) {
+void MujocoPlant::Impl::Load(const std::vector<Obstacle>& obstacles, const std::vector<MovingObstacle>& moving) {
   InstallMujocoErrorHandlers();
   const std::filesystem::path dir(config.model_dir);
   for (const std::string& f : {config.scene_file, config.car_file, config.items_file}) {
@@ -308,7 +329,7 @@ void MujocoPlant::Impl::Load(const std::vector<Obstacle>& obstacles) {
     std::ifstream in(p);
     if (!in) throw InputError(p.string(), 0, "", "model file cannot be read");
   }
-  const std::string xml = BuildSceneXml(config, obstacles);
+  const std::string xml = BuildSceneXml(config, obstacles, moving);
 
   mjVFS vfs;
   mj_defaultVFS(&vfs);
@@ -336,6 +357,10 @@ void MujocoPlant::Impl::Load(const std::vector<Obstacle>& obstacles) {
   m->opt.timestep = config.model.timestep_s;
   d = mj_makeData(m);
   Resolve();
+  for (std::size_t i = 0; i < moving.size(); ++i) {
+    const std::string name = kMovingPrefix + (moving[i].id.empty() ? std::to_string(i) : moving[i].id);
+    moving_mocap.push_back(m->body_mocapid[mj_name2id(m, mjOBJ_BODY, name.c_str())]);
+  }
   CheckAgainstParams();
 }
 
@@ -350,7 +375,8 @@ void MujocoPlant::Impl::Resolve() {
   is_obstacle_body.assign(m->nbody, 0);
   for (int b = 0; b < m->nbody; ++b) {
     const char* name = mj_id2name(m, mjOBJ_BODY, b);
-    is_obstacle_body[b] = name != nullptr && std::string_view(name).starts_with("obstacle/");
+    is_obstacle_body[b] = name != nullptr && (std::string_view(name).starts_with(kObstaclePrefix) ||
+                                              std::string_view(name).starts_with(kMovingPrefix));
   }
   const int free_joint = id(mjOBJ_JOINT, "chassis_free");
   if (m->jnt_type[free_joint] != mjJNT_FREE) throw InputError(car, 0, "chassis_free", "must be a free joint");
@@ -539,8 +565,26 @@ void MujocoPlant::Impl::CheckHealth() {
   if (RearVelocity().norm() > kMaxSpeedMps) return Fault("MuJoCo state diverged (speed above 100 m/s)");
 }
 
+// The moving items' bodies where the world has them at this step's start.
+void MujocoPlant::Impl::MoveItems() {
+  if (moving_world == nullptr) return;
+  const double t = static_cast<double>(steps) * config.model.timestep_s;
+  for (std::size_t i = 0; i < moving_mocap.size() && i < moving_world->items().size(); ++i) {
+    const Pose2 p = moving_world->Body(i, t).pose;
+    mjtNum* pos = d->mocap_pos + 3 * moving_mocap[i];
+    mjtNum* quat = d->mocap_quat + 4 * moving_mocap[i];
+    pos[0] = p.x_m;
+    pos[1] = p.y_m;
+    pos[2] = 0.0;
+    quat[0] = std::cos(0.5 * p.yaw_rad);
+    quat[1] = quat[2] = 0.0;
+    quat[3] = std::sin(0.5 * p.yaw_rad);
+  }
+}
+
 void MujocoPlant::Impl::StepOnce() {
   try {
+    MoveItems();
     ApplyControls();
     mj_step1(m, d);
     ApplyTyreForces();
@@ -554,12 +598,13 @@ void MujocoPlant::Impl::StepOnce() {
   }
 }
 
-MujocoPlant::MujocoPlant(const MujocoPlantConfig& config, const std::vector<Obstacle>& obstacles) {
+MujocoPlant::MujocoPlant(const MujocoPlantConfig& config, const std::vector<Obstacle>& obstacles,
+                         const std::vector<MovingObstacle>& moving) {
   config.model.Validate();
   std::string error;
   if (!config.IsValid(&error)) throw InputError("", 0, "mujoco_plant", error);
   impl_ = std::make_unique<Impl>(config);
-  impl_->Load(obstacles);
+  impl_->Load(obstacles, moving);
   Reset(VehicleState{});
 }
 
@@ -647,6 +692,12 @@ void MujocoPlant::DoReset(const VehicleState& state) {
   s.obstacle_contact_steps = 0;
   s.touching_obstacle = false;
   s.obstacle_contact_pose = s.Pose();
+}
+
+void MujocoPlant::DoSetMovingWorld(const MovingWorld* world) {
+  impl_->moving_world = world;
+  impl_->MoveItems();
+  mj_kinematics(impl_->m, impl_->d);
 }
 
 void MujocoPlant::DoApply(const Command& command) {

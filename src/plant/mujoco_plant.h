@@ -53,17 +53,21 @@ struct MujocoPlantConfig {
   bool IsValid(std::string* error) const;
 };
 
-// The scene's MJCF text (for inspection and tests): the template filled in. Throws InputError for an
-// invalid obstacle, and for a template that cannot be read or names a placeholder the plant does not fill.
-std::string BuildSceneXml(const MujocoPlantConfig& config, const std::vector<Obstacle>& obstacles);
+// The scene's MJCF text (for inspection and tests): the template filled in, with a kinematic (mocap)
+// body per moving item at its start. Throws InputError for an invalid obstacle, and for a template
+// that cannot be read or names a placeholder the plant does not fill.
+std::string BuildSceneXml(const MujocoPlantConfig& config, const std::vector<Obstacle>& obstacles,
+                          const std::vector<MovingObstacle>& moving = {});
 
 class MujocoPlant final : public Plant {
  public:
   // Loads the scene. Throws autopath::InputError for an invalid config or obstacle, a missing or
   // malformed model file (naming the file and, where MuJoCo gives one, the line), or a model whose
   // mass, wheelbase, track, wheel radius, spin inertias or steering stiffness disagree with
-  // config.model.
-  explicit MujocoPlant(const MujocoPlantConfig& config = {}, const std::vector<Obstacle>& obstacles = {});
+  // config.model. The moving items' bodies stand at their starts until SetMovingWorld gives their
+  // trajectories (the same items, in the same order); each step then puts them where the world says.
+  explicit MujocoPlant(const MujocoPlantConfig& config = {}, const std::vector<Obstacle>& obstacles = {},
+                       const std::vector<MovingObstacle>& moving = {});
   ~MujocoPlant() override;
 
   const mjModel* model() const;
@@ -100,6 +104,7 @@ class MujocoPlant final : public Plant {
     return ObstacleContacts{obstacle_contact_steps(), obstacle_contact_pose()};
   }
   std::optional<MujocoScene> DoMujocoScene() const override { return MujocoScene{model(), data()}; }
+  void DoSetMovingWorld(const MovingWorld* world) override;
 
   std::unique_ptr<Impl> impl_;
 };

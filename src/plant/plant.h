@@ -28,6 +28,7 @@
 #include <string>
 
 #include "common/geometry.h"
+#include "common/moving_obstacle.h"
 
 // MuJoCo's model and state types, forward-declared: this header does not include mujoco.h.
 struct mjModel_;
@@ -117,6 +118,10 @@ class Plant {
   std::optional<ObstacleContacts> obstacle_contacts() const { return DoObstacleContacts(); }
   // The MuJoCo scene a plant simulates (the MuJoCo plant); nullopt otherwise.
   std::optional<MujocoScene> mujoco_scene() const { return DoMujocoScene(); }
+  // The moving items' trajectories (issue 16, item 2) for a plant that simulates their bodies (the
+  // MuJoCo plant: kinematic bodies it moves every step; others ignore it). `world` (or nullptr: the
+  // bodies stand still) must outlive its use; the runner sets it for a run and clears it after.
+  void SetMovingWorld(const MovingWorld* world) { DoSetMovingWorld(world); }
 
  protected:
   Plant() = default;
@@ -135,6 +140,7 @@ class Plant {
   // The optional capabilities: none unless a plant overrides them.
   virtual std::optional<ObstacleContacts> DoObstacleContacts() const { return std::nullopt; }
   virtual std::optional<MujocoScene> DoMujocoScene() const { return std::nullopt; }
+  virtual void DoSetMovingWorld(const MovingWorld* /*world*/) {}
 };
 
 }  // namespace autopath::plant

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/geometry.h"
+#include "common/moving_obstacle.h"
 #include "common/obstacle.h"
 #include "scenario/goal_region.h"
 
@@ -136,6 +137,7 @@ struct Scenario {
   double start_speed_mps = 0.0;
   Goal goal;
   std::vector<Obstacle> obstacles;
+  std::vector<MovingObstacle> moving_obstacles;   // pedestrians, cyclists, cars (issue 16, item 2)
   SensorCone sensor;
   UpstreamErrors upstream_errors;
   double time_limit_s = 60.0;

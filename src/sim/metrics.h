@@ -44,7 +44,7 @@ struct RunMetrics {
   std::string plant;
   unsigned long long seed = 0;
   std::string planning_problem;        // a CommonRoad scenario's planning problem; "" otherwise
-  // The scenario's dynamic obstacles the run left out (moving items are not modelled yet, issue 13) and
+  // The scenario's dynamic obstacles the run left out (CommonRoad trajectories are not imported as moving items yet, issue 13) and
   // what else its import could not honour (scenario::Scenario::notes).
   std::vector<std::string> ignored_dynamic_obstacles;
   std::vector<std::string> notes;
@@ -52,6 +52,9 @@ struct RunMetrics {
   std::string end_reason;              // "goal reached", "time limit", or what stopped the car
   int collisions = 0;                  // times the footprint went from clear to touching an obstacle
   double min_obstacle_distance_m = std::numeric_limits<double>::infinity();
+  // The smallest clearance to a moving item (issue 16, item 2), measured as min_obstacle_distance_m;
+  // +inf (null in metrics.json) without moving items. Touching one is a collision too.
+  double min_moving_clearance_m = std::numeric_limits<double>::infinity();
   // Minimum-risk stops (sim/runner.h) that needed more than the comfort limits.
   int emergency_stops = 0;
   // A run that ended stopped: the rear-axle travel left along the stop path, at standstill, to the

@@ -31,6 +31,8 @@ nlohmann::json MetricsToJson(const RunMetrics& m) {
           {"end_reason", m.end_reason},
           {"collisions", m.collisions},
           {"min_obstacle_distance_m", min_distance},
+          {"min_moving_clearance_m", std::isfinite(m.min_moving_clearance_m) ? nlohmann::json(m.min_moving_clearance_m)
+                                                                             : nlohmann::json(nullptr)},
           {"emergency_stops", m.emergency_stops},
           {"stop_margin_m", m.stop_margin_m ? nlohmann::json(*m.stop_margin_m) : nlohmann::json(nullptr)},
           {"contact_clearance_disagreements", m.contact_clearance_disagreements},

@@ -4,12 +4,16 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <iterator>
 #include <optional>
+#include <set>
 #include <stdexcept>
 
 #include "common/cpu_time.h"
+#include "common/footprint.h"
 #include "control/command_limits.h"
 #include "control/lane_follower.h"
+#include "control/moving_prediction.h"
 #include "perception/upstream_errors.h"
 #include "study/statistics.h"
 
@@ -49,6 +53,7 @@ void Accumulate(RunMetrics& r, const TickRecord& now, const TickRecord* prev, co
   JudgeLimit(r, "steering_rate_radps", d.steering_rate_radps, limits.max_steer_rate_radps, now.t_s);
   r.max_road_departure_m = std::max(r.max_road_departure_m, now.road_departure_m);
   r.min_obstacle_distance_m = std::min(r.min_obstacle_distance_m, now.clearance_m);
+  r.min_moving_clearance_m = std::min(r.min_moving_clearance_m, now.moving_clearance_m);
   if (prev == nullptr && now.touching) ++r.collisions;
   r.max_lat_accel_mps2 = std::max(r.max_lat_accel_mps2, std::abs(d.lat_accel_mps2));
   r.max_steering_angle_rad = std::max(r.max_steering_angle_rad, std::abs(d.steering_angle_rad));
@@ -115,7 +120,18 @@ class ClosedLoop {
         real_time_(plant.clock() == plant::ClockKind::kWallClock),
         stop_(setup.stop, setup.vehicle, dt_, sc_.sensor, setup.sensor_mount),
         upstream_(sc_.upstream_errors, sc_.seed, dt_),
-        speed_estimate_(sc_.start_speed_mps) {}
+        moving_(sc_.moving_obstacles),
+        moving_truth_(setup.vehicle, collision::CollisionConfig{.safety_margin_m = 0.0}),
+        speed_estimate_(sc_.start_speed_mps) {
+    for (const MovingObstacle& o : sc_.moving_obstacles) moving_ids_.insert(o.id);
+  }
+
+  const MovingWorld& moving() const { return moving_; }
+
+  // The footprint's clearance to the moving items' bodies as the last Sense placed them.
+  double MovingClearance(const Pose2& pose) const {
+    return moving_truth_.Distance(pose).distance_m - setup_.vehicle.body_sway_m;
+  }
 
   bool real_time() const { return real_time_; }
   const perception::UpstreamErrorCounts& upstream_counts() const { return upstream_.counts(); }
@@ -130,19 +146,40 @@ class ClosedLoop {
     const plant::Measurement& m = rec.measurement;
     rec.clearance_m = setup_.clearance_m(m.pose);
     rec.road_departure_m = setup_.road_departure_m(m.pose);
+    std::vector<Obstacle> world;   // with the moving items where they are now; empty without any
+    if (!moving_.empty()) {
+      moving_.Update(t, m.pose.Transform(setup_.vehicle.rear_axle_to_centre_m() + 0.5 * setup_.vehicle.length_m, 0.0));
+      world = sc_.obstacles;
+      const std::vector<Obstacle> bodies = moving_.Bodies(t);
+      world.insert(world.end(), bodies.begin(), bodies.end());
+      moving_truth_.SetObstacles(bodies);
+      rec.moving_clearance_m = MovingClearance(m.pose);
+    }
     const std::int64_t contacts = setup_.plant_contact_steps ? setup_.plant_contact_steps() : 0;
     const bool plant_contact = contacts > contact_steps_;
     if (plant_contact && setup_.plant_contact_pose) {
-      const double at_contact = setup_.clearance_m(setup_.plant_contact_pose());
+      const Pose2 at = setup_.plant_contact_pose();
+      const double at_contact = setup_.clearance_m(at);
       rec.clearance_m = std::min(rec.clearance_m, at_contact);
-      if (at_contact > kContactClearanceTolerance_m) ++metrics_.contact_clearance_disagreements;
+      // The contact may be a moving item's (the bodies as they are at this tick).
+      const double moving_at_contact = moving_.empty() ? std::numeric_limits<double>::infinity() : MovingClearance(at);
+      rec.moving_clearance_m = std::min(rec.moving_clearance_m, moving_at_contact);
+      if (std::min(at_contact, moving_at_contact) > kContactClearanceTolerance_m) ++metrics_.contact_clearance_disagreements;
     }
-    rec.touching = rec.clearance_m <= 0.0 || plant_contact;
+    rec.touching = rec.clearance_m <= 0.0 || rec.moving_clearance_m <= 0.0 || plant_contact;
     contact_steps_ = contacts;
     told_ = m;
     told_.pose = upstream_.Localise(m.pose);
-    rec.perceived = upstream_.Detect(t, perception::Perceive(perception::SensorPose(m.pose, setup_.sensor_mount), sc_.sensor, sc_.obstacles),
-                                     perception::SensorPose(told_.pose, setup_.sensor_mount), sc_.sensor);
+    std::vector<Obstacle> detected =
+        upstream_.Detect(t, perception::Perceive(perception::SensorPose(m.pose, setup_.sensor_mount), sc_.sensor, moving_.empty() ? sc_.obstacles : world),
+                         perception::SensorPose(told_.pose, setup_.sensor_mount), sc_.sensor);
+    if (!moving_.empty()) {
+      // The moving items to a list of their own (TickInput::moving): never remembered as static.
+      const auto is_moving = [&](const Obstacle& o) { return moving_ids_.count(o.id) > 0; };
+      std::copy_if(detected.begin(), detected.end(), std::back_inserter(rec.moving), is_moving);
+      detected.erase(std::remove_if(detected.begin(), detected.end(), is_moving), detected.end());
+    }
+    rec.perceived = std::move(detected);
     for (const Obstacle& o : rec.perceived) remembered_[o.id] = o;
     if (!rec.perceived.empty()) {
       known_.clear();
@@ -160,7 +197,7 @@ class ClosedLoop {
     control::TickOutput out;
     if (!stale) {
       const double cpu0 = ThreadCpuSeconds();
-      out = controller_.Tick({t, told_, rec.perceived});
+      out = controller_.Tick({t, told_, rec.perceived, rec.moving});
       rec.tick_cpu_s = ThreadCpuSeconds() - cpu0;
       if (!out.stop_path.empty()) stop_path_ = out.stop_path;
     }
@@ -214,7 +251,14 @@ class ClosedLoop {
   void Stop(double t, const plant::Measurement& m, control::TickOutput& out, TickRecord& rec) {
     plant::Measurement judged = m;
     judged.speed_mps = speed_estimate_;
-    out.command = stop_.Next(judged, known_);
+    if (rec.moving.empty()) {
+      out.command = stop_.Next(judged, known_);
+    } else {
+      // The stop keeps clear of the moving items' predictions too (control/moving_prediction.h).
+      std::vector<Obstacle> with_moving = known_;
+      for (Obstacle& o : control::SweptPrediction(rec.moving)) with_moving.push_back(std::move(o));
+      out.command = stop_.Next(judged, with_moving);
+    }
     out.status.message = "controlled stop: " + *stop_reason_;
     rec.stopping = true;
     if (stop_.emergency() && !emergency_counted_) {
@@ -235,6 +279,10 @@ class ClosedLoop {
   control::ControlledStop stop_;
   // The stack (the controller and the controlled stop) sees the world only through this (see the header).
   perception::UpstreamErrorModel upstream_;
+  // The moving items (common/moving_obstacle.h): their triggers, and their bodies for the clearance.
+  MovingWorld moving_;
+  collision::CollisionChecker moving_truth_;
+  std::set<std::string> moving_ids_;
   plant::Measurement told_;                      // this tick's measurement as the stack is told it
   std::optional<std::string> stop_reason_;
   std::vector<Pose2> stop_path_;                 // the last path the controller followed
@@ -280,10 +328,13 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
   Label(metrics, sc, controller, plant);
   plant.Reset({sc.start, sc.start_speed_mps, 0.0});
   ClosedLoop loop(setup, plant, controller, metrics);
+  // The plant moves the moving items' bodies along the same trajectories (a MuJoCo plant's mocap bodies).
+  plant.SetMovingWorld(sc.moving_obstacles.empty() ? nullptr : &loop.moving());
   // The stack's copy of the scenario holds no obstacle and no error model: it learns the world only
   // through perception and the upstream errors (issue 16, item 3).
   scenario::Scenario told_scenario = sc;
   told_scenario.obstacles.clear();
+  told_scenario.moving_obstacles.clear();
   told_scenario.upstream_errors = {};
   controller.Reset({&told_scenario, setup.map, setup.vehicle, setup.sensor_mount, loop.real_time()});
 
@@ -319,6 +370,7 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
     loop.Advance(t, result.log.back(), out.command);
   }
 
+  plant.SetMovingWorld(nullptr);
   const TickRecord& last = result.log.empty() ? TickRecord{} : result.log.back();
   metrics.ticks = static_cast<int>(result.log.size());
   metrics.sim_time_s = last.t_s;

@@ -21,10 +21,18 @@
 // the pose of a contact, the clearance there is measured too: it must be <= kContactClearanceTolerance_m
 // (else RunMetrics::contact_clearance_disagreements counts it) and it joins the tick's clearance. Road
 // departure and the Table II limits are judged every tick as sim/metrics.h defines them.
+// Moving items (issue 16, item 2; common/moving_obstacle.h): the runner owns their MovingWorld, latches
+// their triggers each tick from the true pose, and hands it to the plant (Plant::SetMovingWorld) for
+// the run, so the MuJoCo plant's kinematic bodies follow the same trajectories. Each tick it measures
+// the clearance to their bodies (TickRecord::moving_clearance_m; <= 0 is touching), lets perception
+// see them among the static items (the same cone and occlusion rules, the same upstream errors) and
+// gives the stack the seen ones apart (TickInput::moving), never remembered as static; its
+// minimum-risk stop keeps clear of their swept predictions (control/moving_prediction.h) too.
 #pragma once
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -45,6 +53,9 @@ struct TickRecord {
   plant::Measurement measurement;
   plant::Command command;
   std::vector<Obstacle> perceived;
+  std::vector<Obstacle> moving;        // the moving items perceived (control::TickInput::moving)
+  // Footprint to the nearest moving item (issue 16, item 2), as clearance_m; +inf without any.
+  double moving_clearance_m = std::numeric_limits<double>::infinity();
   double clearance_m = 0.0;            // footprint to the nearest obstacle (or at the plant's contact since the last tick, if less); <= 0 in collision
   double road_departure_m = 0.0;       // how far the footprint is outside the drivable area; 0 on the road
   bool touching = false;               // clearance <= 0, or the plant saw a contact since the last tick
