@@ -13,6 +13,9 @@
     <material name="item_car_paint" rgba="0.15 0.3 0.6 1" specular="0.6" reflectance="0.1"/>
     <material name="item_car_glass" rgba="0.08 0.1 0.14 1" specular="0.9"/>
     <material name="item_concrete" rgba="0.68 0.66 0.62 1" specular="0.1"/>
+    <material name="light_red" rgba="1 0.08 0.05 1" emission="1"/>
+    <material name="light_yellow" rgba="1 0.75 0.05 1" emission="1"/>
+    <material name="light_green" rgba="0.1 1 0.3 1" emission="1"/>
   </asset>
   <default>
     <default class="item">
@@ -50,6 +53,13 @@
            mesh per convex piece of its outline, from the ground to its height; the pieces tile the
            outline exactly, so the solid is the polygon's prism (src/common/polygon.h). -->
       <default class="polygon_collision"><geom type="mesh" material="item_concrete"/></default>
+      <!-- Traffic light (issue 16, item 1): a pole, a housing and three dark lamps; the lit lamp of the
+           current phase is a mocap body (light_lamp_on) the plant moves onto its dark lamp, the others
+           below the floor. Looks only: a light is no obstacle. -->
+      <default class="light_pole"><geom type="cylinder" material="item_grey" contype="0" conaffinity="0" group="1"/></default>
+      <default class="light_housing"><geom type="box" material="item_black" contype="0" conaffinity="0" group="1"/></default>
+      <default class="light_lamp_off"><geom type="sphere" rgba="0.18 0.18 0.18 1" contype="0" conaffinity="0" group="1"/></default>
+      <default class="light_lamp_on"><geom type="sphere" contype="0" conaffinity="0" group="1"/></default>
     </default>
   </default>
 </mujoco>

@@ -4,6 +4,8 @@
        obstacle_assets       a mesh per convex piece of each polygon item
        floor_size            the floor plane's half sizes and grid spacing (floor_half_size_m)
        obstacle_bodies       one static body per obstacle of the scenario, its geoms sized from it
+       traffic_light_bodies  per traffic light a static body (pole, housing, dark lamps) and three mocap
+                             bodies, its lit lamps (the plant shows the current phase's)
      The floor meets the body (contype bit 1) and the tyres (bit 2); obstacles meet only the body. -->
 <mujoco model="autopath_scene">
   <include file="{{car_file}}"/>
@@ -16,5 +18,5 @@
   <worldbody>
     <light name="sun" directional="true" pos="0 0 50" dir="-0.3 -0.2 -1" diffuse="0.8 0.8 0.8" specular="0.2 0.2 0.2" castshadow="true"/>
     <geom name="floor" type="plane" size="{{floor_size}}" contype="1" conaffinity="3" condim="3" friction="1 0.005 0.0001" material="scene_ground"/>
-{{obstacle_bodies}}  </worldbody>
+{{obstacle_bodies}}{{traffic_light_bodies}}  </worldbody>
 </mujoco>

@@ -35,7 +35,7 @@ constexpr const char* kCourseScenario = "in_car_course";
 study::TrialRunner OnPlant(const std::string& plant_name) {
   return [plant_name](const scenario::Scenario& sc, const control::ControllerConfig& cc) {
     const sim::World world(sc);
-    std::unique_ptr<plant::Plant> plant = MakePlant(plant_name, world.scenario());
+    std::unique_ptr<plant::Plant> plant = MakePlant(plant_name, world.scenario(), world.traffic_lights());
     std::unique_ptr<control::Controller> controller = control::MakeController(cc);
     const sim::RunSetup setup = world.Setup(cc, plant.get());
     return sim::RunClosedLoop(setup, *plant, *controller);

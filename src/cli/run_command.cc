@@ -71,13 +71,13 @@ int Run(const RunArgs& args) {
   sc = Perturbed(sc, args);
   const control::ControllerConfig controller_config = config::LoadControllerConfig(ResolveController(args.controller));
   const sim::World world(sc);
-  std::unique_ptr<plant::Plant> plant = MakePlant(args.plant, world.scenario());
+  std::unique_ptr<plant::Plant> plant = MakePlant(args.plant, world.scenario(), world.traffic_lights());
   std::unique_ptr<control::Controller> controller = control::MakeController(controller_config);
   const sim::RunSetup setup = world.Setup(controller_config, plant.get());
   std::unique_ptr<sim::VideoObserver> recorder;
   std::vector<sim::TickObserver*> observers;
   if (args.video.any()) {
-    recorder = std::make_unique<sim::VideoObserver>(*plant, world.scenario(), world.map(), setup.sensor_mount,
+    recorder = std::make_unique<sim::VideoObserver>(*plant, world.scenario(), world.map(), setup.traffic_lights, setup.sensor_mount,
                                                     render::ToRecorderOptions(args.video));
     observers.push_back(recorder.get());
   }

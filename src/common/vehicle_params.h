@@ -49,6 +49,8 @@ struct VehicleParams {
   double rear_overhang_m() const { return length_m - wheelbase_m - front_overhang_m; }
   // Distance from the rear axle to the centre of the footprint rectangle.
   double rear_axle_to_centre_m() const { return 0.5 * length_m - rear_overhang_m(); }
+  // Distance from the rear axle to the front bumper.
+  double rear_axle_to_front_m() const { return rear_axle_to_centre_m() + 0.5 * length_m; }
 };
 
 }  // namespace autopath

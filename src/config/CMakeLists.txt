@@ -1,5 +1,5 @@
 autopath_module(config
-  SOURCES yaml_reader.cc scenario_loader.cc scenario_writer.cc
+  SOURCES yaml_reader.cc scenario_loader.cc scenario_writer.cc traffic_lights_yaml.cc
   PUBLIC_DEPS autopath::common autopath::scenario yaml-cpp
   PRIVATE_DEPS autopath::commonroad)
 # The drive-by-wire vehicle loader (owned with src/dbw): its own target so config does not pull in dbw.

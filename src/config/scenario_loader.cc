@@ -10,6 +10,7 @@
 #include "common/polygon.h"
 #include "common/text_file.h"
 #include "commonroad/commonroad_scenario.h"
+#include "config/traffic_lights_yaml.h"
 #include "config/yaml_reader.h"
 
 namespace autopath::config {
@@ -315,6 +316,8 @@ scenario::Scenario LoadScenarioFromString(const std::string& text, const std::st
       s.obstacles.push_back(o);
     }
   }
+
+  if (root.Has("traffic_lights")) s.traffic_lights = ReadTrafficLights(root.ChildList("traffic_lights"));
 
   YamlMap sensor = root.Child("sensor");
   s.sensor.range_m = sensor.GetDouble("range_m", Range{0.0, 300.0, true, false});

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "config/traffic_lights_yaml.h"
+
 namespace autopath::config {
 namespace {
 
@@ -154,6 +156,7 @@ std::string ScenarioToYaml(const scenario::Scenario& s, const std::string& yaml_
     for (const Obstacle& o : s.obstacles) Item(out, o);
     out << YAML::EndSeq;
   }
+  WriteTrafficLights(out, s.traffic_lights);
   out << YAML::Key << "sensor" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "range_m" << YAML::Value
       << s.sensor.range_m << YAML::Key << "fov_rad" << YAML::Value << s.sensor.fov_rad << YAML::EndMap;
   if (s.upstream_errors.any()) UpstreamErrors(out, s.upstream_errors);

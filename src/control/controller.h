@@ -18,6 +18,7 @@
 #include "common/vehicle_params.h"
 #include "map/road_map.h"
 #include "perception/perception.h"
+#include "perception/traffic_light_perception.h"
 #include "plant/plant.h"
 #include "scenario/scenario.h"
 
@@ -36,6 +37,7 @@ struct TickInput {
   double t_s = 0.0;
   plant::Measurement measurement;
   std::vector<Obstacle> perceived;               // obstacles inside the sensor cone, not occluded
+  std::vector<perception::LightObservation> lights;  // traffic lights seen, the same way (issue 16, item 1)
 };
 
 struct ControllerStatus {

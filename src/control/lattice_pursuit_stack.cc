@@ -47,8 +47,9 @@ TickOutput LatticePursuitStack::Step(const TickInput& input) {
   }
   const plant::Measurement& m = input.measurement;
   out.stop_path = tracker_->path().poses;
-  tracker_->SetStop(governor_->Limit(supervisor.known_obstacles(), out.stop_path, tracker_->Locate(m.pose.position()),
-                                     m.pose, tracker_->last_command().accel_mps2));
+  tracker_->SetStop(governor_->Limit(supervisor.known_obstacles(), input.lights, out.stop_path,
+                                     tracker_->Locate(m.pose.position()), m.pose, m.speed_mps,
+                                     tracker_->last_command().accel_mps2));
   out.command = tracker_->Track(m);
   out.status.message = u.replanned ? u.message
                                    : "tracking the lattice path, " +

@@ -105,8 +105,9 @@ TickOutput MpcStack::Step(const TickInput& input) {
   if (!mpc_->SetPlan(supervisor.path(), supervisor.known_obstacles(), &message)) {
     return Fallback(input, "the corridor refused the path: " + message);
   }
-  const StopPoint stop = governor_->Limit(supervisor.known_obstacles(), path_poses_,
-                                          mpc_->corridor().ProjectS(m.pose.position()), m.pose, last_command_.accel_mps2);
+  const StopPoint stop = governor_->Limit(supervisor.known_obstacles(), input.lights, path_poses_,
+                                          mpc_->corridor().ProjectS(m.pose.position()), m.pose, m.speed_mps,
+                                          last_command_.accel_mps2);
   const mpc::TrackerOutput t = mpc_->Tick({m.pose, m.speed_mps, m.steer_rad}, last_command_.accel_mps2, stop);
   // A failed solve took its time too; a tick that stops outside the MPC ran none.
   const std::optional<double> solve_time_s = t.mpc.iterations.empty() ? std::nullopt : std::optional(t.mpc.solve_time_s);

@@ -35,7 +35,7 @@ Clearance PathClearance::Along(const std::vector<Pose2>& path, double from_s_m, 
   Clearance c{Clearance::Limit::kEnd, from_s_m};
   if (path.size() < 2) return c;
   const Pose2 sensor = perception::SensorPose(car, mount_);
-  const double bumper_m = vehicle_.rear_axle_to_centre_m() + 0.5 * vehicle_.length_m;
+  const double bumper_m = vehicle_.rear_axle_to_front_m();
   const double step = checker_.config().edge_resolution_m;
   double seg_start = 0.0;   // arc length at path[i]
   double s = from_s_m;

@@ -27,17 +27,19 @@ const StopGovernorConfig& Checked(const StopGovernorConfig& config) {
 StopGovernor::StopGovernor(const StopGovernorConfig& config, const VehicleParams& vehicle,
                            const collision::CollisionConfig& collision, const scenario::SensorCone& cone,
                            const perception::SensorMount& mount)
-    : config_(Checked(config)), clearance_(vehicle, collision, cone, mount) {}
+    : config_(Checked(config)), clearance_(vehicle, collision, cone, mount), lights_(vehicle, config_.brake, config_.margin_m) {}
 
-StopPoint StopGovernor::Limit(const std::vector<Obstacle>& known, const std::vector<Pose2>& path, double s_car_m,
-                              const Pose2& car, double accel_mps2) {
+StopPoint StopGovernor::Limit(const std::vector<Obstacle>& known, const std::vector<perception::LightObservation>& lights,
+                              const std::vector<Pose2>& path, double s_car_m, const Pose2& car, double speed_mps,
+                              double accel_mps2) {
   clearance_.SetObstacles(known);
   const Clearance c = clearance_.Along(path, s_car_m, car);
   StopPoint stop;
   stop.accel_mps2 = accel_mps2;
   stop.brake = config_.brake;
   if (c.limit != Clearance::Limit::kEnd) stop.s_m = c.s_m - config_.margin_m;
-  return stop;
+  const StopPoint light = lights_.Limit(lights, path, s_car_m, speed_mps, accel_mps2);
+  return light.SpeedCap(s_car_m) < stop.SpeedCap(s_car_m) ? light : stop;
 }
 
 }  // namespace autopath::control

@@ -2,7 +2,9 @@
 // the speed from which the car stops, braking within `brake` from the acceleration it commands now,
 // `margin_m` before the first point of its path that is blocked by a known obstacle or not seen
 // (control/path_clearance.h). The MPC stack caps its reference with it (mpc/reference.h), the
-// lattice pursuit stack its path tracker's (control/path_tracker.h).
+// lattice pursuit stack its path tracker's (control/path_tracker.h). The traffic lights perception has
+// reported add their stop lines (control/traffic_light_rule.h, issue 16, item 1): the governor's
+// limit is whichever of the two stops caps the speed more now.
 //
 // Choices:
 // - The braking is jerk-limited (common/braking.h), with the comfort limits the runner's minimum-risk
@@ -17,6 +19,7 @@
 
 #include "common/braking.h"
 #include "control/path_clearance.h"
+#include "control/traffic_light_rule.h"
 
 namespace autopath::control {
 
@@ -34,14 +37,16 @@ class StopGovernor {
                const collision::CollisionConfig& collision, const scenario::SensorCone& cone,
                const perception::SensorMount& mount);
 
-  // Where the car at `car`, at arc length `s_car_m` along `path`, commanding `accel_mps2`, must be
-  // able to stop, with the obstacles `known` now.
-  StopPoint Limit(const std::vector<Obstacle>& known, const std::vector<Pose2>& path, double s_car_m, const Pose2& car,
-                  double accel_mps2);
+  // Where the car at `car`, at arc length `s_car_m` along `path`, at `speed_mps` and commanding
+  // `accel_mps2`, must be able to stop, with the obstacles `known` now and the lights `lights` seen
+  // this tick (remembered: traffic_light_rule.h).
+  StopPoint Limit(const std::vector<Obstacle>& known, const std::vector<perception::LightObservation>& lights,
+                  const std::vector<Pose2>& path, double s_car_m, const Pose2& car, double speed_mps, double accel_mps2);
 
  private:
   StopGovernorConfig config_;
   PathClearance clearance_;
+  TrafficLightRule lights_;
 };
 
 }  // namespace autopath::control

@@ -154,6 +154,50 @@ void ObstacleBody(std::ostringstream& os, const Obstacle& o, std::size_t index) 
   os << "    </body>\n";
 }
 
+// A traffic light's looks (models/items.xml, class light_*): a static body at its pole, the housing
+// turned to face its stop line's middle, dark lamps on both faces, and one mocap body per lamp (lit, on
+// both faces) that ShowLights puts on its dark lamp or below the floor.
+constexpr std::array<const char*, 3> kLampName = {"red", "yellow", "green"};   // LightPhase order
+constexpr std::array<const char*, 3> kLampMaterial = {"light_red", "light_yellow", "light_green"};
+constexpr std::array<double, 3> kLampZ_m = {3.5, 3.2, 2.9};
+constexpr double kHousingZ_m = 3.2, kHousingHalfHeight_m = 0.48, kLampFace_m = 0.14, kLampRadius_m = 0.12;
+constexpr double kHiddenZ_m = -10.0;
+
+int LampIndex(LightPhase phase) {
+  switch (phase) {
+    case LightPhase::kRed: return 0;
+    case LightPhase::kYellow: return 1;
+    case LightPhase::kGreen: return 2;
+  }
+  return 0;
+}
+
+std::string LightName(const TrafficLight& l) { return "traffic_light/" + l.id; }
+
+void TrafficLightBodies(std::ostringstream& os, const TrafficLight& l) {
+  const Vec2 facing = 0.5 * (l.stop_line.a + l.stop_line.b) - l.position;
+  const double yaw = facing.norm() > 1e-6 ? std::atan2(facing.y(), facing.x()) : 0.0;
+  const std::string quat = Num(std::cos(0.5 * yaw)) + " 0 0 " + Num(std::sin(0.5 * yaw));
+  os << "    <body name=\"" << EscapeMarkup(LightName(l)) << "\" pos=\"" << Vec3(l.position.x(), l.position.y(), 0.0) << "\" quat=\""
+     << quat << "\">\n";
+  const double pole_half = 0.5 * (kHousingZ_m - kHousingHalfHeight_m);
+  Geom(os, "light_pole", "0.06 " + Num(pole_half), 0, 0, pole_half);
+  Geom(os, "light_housing", Vec3(0.12, 0.2, kHousingHalfHeight_m), 0, 0, kHousingZ_m);
+  for (const double z : kLampZ_m) {
+    for (const double side : {-1.0, 1.0}) Geom(os, "light_lamp_off", Num(kLampRadius_m), side * kLampFace_m, 0, z);
+  }
+  os << "    </body>\n";
+  for (std::size_t k = 0; k < kLampName.size(); ++k) {
+    os << "    <body name=\"" << EscapeMarkup(LightName(l)) << "/" << kLampName[k] << "\" mocap=\"true\" pos=\""
+       << Vec3(l.position.x(), l.position.y(), kHiddenZ_m) << "\" quat=\"" << quat << "\">\n";
+    for (const double side : {-1.0, 1.0}) {
+      os << "      <geom class=\"light_lamp_on\" material=\"" << kLampMaterial[k] << "\" size=\"" << Num(1.05 * kLampRadius_m)
+         << "\" pos=\"" << Vec3(side * kLampFace_m, 0, 0) << "\"/>\n";
+    }
+    os << "    </body>\n";
+  }
+}
+
 // `text` with each {{name}} replaced by its value; a name without a value is an InputError at its line
 // of `file`.
 std::string FillTemplate(const std::string& text, const std::string& file,
@@ -204,9 +248,11 @@ bool MujocoPlantConfig::IsValid(std::string* error) const {
   return true;
 }
 
-std::string BuildSceneXml(const MujocoPlantConfig& config, const std::vector<Obstacle>& obstacles) {
+std::string BuildSceneXml(const MujocoPlantConfig& config, const std::vector<Obstacle>& obstacles,
+                          const std::vector<TrafficLight>& lights) {
   const std::filesystem::path dir(config.model_dir);
-  std::ostringstream assets, bodies;
+  std::ostringstream assets, bodies, light_bodies;
+  for (const TrafficLight& l : lights) TrafficLightBodies(light_bodies, l);
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     CheckObstacle(obstacles[i], i);
     if (obstacles[i].kind == ObstacleKind::kPolygon) PolygonMeshes(assets, obstacles[i], i);
@@ -218,7 +264,8 @@ std::string BuildSceneXml(const MujocoPlantConfig& config, const std::vector<Obs
                        {"items_file", EscapeMarkup((dir / config.items_file).string())},
                        {"obstacle_assets", assets.str()},
                        {"floor_size", Vec3(config.floor_half_size_m, config.floor_half_size_m, 1.0)},
-                       {"obstacle_bodies", bodies.str()}});
+                       {"obstacle_bodies", bodies.str()},
+                       {"traffic_light_bodies", light_bodies.str()}});
 }
 
 struct MujocoPlant::Impl {
@@ -247,6 +294,8 @@ struct MujocoPlant::Impl {
   Pose2 obstacle_contact_pose;
   Vec2 prev_com_velocity = Vec2::Zero();
   double ax = 0.0, ay = 0.0;
+  std::vector<TrafficLight> lights;
+  std::vector<std::array<int, 3>> lamp_mocap;   // per light, the mocap index of each lamp (kLampName order)
 
   explicit Impl(const MujocoPlantConfig& c)
       : config(c),
@@ -260,6 +309,13 @@ struct MujocoPlant::Impl {
   }
 
   void Load(const std::vector<Obstacle>& obstacles);
+  // Puts each light's lit lamp of its phase at `t_s` on its dark lamp, the others below the floor.
+  void ShowLights(double t_s) {
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+      const int lit = LampIndex(PhaseAt(lights[i], t_s));
+      for (int k = 0; k < 3; ++k) d->mocap_pos[3 * lamp_mocap[i][k] + 2] = k == lit ? kLampZ_m[k] : kHiddenZ_m;
+    }
+  }
   void CountObstacleContacts();
   void Resolve();
   void CheckAgainstParams() const;
@@ -308,7 +364,7 @@ void MujocoPlant::Impl::Load(const std::vector<Obstacle>& obstacles) {
     std::ifstream in(p);
     if (!in) throw InputError(p.string(), 0, "", "model file cannot be read");
   }
-  const std::string xml = BuildSceneXml(config, obstacles);
+  const std::string xml = BuildSceneXml(config, obstacles, lights);
 
   mjVFS vfs;
   mj_defaultVFS(&vfs);
@@ -347,6 +403,12 @@ void MujocoPlant::Impl::Resolve() {
     return i;
   };
   chassis_body = id(mjOBJ_BODY, "chassis");
+  lamp_mocap.clear();
+  for (const TrafficLight& l : lights) {
+    std::array<int, 3> lamps{};
+    for (int k = 0; k < 3; ++k) lamps[k] = m->body_mocapid[id(mjOBJ_BODY, LightName(l) + "/" + kLampName[k])];
+    lamp_mocap.push_back(lamps);
+  }
   is_obstacle_body.assign(m->nbody, 0);
   for (int b = 0; b < m->nbody; ++b) {
     const char* name = mj_id2name(m, mjOBJ_BODY, b);
@@ -554,11 +616,13 @@ void MujocoPlant::Impl::StepOnce() {
   }
 }
 
-MujocoPlant::MujocoPlant(const MujocoPlantConfig& config, const std::vector<Obstacle>& obstacles) {
+MujocoPlant::MujocoPlant(const MujocoPlantConfig& config, const std::vector<Obstacle>& obstacles,
+                         const std::vector<TrafficLight>& lights) {
   config.model.Validate();
   std::string error;
   if (!config.IsValid(&error)) throw InputError("", 0, "mujoco_plant", error);
   impl_ = std::make_unique<Impl>(config);
+  impl_->lights = lights;
   impl_->Load(obstacles);
   Reset(VehicleState{});
 }
@@ -572,6 +636,11 @@ std::array<double, 4> MujocoPlant::wheel_loads_n() const { return impl_->load; }
 double MujocoPlant::chassis_up_z() const { return impl_->UpZ(); }
 std::int64_t MujocoPlant::obstacle_contact_steps() const { return impl_->obstacle_contact_steps; }
 Pose2 MujocoPlant::obstacle_contact_pose() const { return impl_->obstacle_contact_pose; }
+
+void MujocoPlant::ShowTrafficLights(double t_s) {
+  impl_->ShowLights(t_s);
+  mj_kinematics(impl_->m, impl_->d);
+}
 
 double MujocoPlant::road_wheel_steer_rad() const {
   const Impl& s = *impl_;
@@ -647,6 +716,10 @@ void MujocoPlant::DoReset(const VehicleState& state) {
   s.obstacle_contact_steps = 0;
   s.touching_obstacle = false;
   s.obstacle_contact_pose = s.Pose();
+  if (!s.lights.empty()) {
+    s.ShowLights(0.0);
+    mj_kinematics(m, d);
+  }
 }
 
 void MujocoPlant::DoApply(const Command& command) {
@@ -664,7 +737,9 @@ void MujocoPlant::DoAdvanceTo(double t_s) {
     if (!s.frozen) s.StepOnce();
     ++s.steps;
   }
-  // Keep positions in data() current for the renderer (mj_step leaves them one step behind).
+  // Keep positions in data() current for the renderer (mj_step leaves them one step behind), the
+  // lamps showing the phase now.
+  s.ShowLights(time_s());
   if (!s.frozen) mj_kinematics(s.m, s.d);
 }
 

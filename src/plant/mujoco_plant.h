@@ -14,7 +14,8 @@
 //  4. mj_step2 (constraint solve, Euler integration); the wheels' normal loads are read back.
 // The scene is built in memory: the template models/scene.xml (a floor plane, the sky, the light, and
 // includes of the car and the items files) filled in with the obstacles' assets and one static body
-// per obstacle, loaded from an mjVFS.
+// per obstacle, and the traffic lights' bodies (their lit lamps mocap bodies the plant moves to show
+// each light's phase), loaded from an mjVFS.
 //
 // Faults: a non-finite state, MuJoCo's bad-acceleration reset, a MuJoCo error, the car rolled over,
 // or a speed above 100 m/s; after that the model is frozen (the clock still runs) until Reset.
@@ -31,6 +32,7 @@
 #include <vector>
 
 #include "common/obstacle.h"
+#include "common/traffic_light.h"
 #include "plant/plant.h"
 #include "plant/vehicle_model_config.h"
 
@@ -55,7 +57,8 @@ struct MujocoPlantConfig {
 
 // The scene's MJCF text (for inspection and tests): the template filled in. Throws InputError for an
 // invalid obstacle, and for a template that cannot be read or names a placeholder the plant does not fill.
-std::string BuildSceneXml(const MujocoPlantConfig& config, const std::vector<Obstacle>& obstacles);
+std::string BuildSceneXml(const MujocoPlantConfig& config, const std::vector<Obstacle>& obstacles,
+                          const std::vector<TrafficLight>& lights = {});
 
 class MujocoPlant final : public Plant {
  public:
@@ -63,7 +66,11 @@ class MujocoPlant final : public Plant {
   // malformed model file (naming the file and, where MuJoCo gives one, the line), or a model whose
   // mass, wheelbase, track, wheel radius, spin inertias or steering stiffness disagree with
   // config.model.
-  explicit MujocoPlant(const MujocoPlantConfig& config = {}, const std::vector<Obstacle>& obstacles = {});
+  // `lights` (issue 16, item 1) are drawn as bodies whose lit lamp shows each light's phase
+  // (common/traffic_light.h's PhaseAt) at the plant's time after every AdvanceTo and Reset; they are
+  // looks only, touching nothing.
+  explicit MujocoPlant(const MujocoPlantConfig& config = {}, const std::vector<Obstacle>& obstacles = {},
+                       const std::vector<TrafficLight>& lights = {});
   ~MujocoPlant() override;
 
   const mjModel* model() const;
@@ -83,6 +90,8 @@ class MujocoPlant final : public Plant {
   // The chassis pose (as Measure reports it) at the first step of the latest run of contact steps; the
   // start pose before any.
   Pose2 obstacle_contact_pose() const;
+  // Shows the lights' phases at `t_s` in data() (for a display-only scene, which is not advanced).
+  void ShowTrafficLights(double t_s);
 
  private:
   struct Impl;

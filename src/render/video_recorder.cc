@@ -66,6 +66,7 @@ struct VideoRecorder::Impl {
 
   std::unique_ptr<mjData, DataDeleter> draw;  // the recorder's own state, what the renderer sees
   std::vector<mjtNum> prev_qpos, cur_qpos, velocity;
+  std::vector<mjtNum> cur_mocap_pos;  // the traffic lights' lamps at the current tick
   std::unique_ptr<Renderer> renderer;
   std::unique_ptr<VideoWriter> writer;
   std::optional<FrameClock> clock;
@@ -89,11 +90,14 @@ struct VideoRecorder::Impl {
   }
 
   // The state at the current tick, into cur_qpos.
-  void TakeState(const Pose2& pose) {
+  void TakeState(double t_s, const Pose2& pose) {
     if (sim_data != nullptr) {
       cur_qpos.assign(sim_data->qpos, sim_data->qpos + model->nq);
+      cur_mocap_pos.assign(sim_data->mocap_pos, sim_data->mocap_pos + 3 * model->nmocap);
       return;
     }
+    display_scene->ShowTrafficLights(t_s);
+    cur_mocap_pos.assign(display_scene->data()->mocap_pos, display_scene->data()->mocap_pos + 3 * model->nmocap);
     // Display only: the settled car at rest, moved to the measured pose.
     cur_qpos.assign(display_scene->data()->qpos, display_scene->data()->qpos + model->nq);
     cur_qpos[chassis_qpos] = pose.x_m;
@@ -115,6 +119,7 @@ struct VideoRecorder::Impl {
       mj_differentiatePos(model, velocity.data(), 1.0, prev_qpos.data(), cur_qpos.data());
       mj_integratePos(model, draw->qpos, velocity.data(), alpha);
     }
+    mju_copy(draw->mocap_pos, cur_mocap_pos.data(), 3 * model->nmocap);
     mj_kinematics(model, draw.get());
     mj_comPos(model, draw.get());
     mj_camlight(model, draw.get());
@@ -153,7 +158,8 @@ struct VideoRecorder::Impl {
 };
 
 VideoRecorder::VideoRecorder(const plant::Plant& plant, const std::vector<Obstacle>& obstacles,
-                             const map::RoadMap& map, const RecorderOptions& options)
+                             const std::vector<TrafficLight>& lights, const map::RoadMap& map,
+                             const RecorderOptions& options)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.options = options;
@@ -164,7 +170,7 @@ VideoRecorder::VideoRecorder(const plant::Plant& plant, const std::vector<Obstac
     m.model = scene->model;
     m.sim_data = scene->data;
   } else {
-    m.display_scene = std::make_unique<plant::MujocoPlant>(plant::MujocoPlantConfig{}, obstacles);
+    m.display_scene = std::make_unique<plant::MujocoPlant>(plant::MujocoPlantConfig{}, obstacles, lights);
     m.model = m.display_scene->model();
     const int joint = mj_name2id(m.model, mjOBJ_JOINT, kChassisJoint);
     if (joint < 0) throw std::runtime_error(std::string("video: the car model has no joint '") + kChassisJoint + "'");
@@ -194,7 +200,7 @@ void VideoRecorder::Tick(double t_s, const Pose2& pose, TickDrawing drawing) {
   Impl& m = *impl_;
   if (!m.renderer) return;
   try {
-    m.TakeState(pose);
+    m.TakeState(t_s, pose);
     m.cur_drawing = std::move(drawing);
     m.Emit(t_s);
   } catch (const std::exception& e) {

@@ -18,7 +18,8 @@
 // With a plant that simulates a MuJoCo scene (plant::Plant::mujoco_scene(): the MuJoCo plant) it draws
 // the plant's own scene and state. With any other plant (the bicycle model, the car) it loads the same
 // scene for display only and puts the Bolt at the measured pose each tick (no suspension or wheel
-// motion).
+// motion), and the traffic lights' lamps at their phase then (plant::MujocoPlant::ShowTrafficLights).
+// Either way the lamps (mocap bodies) show the tick's phase until the next tick.
 #pragma once
 
 #include <memory>
@@ -27,6 +28,7 @@
 
 #include "common/geometry.h"
 #include "common/obstacle.h"
+#include "common/traffic_light.h"
 #include "map/road_map.h"
 #include "plant/plant.h"
 #include "render/overlay.h"
@@ -64,10 +66,10 @@ struct TickDrawing {
 class VideoRecorder {
  public:
   // Opens the video file. Throws InputError for bad options or paths, std::runtime_error if the
-  // renderer or encoder cannot start. `plant` and `map` must outlive the recorder; `obstacles` are
-  // the scenario's, for a display-only scene.
-  VideoRecorder(const plant::Plant& plant, const std::vector<Obstacle>& obstacles, const map::RoadMap& map,
-                const RecorderOptions& options);
+  // renderer or encoder cannot start. `plant` and `map` must outlive the recorder; `obstacles` and
+  // `lights` are the run's, for a display-only scene.
+  VideoRecorder(const plant::Plant& plant, const std::vector<Obstacle>& obstacles,
+                const std::vector<TrafficLight>& lights, const map::RoadMap& map, const RecorderOptions& options);
   ~VideoRecorder();
   VideoRecorder(const VideoRecorder&) = delete;
   VideoRecorder& operator=(const VideoRecorder&) = delete;

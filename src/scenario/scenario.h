@@ -12,6 +12,7 @@
 
 #include "common/geometry.h"
 #include "common/obstacle.h"
+#include "common/traffic_light.h"
 #include "scenario/goal_region.h"
 
 namespace autopath::scenario {
@@ -126,6 +127,15 @@ struct UpstreamErrors {
   }
 };
 
+// A traffic light of the scenario (issue 16, item 1; common/traffic_light.h): with `geometry`, a light
+// of its own (its pole and stop line in `light`); without, the phase plan and offset of the map's
+// light with the same id (sim::World joins them, and refuses an id the map does not have).
+struct TrafficLightSpec {
+  TrafficLight light;
+  bool geometry = true;                     // false: timing only, for the map's light `light.id`
+  int line = 0;                             // its line in the scenario file, for that refusal
+};
+
 struct Scenario {
   std::string name;                         // the file's stem, e.g. "paper_a"
   std::string source_path;                  // the file it was loaded from
@@ -136,6 +146,7 @@ struct Scenario {
   double start_speed_mps = 0.0;
   Goal goal;
   std::vector<Obstacle> obstacles;
+  std::vector<TrafficLightSpec> traffic_lights;
   SensorCone sensor;
   UpstreamErrors upstream_errors;
   double time_limit_s = 60.0;

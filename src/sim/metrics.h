@@ -18,6 +18,9 @@
 // Road departure: the largest distance of the footprint's outline (VehicleParams' rectangle, its
 // corners and points 0.25 m apart along its sides) outside the map's drivable area (car lanes and
 // parking lots, map/drivable_area.h).
+// Red-light violations (issue 16, item 1): times the front bumper centre crossed a traffic light's stop
+// line (common/traffic_light.h: between two ticks, inside the line's ends, either way) with the light
+// red at the later tick. A run with any is no success.
 #pragma once
 
 #include <limits>
@@ -63,6 +66,7 @@ struct RunMetrics {
   // rolls or pitches the body past VehicleParams' body angles could show one.
   int contact_clearance_disagreements = 0;
   double max_road_departure_m = 0.0;   // 0 if the footprint never left the drivable area
+  int red_light_violations = 0;        // see above
   // What the scenario's upstream errors did (perception/upstream_errors.h): all 0 without them.
   int missed_detections = 0;
   int false_detections = 0;
@@ -90,7 +94,8 @@ struct RunMetrics {
   double tick_cpu_max_s = 0.0;
 
   bool success() const {
-    return reached_goal && collisions == 0 && max_road_departure_m == 0.0 && limit_violations.empty();
+    return reached_goal && collisions == 0 && max_road_departure_m == 0.0 && limit_violations.empty() &&
+           red_light_violations == 0;
   }
 };
 

@@ -35,6 +35,7 @@ nlohmann::json MetricsToJson(const RunMetrics& m) {
           {"stop_margin_m", m.stop_margin_m ? nlohmann::json(*m.stop_margin_m) : nlohmann::json(nullptr)},
           {"contact_clearance_disagreements", m.contact_clearance_disagreements},
           {"max_road_departure_m", m.max_road_departure_m},
+          {"red_light_violations", m.red_light_violations},
           {"missed_detections", m.missed_detections},
           {"false_detections", m.false_detections},
           {"max_localisation_error_m", m.max_localisation_error_m},

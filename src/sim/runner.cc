@@ -10,6 +10,7 @@
 #include "common/cpu_time.h"
 #include "control/command_limits.h"
 #include "control/lane_follower.h"
+#include "perception/traffic_light_perception.h"
 #include "perception/upstream_errors.h"
 #include "study/statistics.h"
 
@@ -59,6 +60,18 @@ void Accumulate(RunMetrics& r, const TickRecord& now, const TickRecord* prev, co
   r.max_long_jerk_mps3 = std::max(r.max_long_jerk_mps3, std::abs(d.long_jerk_mps3));
   r.max_steering_rate_radps = std::max(r.max_steering_rate_radps, std::abs(d.steering_rate_radps));
   r.max_measured_long_jerk_mps3 = std::max(r.max_measured_long_jerk_mps3, std::abs(d.measured_long_jerk_mps3));
+}
+
+// The red lights whose stop lines the front bumper crossed from tick `prev` to `now` (metrics.h).
+int RedLightCrossings(const std::vector<TrafficLight>& lights, const TickRecord& prev, const TickRecord& now,
+                      const VehicleParams& vehicle) {
+  const Vec2 p = prev.measurement.pose.Transform(vehicle.rear_axle_to_front_m(), 0.0);
+  const Vec2 q = now.measurement.pose.Transform(vehicle.rear_axle_to_front_m(), 0.0);
+  int n = 0;
+  for (const TrafficLight& l : lights) {
+    if (PhaseAt(l, now.t_s) == LightPhase::kRed && StopLineCrossing(l.stop_line, p, q)) ++n;
+  }
+  return n;
 }
 
 // The stack's timing over the run: its tick's CPU time, the latencies charged.
@@ -143,6 +156,8 @@ class ClosedLoop {
     told_.pose = upstream_.Localise(m.pose);
     rec.perceived = upstream_.Detect(t, perception::Perceive(perception::SensorPose(m.pose, setup_.sensor_mount), sc_.sensor, sc_.obstacles),
                                      perception::SensorPose(told_.pose, setup_.sensor_mount), sc_.sensor);
+    rec.lights = perception::PerceiveLights(perception::SensorPose(m.pose, setup_.sensor_mount), sc_.sensor, sc_.obstacles,
+                                            setup_.traffic_lights, t);
     for (const Obstacle& o : rec.perceived) remembered_[o.id] = o;
     if (!rec.perceived.empty()) {
       known_.clear();
@@ -160,7 +175,7 @@ class ClosedLoop {
     control::TickOutput out;
     if (!stale) {
       const double cpu0 = ThreadCpuSeconds();
-      out = controller_.Tick({t, told_, rec.perceived});
+      out = controller_.Tick({t, told_, rec.perceived, rec.lights});
       rec.tick_cpu_s = ThreadCpuSeconds() - cpu0;
       if (!out.stop_path.empty()) stop_path_ = out.stop_path;
     }
@@ -280,10 +295,11 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
   Label(metrics, sc, controller, plant);
   plant.Reset({sc.start, sc.start_speed_mps, 0.0});
   ClosedLoop loop(setup, plant, controller, metrics);
-  // The stack's copy of the scenario holds no obstacle and no error model: it learns the world only
-  // through perception and the upstream errors (issue 16, item 3).
+  // The stack's copy of the scenario holds no obstacle, no traffic light and no error model: it learns
+  // the world only through perception and the upstream errors (issue 16, items 1 and 3).
   scenario::Scenario told_scenario = sc;
   told_scenario.obstacles.clear();
+  told_scenario.traffic_lights.clear();
   told_scenario.upstream_errors = {};
   controller.Reset({&told_scenario, setup.map, setup.vehicle, setup.sensor_mount, loop.real_time()});
 
@@ -304,6 +320,7 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
     const std::size_t n = result.log.size();
     Accumulate(metrics, result.log.back(), n >= 2 ? &result.log[n - 2] : nullptr, n >= 3 ? &result.log[n - 3] : nullptr, dt,
                setup.vehicle);
+    if (n >= 2) metrics.red_light_violations += RedLightCrossings(setup.traffic_lights, result.log[n - 2], result.log.back(), setup.vehicle);
     for (TickObserver* o : observers) o->OnTick(result.log.back(), out);
 
     if (reached) {

@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "common/traffic_light.h"
 #include "common/vehicle_params.h"
 #include "control/controller.h"
 #include "control/stopping.h"
@@ -45,6 +46,7 @@ struct TickRecord {
   plant::Measurement measurement;
   plant::Command command;
   std::vector<Obstacle> perceived;
+  std::vector<perception::LightObservation> lights;  // the traffic lights perception saw
   double clearance_m = 0.0;            // footprint to the nearest obstacle (or at the plant's contact since the last tick, if less); <= 0 in collision
   double road_departure_m = 0.0;       // how far the footprint is outside the drivable area; 0 on the road
   bool touching = false;               // clearance <= 0, or the plant saw a contact since the last tick
@@ -81,6 +83,9 @@ struct RunSetup {
   // real-time plant's latency is the real one.
   control::CommandLatency command_latency;
   perception::SensorMount sensor_mount;
+  // The run's traffic lights (sim::World joins the map's and the scenario's): perception reports them,
+  // the metrics count red-light violations against them (metrics.h).
+  std::vector<TrafficLight> traffic_lights;
   // Footprint clearance at a rear-axle pose; required.
   std::function<double(const Pose2&)> clearance_m;
   // How far the footprint at a rear-axle pose is outside the drivable area (0 on the road); required.

@@ -7,8 +7,9 @@
 namespace autopath::sim {
 
 VideoObserver::VideoObserver(const plant::Plant& plant, const scenario::Scenario& scenario, const map::RoadMap& map,
-                             const perception::SensorMount& mount, const render::RecorderOptions& options)
-    : scenario_(scenario), mount_(mount), recorder_(plant, scenario.obstacles, map, options) {}
+                             const std::vector<TrafficLight>& lights, const perception::SensorMount& mount,
+                             const render::RecorderOptions& options)
+    : scenario_(scenario), mount_(mount), recorder_(plant, scenario.obstacles, lights, map, options) {}
 
 void VideoObserver::OnTick(const TickRecord& record, const control::TickOutput& output) {
   if (!recorder_.recording()) return;

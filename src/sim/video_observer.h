@@ -20,9 +20,10 @@ namespace autopath::sim {
 class VideoObserver final : public TickObserver {
  public:
   // Opens the video (render::VideoRecorder's constructor, and what it throws). `plant`, `scenario` and
-  // `map` must outlive the observer.
+  // `map` must outlive the observer; `lights` are the run's (RunSetup::traffic_lights).
   VideoObserver(const plant::Plant& plant, const scenario::Scenario& scenario, const map::RoadMap& map,
-                const perception::SensorMount& mount, const render::RecorderOptions& options);
+                const std::vector<TrafficLight>& lights, const perception::SensorMount& mount,
+                const render::RecorderOptions& options);
 
   void OnTick(const TickRecord& record, const control::TickOutput& output) override;
   // Writes the pending frames, closes the video and renames it onto its target.

@@ -1,7 +1,9 @@
 // The static world of a scenario as the stack and the runner use it: the road map (built from the
 // procedural road, or read from the Lanelet2 file or the CommonRoad file's lanelet network) and the collision model holding every obstacle
 // (the ground truth the runner measures clearance against; perception decides what the stack sees),
-// and the map's drivable area (road departure).
+// and the map's drivable area (road departure), and the run's traffic lights: the map's (Lanelet2
+// traffic_light regulatory elements, map/map_traffic_lights.h, with the default plan) with the
+// scenario's timing for those it names by id, then the scenario's own.
 //
 // The runner's clearance is the footprint's distance less VehicleParams::body_sway_m: a lower bound of
 // the MJCF body's distance as it rolls and pitches (proven in tests/plant/mujoco_model_test.cc), so a
@@ -29,7 +31,8 @@ collision::CollisionChecker GroundTruthCollision(const scenario::Scenario& scena
 // runner (the program, the tests, the benchmarks) builds the same way.
 class World {
  public:
-  // Throws InputError for a map file that cannot be read or parsed.
+  // Throws InputError for a map file that cannot be read or parsed, and for a scenario traffic light
+  // that gives only timing for an id the map has no light of, or that reuses a map light's id.
   explicit World(scenario::Scenario scenario, const VehicleParams& vehicle = {});
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -38,6 +41,7 @@ class World {
   const map::RoadMap& map() const { return map_; }
   const collision::CollisionChecker& truth() const { return truth_; }
   const map::DrivableArea& drivable() const { return drivable_; }
+  const std::vector<TrafficLight>& traffic_lights() const { return traffic_lights_; }
 
   static constexpr double kOutlineSpacingM = 0.25;
 
@@ -55,6 +59,7 @@ class World {
   map::RoadMap map_;
   collision::CollisionChecker truth_;
   map::DrivableArea drivable_;
+  std::vector<TrafficLight> traffic_lights_;
 };
 
 }  // namespace autopath::sim

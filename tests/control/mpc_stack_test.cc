@@ -44,7 +44,7 @@ class MpcStackFallback : public ::testing::Test {
     m.pose = {scenario_.start.x_m + kSpeed_mps * t, 1.75, 0.0};
     m.speed_mps = kSpeed_mps;
     m.steer_rad = steer_rad;
-    return controller_->Tick({t, m, {}});
+    return controller_->Tick({t, m, {}, {}});
   }
 
   // Ticks with good measurements until the MPC has driven a tick; returns that tick.

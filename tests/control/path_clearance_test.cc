@@ -60,12 +60,12 @@ TEST(PathClearance, AClearPathEndsAtItsEnd) {
 
 TEST(StopGovernor, StopsAMarginBeforeTheLimitAndNotForThePathsEnd) {
   StopGovernor governor({}, VehicleParams{}, collision::CollisionConfig{}, {40.0, 1.75}, {});
-  const StopPoint blocked = governor.Limit({testing::MakeBarrel(25.0, 0.0)}, Straight(100.0), 2.0, {2.0, 0.0, 0.0}, 0.3);
+  const StopPoint blocked = governor.Limit({testing::MakeBarrel(25.0, 0.0)}, {}, Straight(100.0), 2.0, {2.0, 0.0, 0.0}, 0.0, 0.3);
   PathClearance clearance = Clearance40m();
   clearance.SetObstacles({testing::MakeBarrel(25.0, 0.0)});
   EXPECT_NEAR(blocked.s_m, clearance.Along(Straight(100.0), 2.0, {2.0, 0.0, 0.0}).s_m - StopGovernorConfig{}.margin_m, 1e-12);
   EXPECT_EQ(blocked.accel_mps2, 0.3);
-  const StopPoint open = governor.Limit({}, Straight(20.0), 2.0, {2.0, 0.0, 0.0}, 0.0);
+  const StopPoint open = governor.Limit({}, {}, Straight(20.0), 2.0, {2.0, 0.0, 0.0}, 0.0, 0.0);
   EXPECT_TRUE(std::isinf(open.s_m));
 }
 

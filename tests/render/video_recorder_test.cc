@@ -68,7 +68,7 @@ struct DemoRun {
     std::unique_ptr<sim::VideoObserver> recorder;
     std::vector<sim::TickObserver*> observers;
     if (recording != nullptr) {
-      recorder = std::make_unique<sim::VideoObserver>(plant, sc, map, setup.sensor_mount, *recording);
+      recorder = std::make_unique<sim::VideoObserver>(plant, sc, map, setup.traffic_lights, setup.sensor_mount, *recording);
       observers.push_back(recorder.get());
     }
     sim::RunResult result = sim::RunClosedLoop(setup, plant, *controller, observers);

@@ -20,3 +20,6 @@ autopath_test(commonroad_closed_loop_test SOURCES commonroad_closed_loop_test.cc
 
 autopath_test(upstream_errors_closed_loop_test SOURCES upstream_errors_closed_loop_test.cc DEPS autopath::sim
   autopath::controller_config LABELS closed_loop)
+
+autopath_test(traffic_lights_closed_loop_test SOURCES traffic_lights_closed_loop_test.cc DEPS autopath::sim
+  autopath::controller_config LABELS closed_loop)

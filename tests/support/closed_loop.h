@@ -1,6 +1,6 @@
 // One closed-loop run of a shipped controller stack (controllers/NAME.yaml) on the MuJoCo Bolt, built as
 // the program builds it: the scenario's world, the plant holding its obstacles (its contacts count as
-// collisions), the stack's rate and command latency.
+// collisions) and traffic lights, the stack's rate and command latency.
 #pragma once
 
 #include <string>
@@ -18,7 +18,7 @@ inline sim::RunResult RunOnMujoco(const scenario::Scenario& scenario, const std:
   const control::ControllerConfig cc =
       config::LoadControllerConfig(std::string(AUTOPATH_SOURCE_DIR) + "/controllers/" + controller + ".yaml");
   const sim::World world(scenario);
-  plant::MujocoPlant plant(plant::MujocoPlantConfig{}, scenario.obstacles);
+  plant::MujocoPlant plant(plant::MujocoPlantConfig{}, scenario.obstacles, world.traffic_lights());
   auto ctrl = control::MakeController(cc);
   return sim::RunClosedLoop(world.Setup(cc, &plant), plant, *ctrl);
 }
