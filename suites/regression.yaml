@@ -30,3 +30,8 @@ cases:
     plants: [mujoco, bicycle]
     seed_range: {from: 1, to: 3}
     expect: stop
+  # Issue 16, item 1: a signalised crossing on the Karlsruhe map; both stacks stop on red, go on green.
+  - scenarios: [../scenarios/karlsruhe_traffic_light.yaml]
+    controllers: [autopath, lattice]
+    plants: [mujoco, bicycle]
+    seed_range: {from: 1, to: 3}

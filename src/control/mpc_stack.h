@@ -57,6 +57,11 @@ class MpcStack final : public Controller {
 
   // The tick before the time-domain command limits: plan, corridor, MPC or fallback.
   TickOutput Step(const TickInput& input);
+  // Within one MPC step of a traffic light's stop (StopGovernor::at_stop_line), `to_stop_m` ahead: brakes
+  // to stand still there outside the MPC (as the tracker does at the path's end: the spatial MPC needs
+  // v > 0 and meets a falling speed reference only asymptotically, so it would creep over the line),
+  // holding the steering; the time-domain limits still apply. The MPC takes over again on green.
+  TickOutput HoldAtStopLine(const plant::Measurement& m, double to_stop_m);
   // Follows the last good MPC trajectory; kFailed once it is used up or the grace has passed.
   TickOutput Fallback(const TickInput& input, const std::string& why);
 

@@ -39,7 +39,8 @@ StopPoint StopGovernor::Limit(const std::vector<Obstacle>& known, const std::vec
   stop.brake = config_.brake;
   if (c.limit != Clearance::Limit::kEnd) stop.s_m = c.s_m - config_.margin_m;
   const StopPoint light = lights_.Limit(lights, path, s_car_m, speed_mps, accel_mps2);
-  return light.SpeedCap(s_car_m) < stop.SpeedCap(s_car_m) ? light : stop;
+  at_stop_line_ = light.SpeedCap(s_car_m) < stop.SpeedCap(s_car_m);
+  return at_stop_line_ ? light : stop;
 }
 
 }  // namespace autopath::control

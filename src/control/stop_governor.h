@@ -42,11 +42,15 @@ class StopGovernor {
   // this tick (remembered: traffic_light_rule.h).
   StopPoint Limit(const std::vector<Obstacle>& known, const std::vector<perception::LightObservation>& lights,
                   const std::vector<Pose2>& path, double s_car_m, const Pose2& car, double speed_mps, double accel_mps2);
+  // Whether the last Limit was a traffic light's stop line (a stack stands still at one rather than
+  // creep up to it: the MPC stack's hold, mpc_stack.h).
+  bool at_stop_line() const { return at_stop_line_; }
 
  private:
   StopGovernorConfig config_;
   PathClearance clearance_;
   TrafficLightRule lights_;
+  bool at_stop_line_ = false;
 };
 
 }  // namespace autopath::control
