@@ -132,9 +132,11 @@ void AddValidateCommand(CLI::App& app, CommandFn* run) {
     *run = [file, problem] {
       const scenario::Scenario sc = config::LoadScenario(*file, Options(*problem));
       PrintNotes(*file, sc);
-      const map::RoadMap map = sim::BuildMap(sc);
+      const sim::World world(sc);   // the map, and the traffic lights joined with it
+      const map::RoadMap& map = world.map();
       std::printf("%s: valid (%zu lanes, %zu map points, %zu obstacles", file->c_str(), map.lanes.size(), map.points.size(),
                   sc.obstacles.size());
+      if (!world.traffic_lights().empty()) std::printf(", %zu traffic lights", world.traffic_lights().size());
       if (!sc.planning_problem.empty()) std::printf(", planning problem %s", sc.planning_problem.c_str());
       if (!sc.ignored_dynamic_obstacles.empty()) {
         std::string ids;

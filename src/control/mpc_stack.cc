@@ -92,7 +92,9 @@ TickOutput MpcStack::DoTick(const TickInput& input) {
   return out;
 }
 
-TickOutput MpcStack::HoldAtStopLine(const plant::Measurement& m, double to_stop_m) {
+TickOutput MpcStack::HoldAtStopLine(double t_s, const plant::Measurement& m, double to_stop_m) {
+  // A hold is a good state: an MPC that fails when it takes over again has its whole grace.
+  last_good_mpc_t_s_ = t_s;
   TickOutput out;
   const double v = std::max(m.speed_mps, 0.0);
   out.command = {m.stamp_s, -std::min(config_.mpc.max_accel_mps2, v * v / (2.0 * std::max(to_stop_m, 0.05))), m.steer_rad};
@@ -117,7 +119,7 @@ TickOutput MpcStack::Step(const TickInput& input) {
   const double s_car = mpc_->corridor().ProjectS(m.pose.position());
   const StopPoint stop = governor_->Limit(supervisor.known_obstacles(), input.lights, path_poses_, s_car, m.pose,
                                           m.speed_mps, last_command_.accel_mps2);
-  if (governor_->at_stop_line() && stop.s_m - s_car <= config_.mpc.step_m) return HoldAtStopLine(m, stop.s_m - s_car);
+  if (governor_->at_stop_line() && stop.s_m - s_car <= config_.mpc.step_m) return HoldAtStopLine(input.t_s, m, stop.s_m - s_car);
   const mpc::TrackerOutput t = mpc_->Tick({m.pose, m.speed_mps, m.steer_rad}, last_command_.accel_mps2, stop);
   // A failed solve took its time too; a tick that stops outside the MPC ran none.
   const std::optional<double> solve_time_s = t.mpc.iterations.empty() ? std::nullopt : std::optional(t.mpc.solve_time_s);

@@ -61,7 +61,7 @@ class MpcStack final : public Controller {
   // to stand still there outside the MPC (as the tracker does at the path's end: the spatial MPC needs
   // v > 0 and meets a falling speed reference only asymptotically, so it would creep over the line),
   // holding the steering; the time-domain limits still apply. The MPC takes over again on green.
-  TickOutput HoldAtStopLine(const plant::Measurement& m, double to_stop_m);
+  TickOutput HoldAtStopLine(double t_s, const plant::Measurement& m, double to_stop_m);
   // Follows the last good MPC trajectory; kFailed once it is used up or the grace has passed.
   TickOutput Fallback(const TickInput& input, const std::string& why);
 

@@ -3,3 +3,4 @@ autopath_test(plant_interface_test SOURCES plant_interface_test.cc DEPS autopath
 autopath_test(plant_mujoco_model_test SOURCES mujoco_model_test.cc DEPS autopath::plant mujoco::mujoco)
 autopath_test(plant_fidelity_test SOURCES fidelity_test.cc manoeuvres.cc DEPS autopath::plant)
 autopath_test(plant_steering_servo_test SOURCES steering_servo_test.cc DEPS autopath::plant)
+autopath_test(plant_traffic_light_bodies_test SOURCES traffic_light_bodies_test.cc DEPS autopath::plant mujoco::mujoco)

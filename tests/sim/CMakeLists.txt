@@ -1,4 +1,4 @@
-autopath_test(sim_test SOURCES runner_test.cc run_output_test.cc DEPS autopath::sim autopath::config)
+autopath_test(sim_test SOURCES runner_test.cc run_output_test.cc world_traffic_lights_test.cc DEPS autopath::sim autopath::config)
 
 # Closed-loop speed: real-time factor of whole runs per plant (Google Benchmark; not a test).
 add_executable(autopath_bench_closed_loop closed_loop_bench.cc)
