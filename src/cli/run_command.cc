@@ -71,13 +71,13 @@ int Run(const RunArgs& args) {
   sc = Perturbed(sc, args);
   const control::ControllerConfig controller_config = config::LoadControllerConfig(ResolveController(args.controller));
   const sim::World world(sc);
-  std::unique_ptr<plant::Plant> plant = MakePlant(args.plant, world.scenario());
+  std::unique_ptr<plant::Plant> plant = MakePlant(args.plant, world.scenario(), world.traffic_lights());
   std::unique_ptr<control::Controller> controller = control::MakeController(controller_config);
   const sim::RunSetup setup = world.Setup(controller_config, plant.get());
   std::unique_ptr<sim::VideoObserver> recorder;
   std::vector<sim::TickObserver*> observers;
   if (args.video.any()) {
-    recorder = std::make_unique<sim::VideoObserver>(*plant, world.scenario(), world.map(), setup.sensor_mount,
+    recorder = std::make_unique<sim::VideoObserver>(*plant, world.scenario(), world.map(), setup.traffic_lights, setup.sensor_mount,
                                                     render::ToRecorderOptions(args.video));
     observers.push_back(recorder.get());
   }
@@ -133,9 +133,11 @@ void AddValidateCommand(CLI::App& app, CommandFn* run) {
     *run = [file, problem] {
       const scenario::Scenario sc = config::LoadScenario(*file, Options(*problem));
       PrintNotes(*file, sc);
-      const map::RoadMap map = sim::BuildMap(sc);
+      const sim::World world(sc);   // the map, and the traffic lights joined with it
+      const map::RoadMap& map = world.map();
       std::printf("%s: valid (%zu lanes, %zu map points, %zu obstacles", file->c_str(), map.lanes.size(), map.points.size(),
                   sc.obstacles.size());
+      if (!world.traffic_lights().empty()) std::printf(", %zu traffic lights", world.traffic_lights().size());
       if (!sc.planning_problem.empty()) std::printf(", planning problem %s", sc.planning_problem.c_str());
       if (!sc.ignored_dynamic_obstacles.empty()) {
         std::string ids;

@@ -18,6 +18,7 @@
 #include "common/vehicle_params.h"
 #include "map/road_map.h"
 #include "perception/perception.h"
+#include "perception/traffic_light_perception.h"
 #include "plant/plant.h"
 #include "scenario/scenario.h"
 
@@ -39,6 +40,7 @@ struct TickInput {
   // Moving items (pedestrians, cyclists, cars: issue 16, item 2) seen under the same rules, with their
   // velocities (Obstacle::velocity); a list of their own, never remembered as static obstacles.
   std::vector<Obstacle> moving = {};
+  std::vector<perception::LightObservation> lights = {};  // traffic lights seen, the same way (issue 16, item 1)
 };
 
 struct ControllerStatus {

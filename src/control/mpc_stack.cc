@@ -96,6 +96,17 @@ TickOutput MpcStack::DoTick(const TickInput& input) {
   return out;
 }
 
+TickOutput MpcStack::HoldAtStopLine(double t_s, const plant::Measurement& m, double to_stop_m) {
+  // A hold is a good state: an MPC that fails when it takes over again has its whole grace.
+  last_good_mpc_t_s_ = t_s;
+  TickOutput out;
+  const double v = std::max(m.speed_mps, 0.0);
+  out.command = {m.stamp_s, -std::min(config_.mpc.max_accel_mps2, v * v / (2.0 * std::max(to_stop_m, 0.05))), m.steer_rad};
+  out.status.message = "holding at a stop line";
+  for (const Pose2& p : path_poses_) out.visuals.path.push_back(p.position());
+  return out;
+}
+
 TickOutput MpcStack::Step(const TickInput& input) {
   const plant::Measurement& m = input.measurement;
   PathSupervisor& supervisor = planning_->supervisor();
@@ -110,22 +121,26 @@ TickOutput MpcStack::Step(const TickInput& input) {
     return Fallback(input, "the corridor refused the path: " + message);
   }
   mpc_->SetMoving(input.moving);
-  const double s_car_m = mpc_->corridor().ProjectS(m.pose.position());
-  StopPoint stop = governor_->Limit(supervisor.known_obstacles(), path_poses_, s_car_m, m.pose, last_command_.accel_mps2);
+  const double s_car = mpc_->corridor().ProjectS(m.pose.position());
+  StopPoint stop = governor_->Limit(supervisor.known_obstacles(), input.lights, path_poses_, s_car, m.pose,
+                                    m.speed_mps, last_command_.accel_mps2);
+  bool at_stop_line = governor_->at_stop_line();
   if (!input.moving.empty()) {
     // Yield to the moving items' swept predictions where they come before the static limit.
     std::vector<Obstacle> with_moving = supervisor.known_obstacles();
     for (Obstacle& o : SweptPrediction(input.moving)) with_moving.push_back(std::move(o));
-    const StopPoint yield = governor_->Limit(with_moving, path_poses_, s_car_m, m.pose, last_command_.accel_mps2);
+    const StopPoint yield = governor_->ObstacleLimit(with_moving, path_poses_, s_car, m.pose, last_command_.accel_mps2);
     if (yield.s_m < stop.s_m) {
-      if (BrakingDistance(m.speed_mps, last_command_.accel_mps2, config_.governor.brake) > yield.s_m - s_car_m + kYieldTolerance_m) {
+      if (BrakingDistance(m.speed_mps, last_command_.accel_mps2, config_.governor.brake) > yield.s_m - s_car + kYieldTolerance_m) {
         TickOutput out;
         out.status = {ControllerStatus::Code::kFailed, "a moving item's predicted path is nearer than a comfort stop"};
         return out;
       }
       stop = yield;
+      at_stop_line = false;
     }
   }
+  if (at_stop_line && stop.s_m - s_car <= config_.mpc.step_m) return HoldAtStopLine(input.t_s, m, stop.s_m - s_car);
   const mpc::TrackerOutput t = mpc_->Tick({m.pose, m.speed_mps, m.steer_rad}, last_command_.accel_mps2, stop);
   // A failed solve took its time too; a tick that stops outside the MPC ran none.
   const std::optional<double> solve_time_s = t.mpc.iterations.empty() ? std::nullopt : std::optional(t.mpc.solve_time_s);

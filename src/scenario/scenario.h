@@ -13,6 +13,7 @@
 #include "common/geometry.h"
 #include "common/moving_obstacle.h"
 #include "common/obstacle.h"
+#include "common/traffic_light.h"
 #include "scenario/goal_region.h"
 
 namespace autopath::scenario {
@@ -130,6 +131,15 @@ struct UpstreamErrors {
   bool IsValid(std::string* error) const;
 };
 
+// A traffic light of the scenario (issue 16, item 1; common/traffic_light.h): with `geometry`, a light
+// of its own (its pole and stop line in `light`); without, the phase plan and offset of the map's
+// light with the same id (sim::World joins them, and refuses an id the map does not have).
+struct TrafficLightSpec {
+  TrafficLight light;
+  bool geometry = true;                     // false: timing only, for the map's light `light.id`
+  int line = 0;                             // its line in the scenario file, for that refusal
+};
+
 struct Scenario {
   std::string name;                         // the file's stem, e.g. "paper_a"
   std::string source_path;                  // the file it was loaded from
@@ -141,6 +151,7 @@ struct Scenario {
   Goal goal;
   std::vector<Obstacle> obstacles;
   std::vector<MovingObstacle> moving_obstacles;   // pedestrians, cyclists, cars (issue 16, item 2)
+  std::vector<TrafficLightSpec> traffic_lights;
   SensorCone sensor;
   UpstreamErrors upstream_errors;
   double time_limit_s = 60.0;

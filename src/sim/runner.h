@@ -37,6 +37,7 @@
 #include <string>
 #include <vector>
 
+#include "common/traffic_light.h"
 #include "common/vehicle_params.h"
 #include "control/controller.h"
 #include "control/stopping.h"
@@ -56,6 +57,7 @@ struct TickRecord {
   std::vector<Obstacle> moving;        // the moving items perceived (control::TickInput::moving)
   // Footprint to the nearest moving item (issue 16, item 2), as clearance_m; +inf without any.
   double moving_clearance_m = std::numeric_limits<double>::infinity();
+  std::vector<perception::LightObservation> lights;  // the traffic lights perception saw
   double clearance_m = 0.0;            // footprint to the nearest obstacle (or at the plant's contact since the last tick, if less); <= 0 in collision
   double road_departure_m = 0.0;       // how far the footprint is outside the drivable area; 0 on the road
   bool touching = false;               // clearance <= 0, or the plant saw a contact since the last tick
@@ -92,6 +94,9 @@ struct RunSetup {
   // real-time plant's latency is the real one.
   control::CommandLatency command_latency;
   perception::SensorMount sensor_mount;
+  // The run's traffic lights (sim::World joins the map's and the scenario's): perception reports them,
+  // the metrics count red-light violations against them (metrics.h).
+  std::vector<TrafficLight> traffic_lights;
   // Footprint clearance at a rear-axle pose; required.
   std::function<double(const Pose2&)> clearance_m;
   // How far the footprint at a rear-axle pose is outside the drivable area (0 on the road); required.

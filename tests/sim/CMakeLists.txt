@@ -1,4 +1,4 @@
-autopath_test(sim_test SOURCES runner_test.cc run_output_test.cc DEPS autopath::sim autopath::config)
+autopath_test(sim_test SOURCES runner_test.cc run_output_test.cc world_traffic_lights_test.cc DEPS autopath::sim autopath::config)
 
 # Closed-loop speed: real-time factor of whole runs per plant (Google Benchmark; not a test).
 add_executable(autopath_bench_closed_loop closed_loop_bench.cc)
@@ -22,4 +22,6 @@ autopath_test(upstream_errors_closed_loop_test SOURCES upstream_errors_closed_lo
   autopath::controller_config LABELS closed_loop)
 
 autopath_test(moving_obstacles_closed_loop_test SOURCES moving_obstacles_closed_loop_test.cc DEPS autopath::sim mujoco::mujoco
+  autopath::controller_config LABELS closed_loop)
+autopath_test(traffic_lights_closed_loop_test SOURCES traffic_lights_closed_loop_test.cc DEPS autopath::sim
   autopath::controller_config LABELS closed_loop)
