@@ -475,15 +475,10 @@ MpcStatus CorridorMpc::SolveNlp(int max_iterations, const MpcState& start, doubl
   return MpcStatus::kInfeasible;
 }
 
-void CorridorMpc::RunScp(const MpcState& start, const std::vector<ReferencePoint>& reference,
-                         const corridor::Corridor& corridor, Clock::time_point t_tick, MpcResult* result) {
-  CorridorNlp& nlp = *solver_->nlp;
-  const double inset = config_.margin_m + config_.buffer_m;
-  const corridor::Footprint fp = MpcFootprint(config_);
-  std::vector<double> accepted = nlp.x0;
-  // The first linearisation point (config first_linearization), as stage variables of which x, y and
-  // theta are read.
-  std::vector<double> at = accepted;
+std::vector<double> CorridorMpc::FirstLinearizationPoint(const std::vector<double>& x0,
+                                                         const std::vector<ReferencePoint>& reference,
+                                                         MpcResult* result) const {
+  std::vector<double> at = x0;
   if (config_.first_linearization == FirstLinearization::kPlannerPath) {
     for (int k = 0; k < config_.horizon; ++k) {
       double* z = at.data() + V::kStageVars * k;
@@ -496,6 +491,16 @@ void CorridorMpc::RunScp(const MpcState& start, const std::vector<ReferencePoint
     const double* z = at.data() + V::kStageVars * k;
     result->first_linearization.push_back({z[V::kX], z[V::kY], z[V::kTheta]});
   }
+  return at;
+}
+
+void CorridorMpc::RunScp(const MpcState& start, const std::vector<ReferencePoint>& reference,
+                         const corridor::Corridor& corridor, Clock::time_point t_tick, MpcResult* result) {
+  CorridorNlp& nlp = *solver_->nlp;
+  const double inset = config_.margin_m + config_.buffer_m;
+  const corridor::Footprint fp = MpcFootprint(config_);
+  std::vector<double> accepted = nlp.x0;
+  std::vector<double> at = FirstLinearizationPoint(accepted, reference, result);
   std::vector<Pose2> centres = Centres(at);
   std::vector<corridor::CorridorStep> steps =
       corridor.Linearize(centres, fp, inset, StepTimes(corridor, accepted, config_.horizon, config_.step_m, start.speed_mps));

@@ -192,6 +192,11 @@ class CorridorMpc {
   MpcState SetUpProblem(const MpcState& start, double previous_accel_mps2, const std::vector<ReferencePoint>& reference,
                         bool* warm_started);
   // The SCP loop from the NLP's starting point, into `result`.
+  // The first SCP iteration's linearisation point (config first_linearization), as stage variables of
+  // which x, y and theta are read: `x0` (the previous solution shifted), or it with the reference poses
+  // (the planner's path); recorded in result->first_linearization.
+  std::vector<double> FirstLinearizationPoint(const std::vector<double>& x0, const std::vector<ReferencePoint>& reference,
+                                              MpcResult* result) const;
   void RunScp(const MpcState& start, const std::vector<ReferencePoint>& reference, const corridor::Corridor& corridor,
               std::chrono::steady_clock::time_point t_tick, MpcResult* result);
   // Sets the NLP's half-planes from `steps` (linearised about `at`, whose footprint centres are

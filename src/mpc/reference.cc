@@ -23,6 +23,31 @@ bool SpeedProfile::IsValid(std::string* error) const {
          in("open_room_m", open_room_m, Range{narrow_room_m, 5.0, true, false});
 }
 
+namespace {
+
+// Caps `reach_cap` by the lateral room about the reference poses (the rectangle the MPC constrains,
+// centred as it is): narrow_mps at narrow_room_m or less, rising to cruise at open_room_m.
+void CapForRoom(const corridor::Corridor& corridor, const SpeedProfile& speed, const MpcConfig& config,
+                const std::vector<ReferencePoint>& ref, std::vector<double>* reach_cap) {
+  std::vector<Pose2> centres(ref.size());
+  for (std::size_t k = 0; k < ref.size(); ++k) centres[k] = FootprintCentre(config, ref[k].pose);
+  const corridor::Footprint fp = MpcFootprint(config);
+  const std::vector<corridor::CorridorStep> steps = corridor.Linearize(centres, fp, 0.0);
+  const double span = speed.open_room_m - speed.narrow_room_m;
+  for (std::size_t k = 0; k < ref.size(); ++k) {
+    double room = std::numeric_limits<double>::infinity();
+    for (const corridor::HalfPlane* h : {&steps[k].left, &steps[k].right}) {
+      if (h->active) room = std::min(room, -corridor::FootprintExcess(*h, centres[k], fp));
+    }
+    if (room < speed.open_room_m) {
+      const double f = std::clamp((room - speed.narrow_room_m) / span, 0.0, 1.0);
+      (*reach_cap)[k] = std::min((*reach_cap)[k], speed.narrow_mps + f * (speed.cruise_mps - speed.narrow_mps));
+    }
+  }
+}
+
+}  // namespace
+
 std::vector<ReferencePoint> BuildReference(const corridor::Corridor& corridor, const Vec2& position,
                                            const SpeedProfile& speed, const MpcConfig& config,
                                            const StopPoint& stop) {
@@ -88,22 +113,7 @@ std::vector<ReferencePoint> BuildReference(const corridor::Corridor& corridor, c
     v = std::min(v, stop.SpeedCap(sk));
     r.speed_mps = v;
   }
-  // The lateral room about the reference poses (the rectangle the MPC constrains, centred as it is).
-  std::vector<Pose2> centres(ref.size());
-  for (std::size_t k = 0; k < ref.size(); ++k) centres[k] = FootprintCentre(config, ref[k].pose);
-  const corridor::Footprint fp = MpcFootprint(config);
-  const std::vector<corridor::CorridorStep> steps = corridor.Linearize(centres, fp, 0.0);
-  const double span = speed.open_room_m - speed.narrow_room_m;
-  for (std::size_t k = 0; k < ref.size(); ++k) {
-    double room = std::numeric_limits<double>::infinity();
-    for (const corridor::HalfPlane* h : {&steps[k].left, &steps[k].right}) {
-      if (h->active) room = std::min(room, -corridor::FootprintExcess(*h, centres[k], fp));
-    }
-    if (room < speed.open_room_m) {
-      const double f = std::clamp((room - speed.narrow_room_m) / span, 0.0, 1.0);
-      reach_cap[k] = std::min(reach_cap[k], speed.narrow_mps + f * (speed.cruise_mps - speed.narrow_mps));
-    }
-  }
+  CapForRoom(corridor, speed, config, ref, &reach_cap);
   // Reached at stop_decel_mps2 from the points before it.
   for (std::size_t k = ref.size() - 1; k-- > 0;) {
     reach_cap[k] = std::min(reach_cap[k], std::sqrt(reach_cap[k + 1] * reach_cap[k + 1] + 2.0 * speed.stop_decel_mps2 * config.step_m));
