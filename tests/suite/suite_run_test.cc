@@ -162,7 +162,11 @@ TEST(SuiteRun, ListPrintsEveryCaseAndItsCommandLine) {
   const fs::path d = TempDir("list");
   ASSERT_EQ(Shell(kBinary + " suite list " + kSource + "/suites/regression.yaml", d / "log"), 0);
   const std::string out = Slurp(d / "log");
-  EXPECT_THAT(out, HasSubstr("suite regression: 96 cases"));  // 8 scenarios x 2 stacks x 2 plants x 3 seeds
+  // 9 scenarios x 2 stacks x 2 plants x 3 seeds, and the 2 pedestrian scenarios with autopath alone.
+  EXPECT_THAT(out, HasSubstr("suite regression: 120 cases"));
+  EXPECT_THAT(out, HasSubstr("karlsruhe_traffic_light-lattice-bicycle-s2:"));
+  EXPECT_THAT(out, HasSubstr("in_car_course_pedestrians-autopath-mujoco-s3:"));
+  EXPECT_THAT(out, ::testing::Not(HasSubstr("in_car_course_pedestrians-lattice")));
   EXPECT_THAT(out, HasSubstr("paper_b-lattice-mujoco-s3:  autopath run " + kSource +
                              "/scenarios/paper_b.yaml --controller lattice --plant mujoco --seed 3 --out "
                              "renders/suites/regression/paper_b-lattice-mujoco-s3\n"));
