@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -74,11 +75,18 @@ TEST(Cli, BadInputIsOneLineAndExitCodeTwo) {
   EXPECT_EQ(o.code, 2);
   EXPECT_THAT(o.output, HasSubstr("--controller: controller 'no_such_stack' not found"));
 
-  const std::string ctrl = Write(dir, "c.yaml", "type: lane_follower\nrate_hz: 500\n");
+  // The shipped lane follower with its rate (line 4) out of range: reported at the key by the config's
+  // own rule (ControllerConfig::IsValid).
+  std::ifstream shipped(std::string(AUTOPATH_SOURCE_DIR) + "/controllers/lane_follower.yaml");
+  std::string text((std::istreambuf_iterator<char>(shipped)), std::istreambuf_iterator<char>());
+  ASSERT_NE(text.find("\nrate_hz: 20\n"), std::string::npos);
+  text.replace(text.find("\nrate_hz: 20\n"), 13, "\nrate_hz: 500\n");
+  const std::string ctrl = Write(dir, "c.yaml", text);
   o = RunAutopath("run scenarios/paper_a.yaml --controller " + ctrl + " --out " + (dir / "refused").string());
   EXPECT_EQ(o.code, 2);
   EXPECT_FALSE(std::filesystem::exists(dir / "refused"));  // a refused run writes nothing
-  EXPECT_EQ(o.output, "autopath: " + ctrl + ":2: rate_hz: must be in [1, 200], got 500\n");
+  EXPECT_EQ(o.output, "autopath: " + ctrl +
+                          ":4: rate_hz: Invalid configuration. ControllerConfig::rate_hz = 500. Violated constraint: in [1, 200]\n");
 
   o = RunAutopath("run scenarios/paper_a.yaml --plant teleport");
   EXPECT_EQ(o.code, 2);
