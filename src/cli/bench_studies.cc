@@ -368,13 +368,10 @@ std::vector<study::ErrorSweep> SweepsOf(const RobustnessArgs& a) {
       throw InputError("", 0, "--error", e.what());
     }
   }
-  for (const study::ErrorSweep& s : sweeps) {
-    for (double level : s.levels) {
-      scenario::UpstreamErrors errors;
-      errors.*study::UpstreamErrorKindOf(s.key).field = level;
-      std::string error;
-      if (!errors.IsValid(&error)) throw InputError("", 0, "--levels", error);
-    }
+  try {
+    study::CheckSweeps(sweeps);   // the keys are known by now: what it refuses is a level
+  } catch (const std::invalid_argument& e) {
+    throw InputError("", 0, "--levels", e.what());
   }
   return sweeps;
 }

@@ -56,6 +56,18 @@ const UpstreamErrorKind& UpstreamErrorKindOf(const std::string& key) {
   throw std::invalid_argument("no upstream error \"" + key + "\" (one of " + keys + ")");
 }
 
+void CheckSweeps(const std::vector<ErrorSweep>& sweeps) {
+  for (const ErrorSweep& s : sweeps) {
+    const UpstreamErrorKind& kind = UpstreamErrorKindOf(s.key);
+    for (double level : s.levels) {
+      scenario::UpstreamErrors e;
+      e.*kind.field = level;
+      std::string error;
+      if (!e.IsValid(&error)) throw std::invalid_argument(error);
+    }
+  }
+}
+
 RobustnessStudyResult RunRobustnessStudy(const std::vector<scenario::Scenario>& scenarios,
                                          const control::ControllerConfig& config_stack,
                                          const RobustnessStudyConfig& config, const TrialRunner& run,
@@ -63,15 +75,7 @@ RobustnessStudyResult RunRobustnessStudy(const std::vector<scenario::Scenario>& 
   if (scenarios.empty()) throw std::invalid_argument("RunRobustnessStudy: no scenario");
   if (config.seeds.empty()) throw std::invalid_argument("RunRobustnessStudy: no seed");
   const std::vector<ErrorSweep> sweeps = SweepsOf(config);
-  for (const ErrorSweep& s : sweeps) {
-    const UpstreamErrorKind& kind = UpstreamErrorKindOf(s.key);
-    for (double level : s.levels) {
-      scenario::UpstreamErrors e;
-      e.*kind.field = level;
-      std::string error;
-      if (!e.IsValid(&error)) throw std::invalid_argument("RunRobustnessStudy: " + error);
-    }
-  }
+  CheckSweeps(sweeps);
   for (const scenario::Scenario& sc : scenarios) {
     if (sc.upstream_errors.any()) {
       throw std::invalid_argument("RunRobustnessStudy: " + sc.name + " has upstream errors of its own");

@@ -49,6 +49,10 @@ struct ErrorSweep {
   std::vector<double> levels;      // each >= 0 and within the scenario loader's range for the key
 };
 
+// Throws std::invalid_argument for an unknown key or a level outside the scenario file's range for its
+// key (UpstreamErrors::IsValid); RunRobustnessStudy checks its sweeps with it.
+void CheckSweeps(const std::vector<ErrorSweep>& sweeps);
+
 struct RobustnessStudyConfig {
   std::vector<ErrorSweep> sweeps;                 // empty: every kind at its default levels
   std::vector<std::uint64_t> seeds{1, 2};
