@@ -10,9 +10,9 @@
 #include <cstdio>
 #include <string>
 
-#include "config/controller_loader.h"
+#include "../support/closed_loop.h"
+#include "../support/straight_road.h"
 #include "config/scenario_loader.h"
-#include "plant/bicycle_plant.h"
 #include "plant/mujoco_plant.h"
 #include "sim/runner.h"
 #include "sim/world.h"
@@ -28,37 +28,18 @@ scenario::Scenario Crossing(double x_m, double trigger_m, bool lingering, std::u
   const std::string x = std::to_string(x_m);
   const std::string timing = lingering ? "[" + x + ", 1.75], [" + x + ", 1.85], [" + x + ", 8.8]], times_s: [0, 1.8, 5.8, 10.8]"
                                        : "[" + x + ", 8.8]], speed_mps: 1.4";
-  return config::LoadScenarioFromString(R"(
-road:
-  origin: {x_m: 0.0, y_m: 0.0, yaw_rad: 0.0}
-  lanes: 2
-  lane_width_m: 3.5
-  lines: [road_edge, dashed, road_edge]
-  speed_limit_mps: 12.0
-  segments: [{kind: straight, length_m: 200.0}]
-start: {x_m: 5.0, y_m: 1.75, yaw_rad: 0.0}
-goal: {x_m: 180.0, y_m: 1.75, yaw_rad: 0.0}
-moving_obstacles:
-  - {id: ped, kind: pedestrian, path: [[)" + x + ", -0.8], " + timing + ", trigger: {within_m: " +
-                                            std::to_string(trigger_m) + R"(}}
-sensor: {range_m: 40.0, fov_rad: 1.75}
-time_limit_s: 60.0
-seed: )" + std::to_string(seed) + "\n",
+  return config::LoadScenarioFromString(testing::StraightRoadYaml(200.0, 180.0, 60.0, seed) +
+                                            "moving_obstacles:\n  - {id: ped, kind: pedestrian, path: [[" + x + ", -0.8], " +
+                                            timing + ", trigger: {within_m: " + std::to_string(trigger_m) + "}}\n",
                                         "crossing.yaml");
 }
 
 const control::ControllerConfig& Stack() {
-  static const control::ControllerConfig cc =
-      config::LoadControllerConfig(std::string(AUTOPATH_SOURCE_DIR) + "/controllers/autopath.yaml");
+  static const control::ControllerConfig cc = testing::ShippedController("autopath");
   return cc;
 }
 
-RunResult Drive(const scenario::Scenario& sc) {
-  const World world(sc);
-  plant::BicyclePlant plant;
-  auto ctrl = control::MakeController(Stack());
-  return RunClosedLoop(world.Setup(Stack(), &plant), plant, *ctrl);
-}
+RunResult Drive(const scenario::Scenario& sc) { return testing::RunOnBicycle(sc, "autopath"); }
 
 // The car's speed when the pedestrian started (the first tick they are seen moving), and the slowest
 // after it until the car's rear axle is past the crossing at `crossing_x_m`.

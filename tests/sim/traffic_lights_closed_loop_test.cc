@@ -9,9 +9,8 @@
 #include <string>
 
 #include "../support/closed_loop.h"
-#include "config/controller_loader.h"
+#include "../support/straight_road.h"
 #include "config/scenario_loader.h"
-#include "plant/bicycle_plant.h"
 #include "sim/runner.h"
 #include "sim/world.h"
 
@@ -22,20 +21,7 @@ constexpr double kLine_m = 80.0;
 
 // `phases` and `offset` are the light's; no light when `phases` is empty; `extra` more YAML.
 scenario::Scenario Road(const std::string& phases, double offset_s, const std::string& extra = "") {
-  std::string text = R"(
-road:
-  origin: {x_m: 0.0, y_m: 0.0, yaw_rad: 0.0}
-  lanes: 2
-  lane_width_m: 3.5
-  lines: [road_edge, dashed, road_edge]
-  speed_limit_mps: 12.0
-  segments: [{kind: straight, length_m: 200.0}]
-start: {x_m: 5.0, y_m: 1.75, yaw_rad: 0.0}
-goal: {x_m: 170.0, y_m: 1.75, yaw_rad: 0.0}
-sensor: {range_m: 40.0, fov_rad: 1.75}
-time_limit_s: 60.0
-seed: 1
-)";
+  std::string text = testing::StraightRoadYaml(200.0, 170.0, 60.0, 1);
   if (!phases.empty()) {
     text += "traffic_lights:\n  - {id: main, x_m: 84.0, y_m: -3.0, stop_line: [[80.0, 0.0], [80.0, 3.5]], phases: " + phases +
             ", offset_s: " + std::to_string(offset_s) + "}\n";
@@ -44,12 +30,7 @@ seed: 1
 }
 
 RunResult Drive(const scenario::Scenario& sc, const std::string& controller = "autopath") {
-  const control::ControllerConfig cc =
-      config::LoadControllerConfig(std::string(AUTOPATH_SOURCE_DIR) + "/controllers/" + controller + ".yaml");
-  const World world(sc);
-  plant::BicyclePlant plant;
-  auto ctrl = control::MakeController(cc);
-  return RunClosedLoop(world.Setup(cc, &plant), plant, *ctrl);
+  return testing::RunOnBicycle(sc, controller);
 }
 
 double Bumper(const TickRecord& r) { return r.measurement.pose.Transform(VehicleParams{}.rear_axle_to_front_m(), 0.0).x(); }

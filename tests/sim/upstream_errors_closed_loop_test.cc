@@ -7,40 +7,22 @@
 #include <cmath>
 #include <string>
 
-#include "config/controller_loader.h"
+#include "../support/closed_loop.h"
+#include "../support/straight_road.h"
 #include "config/scenario_loader.h"
-#include "plant/bicycle_plant.h"
 #include "sim/runner.h"
-#include "sim/world.h"
 
 namespace autopath::sim {
 namespace {
 
 // A straight two-lane road, 160 m, no obstacle; `errors` is the upstream_errors mapping's YAML.
 scenario::Scenario StraightRoad(const std::string& errors, std::uint64_t seed) {
-  return config::LoadScenarioFromString(R"(
-road:
-  origin: {x_m: 0.0, y_m: 0.0, yaw_rad: 0.0}
-  lanes: 2
-  lane_width_m: 3.5
-  lines: [road_edge, dashed, road_edge]
-  speed_limit_mps: 12.0
-  segments: [{kind: straight, length_m: 160.0}]
-start: {x_m: 5.0, y_m: 1.75, yaw_rad: 0.0}
-goal: {x_m: 140.0, y_m: 1.75, yaw_rad: 0.0}
-sensor: {range_m: 40.0, fov_rad: 1.75}
-time_limit_s: 45.0
-seed: )" + std::to_string(seed) + (errors.empty() ? "" : "\nupstream_errors: " + errors) + "\n",
-                                          "straight_road.yaml");
+  return config::LoadScenarioFromString(
+      testing::StraightRoadYaml(160.0, 140.0, 45.0, seed) + (errors.empty() ? "" : "upstream_errors: " + errors + "\n"),
+      "straight_road.yaml");
 }
 
-RunResult Drive(const scenario::Scenario& sc) {
-  const control::ControllerConfig cc = config::LoadControllerConfig(std::string(AUTOPATH_SOURCE_DIR) + "/controllers/autopath.yaml");
-  const World world(sc);
-  plant::BicyclePlant plant;
-  auto ctrl = control::MakeController(cc);
-  return RunClosedLoop(world.Setup(cc, &plant), plant, *ctrl);
-}
+RunResult Drive(const scenario::Scenario& sc) { return testing::RunOnBicycle(sc, "autopath"); }
 
 double MaxLateralOffset(const RunResult& r) {
   double worst = 0.0;
