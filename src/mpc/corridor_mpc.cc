@@ -40,6 +40,17 @@ using V = CorridorNlp;
 
 double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
 
+// One step of the NLP's model (corridor_nlp.h) from (x, y, theta) with the step's steering angle psi:
+// the heading turns by d tan(psi) / L and the position advances d along the step's mean heading.
+struct StepEnd {
+  double x, y, theta;
+};
+StepEnd ModelStep(double x, double y, double theta, double psi, double d, double L) {
+  const double theta_next = theta + d * std::tan(psi) / L;
+  const double mid = 0.5 * (theta + theta_next);
+  return {x + d * std::cos(mid), y + d * std::sin(mid), theta_next};
+}
+
 const char* IpoptStatusName(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
     case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
@@ -242,22 +253,21 @@ void CorridorMpc::ColdGuess(const MpcState& start, const std::vector<ReferencePo
     const double psi_max = std::min(config_.max_steer_rad, psi_lat);
     const double psi_next = std::clamp(std::clamp(psi_want, psi - config_.max_steer_step_rad, psi + config_.max_steer_step_rad),
                                        -psi_max, psi_max);
-    const double x_next = x + d * std::cos(th), y_next = y + d * std::sin(th);
-    const double th_next = th + d * std::tan(psi_next) / L;
+    const StepEnd next = ModelStep(x, y, th, psi_next, d, L);
     s[V::kA] = std::clamp((v_next * v_next - v * v) / (2.0 * d), -config_.max_accel_mps2, config_.max_accel_mps2);
     s[V::kDpsi] = psi_next - psi;
-    s[V::kX] = x_next;
-    s[V::kY] = y_next;
-    s[V::kTheta] = th_next;
+    s[V::kX] = next.x;
+    s[V::kY] = next.y;
+    s[V::kTheta] = next.theta;
     s[V::kV] = v_next;
     s[V::kPsi] = psi_next;
     s[V::kSigmaL] = 0.0;
     s[V::kSigmaR] = 0.0;
     s[V::kElasticL] = 0.0;
     s[V::kElasticR] = 0.0;
-    x = x_next;
-    y = y_next;
-    th = th_next;
+    x = next.x;
+    y = next.y;
+    th = next.theta;
     v = v_next;
     psi = psi_next;
   }
@@ -310,9 +320,10 @@ bool CorridorMpc::ShiftWarmStart(const MpcState& start) {
     const double* p = s - V::kStageVars;
     s[V::kA] = 0.0;
     s[V::kDpsi] = 0.0;
-    s[V::kX] = p[V::kX] + d * std::cos(p[V::kTheta]);
-    s[V::kY] = p[V::kY] + d * std::sin(p[V::kTheta]);
-    s[V::kTheta] = p[V::kTheta] + d * std::tan(p[V::kPsi]) / L;
+    const StepEnd next = ModelStep(p[V::kX], p[V::kY], p[V::kTheta], p[V::kPsi], d, L);
+    s[V::kX] = next.x;
+    s[V::kY] = next.y;
+    s[V::kTheta] = next.theta;
     s[V::kV] = p[V::kV];
     s[V::kPsi] = p[V::kPsi];
   }

@@ -91,15 +91,18 @@ void CorridorNlp::EmitJacobian(const double* z, Emit&& emit) const {
     const double v_prev = k > 0 ? z[p + kV] : start[3];
     const double a_prev = k > 0 ? z[p + kA] : previous_accel;
     const double th = z[b + kTheta], v = z[b + kV], psi = z[b + kPsi];
+    const double mid = 0.5 * (th_prev + th);   // the step's mean heading
     emit(r + 0, b + kX, 1.0);
+    emit(r + 0, b + kTheta, 0.5 * d * std::sin(mid));
     if (k > 0) {
       emit(r + 0, p + kX, -1.0);
-      emit(r + 0, p + kTheta, d * std::sin(th_prev));
+      emit(r + 0, p + kTheta, 0.5 * d * std::sin(mid));
     }
     emit(r + 1, b + kY, 1.0);
+    emit(r + 1, b + kTheta, -0.5 * d * std::cos(mid));
     if (k > 0) {
       emit(r + 1, p + kY, -1.0);
-      emit(r + 1, p + kTheta, -d * std::cos(th_prev));
+      emit(r + 1, p + kTheta, -0.5 * d * std::cos(mid));
     }
     emit(r + 2, b + kTheta, 1.0);
     emit(r + 2, b + kPsi, -d * Sec2(psi) / L);
@@ -151,9 +154,13 @@ void CorridorNlp::EmitHessian(const double* z, double obj_factor, const double* 
     emit(b + kV, b + kV, obj_factor * 2.0 * w.speed);
     emit(b + kPsi, b + kPsi, obj_factor * 2.0 * w.steer);
     // Model.
+    const double th_prev = k > 0 ? z[p + kTheta] : start[2];
+    const double mid = 0.5 * (th_prev + th);
+    const double chord = 0.25 * d * (l[0] * std::cos(mid) + l[1] * std::sin(mid));
+    emit(b + kTheta, b + kTheta, chord);
     if (k > 0) {
-      const double th_prev = z[p + kTheta];
-      emit(p + kTheta, p + kTheta, l[0] * d * std::cos(th_prev) + l[1] * d * std::sin(th_prev));
+      emit(p + kTheta, p + kTheta, chord);
+      emit(b + kTheta, p + kTheta, chord);
       emit(p + kV, p + kV, -2.0 * l[3]);
     }
     const double t = std::tan(psi), s2 = Sec2(psi);
@@ -191,8 +198,9 @@ void CorridorNlp::Constraints(const double* z, double* g) const {
     const double psi_prev = k > 0 ? z[p + kPsi] : start[4];
     const double a_prev = k > 0 ? z[p + kA] : previous_accel;
     const double xk = z[b + kX], yk = z[b + kY], th = z[b + kTheta], v = z[b + kV], psi = z[b + kPsi];
-    g[r + 0] = xk - x_prev - d * std::cos(th_prev);
-    g[r + 1] = yk - y_prev - d * std::sin(th_prev);
+    const double mid = 0.5 * (th_prev + th);
+    g[r + 0] = xk - x_prev - d * std::cos(mid);
+    g[r + 1] = yk - y_prev - d * std::sin(mid);
     g[r + 2] = th - th_prev - d * std::tan(psi) / L;
     g[r + 3] = v * v - v_prev * v_prev - 2.0 * z[b + kA] * d;
     g[r + 4] = psi - psi_prev - z[b + kDpsi];

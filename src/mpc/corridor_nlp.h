@@ -9,9 +9,15 @@
 // lateral acceleration, steering rate and longitudinal jerk.
 //
 // Model (eq. (3), the physically sensible form of shared/MPC-IPOPT.md, rear-axle reference point):
-//   x_(k+1) = x_k + d cos(theta_k)          y_(k+1) = y_k + d sin(theta_k)
+//   x_(k+1) = x_k + d cos(m_k)          y_(k+1) = y_k + d sin(m_k),   m_k = (theta_k + theta_(k+1)) / 2
 //   theta_(k+1) = theta_k + d tan(psi_(k+1)) / L,   psi_(k+1) = psi_k + dpsi_k
 //   v_(k+1)^2 = v_k^2 + 2 a_k d             (the squared form, smooth; v >= v_min > 0)
+// The position advances along the step's mean heading m_k (the midpoint rule: the chord of an arc of
+// constant curvature points along it), not along theta_k as in shared/MPC-IPOPT.md's forward Euler
+// form. At d = 1 m the Euler form lags every turn by half a step: at full lock (0.21 rad a step) the
+// model's path runs 0.1 m a step outside the one the car drives, so the MPC steered early and the car
+// cut the inside of the turns tighter than full lock in the Kashiwanoha map's junctions (0.09 m past
+// the kerb of lanelet 34750, issue 13); with the midpoint rule it keeps inside the lanelet.
 // L is the wheelbase: x, y is the rear axle (the planner's and the plant's reference point), about
 // which the kinematic bicycle turns with curvature tan(psi) / L; the paper's l (rear axle to centre of
 // mass) belongs to a centre-of-mass model and would over-steer this one by L / l.
