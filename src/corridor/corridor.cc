@@ -140,13 +140,41 @@ bool Corridor::SetPath(const std::vector<planning::PathPoint>& path, const std::
   return true;
 }
 
+bool Corridor::OnCentreline(int lane, const Vec2& p) const {
+  const map::Lane& l = map_->lanes[lane];
+  const map::MapPoint* nearest = nullptr;
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = l.first_point; k <= l.last_point(); ++k) {
+    const double d2 = (map_->points[k].pose.position() - p).squaredNorm();
+    if (d2 < best) {
+      best = d2;
+      nearest = &map_->points[k];
+    }
+  }
+  if (nearest == nullptr || !l.car_allowed) return false;
+  // Beside the centreline, and not before its first or past its last point (map points are about 1 m
+  // apart, so within a lane the nearest is about 0.5 m along at most).
+  constexpr double kAlong_m = 1.0;
+  const Vec2 offset = p - nearest->pose.position();
+  return std::abs(Cross(nearest->pose.heading(), offset)) <= config_.off_centre_m &&
+         std::abs(nearest->pose.heading().dot(offset)) <= kAlong_m;
+}
+
 void Corridor::SelectLanes() {
   const int n = static_cast<int>(path_.size());
   std::vector<std::vector<int>> lanes(n);
   tracked_.assign(n, false);
   for (int i = 0; i < n; ++i) {
     const Vec2 p = path_[i].pose.position();
-    if (path_[i].lane >= 0) lanes[i].push_back(path_[i].lane);
+    if (path_[i].lane >= 0) {
+      lanes[i].push_back(path_[i].lane);
+      // On its own lane's centreline the point is bounded by its lane alone: in a junction the
+      // nearest map point may be another lanelet's that overlaps it (a crossing or a turn beside it).
+      if (path_[i].parking_slot < 0 && OnCentreline(path_[i].lane, p)) {
+        tracked_[i] = true;
+        continue;
+      }
+    }
     // The nearest map point of a lane a car may drive.
     for (int mi : index_->Nearest(p, 4)) {
       const map::MapPoint& mp = map_->points[mi];

@@ -16,7 +16,12 @@
 //   that side}. A boundary shared by two lanes of that union is not a limit; the others are (so a lane
 //   change or a pass into the adjacent lane opens the adjacent lane, and a road edge or an outer lane
 //   line bounds the union). Free-space points (lane -1, or off the centreline) thus use the boundaries
-//   of their nearest map point's lane, as the brief asks.
+//   of their nearest map point's lane, as the brief asks. A point on its own lane's centreline (within
+//   `off_centre_m` beside that lane's nearest map point) adds no other lane: in a junction Lanelet2's
+//   lanelets overlap (a turn beside the straight one, a crossing lane over it), and the nearest map
+//   point was often the other lanelet's, whose bounds then crossed the path and pinched the corridor
+//   narrower than the car (the Kashiwanoha map's turns: the MPC's elastic slack let the body 0.1 to
+//   0.2 m past the kerb; issue 13).
 // - Left/right is decided against the planner's path (the homotopy class it chose), not against the
 //   MPC's current iterate: the sign of the cross product of the path tangent with the point, at the
 //   point's projection on the path. A point can therefore never change sides between SCP iterations.
@@ -194,6 +199,8 @@ class Corridor {
   };
   Projection Project(const Vec2& p) const;
   void SelectLanes();
+  // Whether `p` lies on `lane`'s centreline: within off_centre_m beside its nearest map point.
+  bool OnCentreline(int lane, const Vec2& p) const;
   void AddLanePoints(int lane, Side lane_side);
   void AddObstaclePoints(const std::vector<Obstacle>& obstacles);
   void AddSlotLines(int lot, int slot);
