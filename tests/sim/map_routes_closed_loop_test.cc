@@ -3,11 +3,10 @@
 // (controllers/autopath.yaml) on the MuJoCo Bolt from a standstill, with no obstacle. Each run must
 // reach the goal with no road departure, no contact and no Table II limit exceeded
 // (RunMetrics::success). Prints one table row per route.
-// Not driven, and counted: routes through a lane whose centreline turns tighter than the Bolt's full
-// lock (4.67 m at the rear axle). Ten of Kashiwanoha's left turns do; there a Bolt cannot stay inside
-// the lanelet (at full lock its body sweeps a ring 2.76 m wide, the lane is 2.9 m at the corner and
-// the tracking is not that exact: such runs reach the goal with the body 0.035 to 0.10 m past the
-// lanelet's edge). That is open (issue 13's closing note).
+// Routes through a lane whose centreline turns tighter than the Bolt's full lock (4.67 m at the rear
+// axle: ten of Kashiwanoha's junction turns do, down to 3 m) are driven too, and counted: there the car
+// cannot follow the centreline and must keep its body inside the lanelet on a wider line (the MPC's
+// corridor and model: corridor.h, corridor_nlp.h).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -22,7 +21,8 @@
 namespace autopath {
 namespace {
 
-void ExpectRoutesDriven(const char* name, const std::string& file, std::optional<double> lat, std::optional<double> lon,
+// Returns how many of the routes pass a lane tighter than full lock.
+int ExpectRoutesDriven(const char* name, const std::string& file, std::optional<double> lat, std::optional<double> lon,
                         std::uint64_t seed, int count, double max_m) {
   scenario::Scenario base;
   base.map = scenario::MapFile{};
@@ -30,17 +30,14 @@ void ExpectRoutesDriven(const char* name, const std::string& file, std::optional
   base.map->origin_lat_deg = lat;
   base.map->origin_lon_deg = lon;
   const map::RoadMap map = sim::BuildMap(base);
-  std::vector<testing::MapRoute> routes;
-  int too_tight = 0;
-  for (const testing::MapRoute& r : testing::DrawMapRoutes(map, seed, 4 * count, 100.0, max_m)) {
-    if (static_cast<int>(routes.size()) == count) break;
-    if (testing::MaxCurvature(map, r) > 1.0 / planning::FullLockRadius(VehicleParams{})) {
-      ++too_tight;
-    } else {
-      routes.push_back(r);
-    }
+  const double full_lock_1pm = 1.0 / planning::FullLockRadius(VehicleParams{});
+  const std::vector<testing::MapRoute> routes = testing::DrawMapRoutes(map, seed, count, 100.0, max_m);
+  if (static_cast<int>(routes.size()) != count) {
+    ADD_FAILURE() << name << ": " << routes.size() << " routes drawn, " << count << " wanted";
+    return 0;
   }
-  ASSERT_EQ(static_cast<int>(routes.size()), count);
+  int too_tight = 0;
+  for (const testing::MapRoute& r : routes) too_tight += testing::MaxCurvature(map, r) > full_lock_1pm;
   std::printf("| map | route | road (m) | outcome | time (s) | max departure (m) | max lat accel (m/s^2) |\n");
   int driven = 0;
   for (std::size_t i = 0; i < routes.size(); ++i) {
@@ -60,8 +57,9 @@ void ExpectRoutesDriven(const char* name, const std::string& file, std::optional
                              << sc.start.y_m << " " << sc.start.yaw_rad << ", goal " << sc.goal.pose.x_m << " "
                              << sc.goal.pose.y_m << " " << sc.goal.pose.yaw_rad;
   }
-  std::printf("%s: %d of %zu routes driven; %d drawn before them pass a lane tighter than full lock\n", name, driven,
+  std::printf("%s: %d of %zu routes driven, %d of them through a lane tighter than full lock\n", name, driven,
               routes.size(), too_tight);
+  return too_tight;
 }
 
 TEST(MapRoutesClosedLoop, KarlsruheRoutesAreDrivenToTheGoalOnTheRoad) {
@@ -69,8 +67,10 @@ TEST(MapRoutesClosedLoop, KarlsruheRoutesAreDrivenToTheGoalOnTheRoad) {
 }
 
 TEST(MapRoutesClosedLoop, KashiwanohaRoutesAreDrivenToTheGoalOnTheRoad) {
-  ExpectRoutesDriven("Kashiwanoha", std::string(AUTOPATH_SHARED_DIR) + "/maps/kashiwanoha_lanelet2_map.osm", std::nullopt,
-                     std::nullopt, 21, 3, 150.0);
+  // The seed's first four routes: two of them take a junction turn tighter than full lock.
+  EXPECT_EQ(ExpectRoutesDriven("Kashiwanoha", std::string(AUTOPATH_SHARED_DIR) + "/maps/kashiwanoha_lanelet2_map.osm",
+                               std::nullopt, std::nullopt, 21, 4, 150.0),
+            2);
 }
 
 }  // namespace
