@@ -21,8 +21,9 @@ road:
     slots: 6
     occupied: [0, 1, 2, 4, 5]
 start: {x_m: 5.0, y_m: 1.75, yaw_rad: 0.0, speed_mps: 0.0}
-# Parked nose-in in the open slot 3: the rear axle 1.38 m behind the slot's centre (133.27, 12.01).
-goal: {x_m: 132.82, y_m: 13.31, yaw_rad: -1.2375, tolerance_m: 1.0, max_speed_mps: 0.5, parking_slot: 3}
+# Parked nose-in in the open slot 3, between the parked cars of slots 2 and 4: the rear axle 1.38 m behind
+# the slot's centre (133.27, 12.01) and 0.15 m towards slot 2 (planning/lattice_builder.h says why).
+goal: {x_m: 132.68, y_m: 13.26, yaw_rad: -1.2375, tolerance_m: 1.0, max_speed_mps: 0.5, parking_slot: 3}
 obstacles:
   - {id: barrel_1, kind: barrel, x_m: 30.0, y_m: 1.75}
   - {id: barrel_2, kind: barrel, x_m: 36.0, y_m: 5.25}

@@ -44,6 +44,25 @@ MovingObstacle DefaultMovingSize(ObstacleKind kind) {
   return m;
 }
 
+ItemSize DefaultItemSize(ObstacleKind kind) {
+  switch (kind) {
+    case ObstacleKind::kBarrel: return {0.30, 0.0, 0.0, 1.00};     // traffic barrel, ~0.6 m across
+    case ObstacleKind::kCone: return {0.18, 0.0, 0.0, 0.70};       // 28-inch cone base
+    case ObstacleKind::kBarricade: return {0.0, 0.40, 2.40, 1.00}; // type III barricade, across the road
+    case ObstacleKind::kSign: return {0.0, 0.30, 0.75, 2.10};      // portable sign on its stand
+    case ObstacleKind::kParkedCar: return {0.0, 4.50, 1.85, 1.50};
+    case ObstacleKind::kPillar: return {0.25, 0.0, 0.0, 1.00};       // a bollard or post
+    case ObstacleKind::kPolygon: return {0.0, 0.0, 0.0, 1.00};       // a wall; its outline is always given
+    case ObstacleKind::kPedestrian:
+    case ObstacleKind::kCyclist:
+    case ObstacleKind::kCar: {
+      const MovingObstacle m = DefaultMovingSize(kind);
+      return {m.radius_m, m.length_m, m.width_m, m.height_m};
+    }
+  }
+  return {};
+}
+
 Obstacle PredictedAt(const Obstacle& item, double dt_s) {
   Obstacle o = item;
   o.pose.x_m += item.velocity.x() * dt_s;

@@ -52,6 +52,13 @@ bool IsMovingKind(ObstacleKind kind);
 // The default size of a moving kind (see the header): radius_m, length_m, width_m, height_m set.
 MovingObstacle DefaultMovingSize(ObstacleKind kind);
 
+// The size of an item of any kind when a scenario leaves it out (and of the parked cars a parking
+// lot's occupied slots hold, map/road_map.h): a cylinder's radius, a box's length and width, a height.
+struct ItemSize {
+  double radius_m, length_m, width_m, height_m;
+};
+ItemSize DefaultItemSize(ObstacleKind kind);
+
 // Where `item` is `since_trigger_s` after its trigger (negative: not started), as a body with its
 // velocity (world frame, m/s; zero while it stands).
 Obstacle MovingBodyAt(const MovingObstacle& item, double since_trigger_s);

@@ -29,29 +29,6 @@ const std::map<std::string, ObstacleKind> kObstacleKinds = {
     {"parked_car", ObstacleKind::kParkedCar}, {"pillar", ObstacleKind::kPillar},
     {"polygon", ObstacleKind::kPolygon}};
 
-// Default sizes of the roadway items, used when a scenario leaves a size out.
-struct ItemSize {
-  double radius_m, length_m, width_m, height_m;
-};
-ItemSize DefaultSize(ObstacleKind kind) {
-  switch (kind) {
-    case ObstacleKind::kBarrel: return {0.30, 0.0, 0.0, 1.00};     // traffic barrel, ~0.6 m across
-    case ObstacleKind::kCone: return {0.18, 0.0, 0.0, 0.70};       // 28-inch cone base
-    case ObstacleKind::kBarricade: return {0.0, 0.40, 2.40, 1.00}; // type III barricade, across the road
-    case ObstacleKind::kSign: return {0.0, 0.30, 0.75, 2.10};      // portable sign on its stand
-    case ObstacleKind::kParkedCar: return {0.0, 4.50, 1.85, 1.50};
-    case ObstacleKind::kPillar: return {0.25, 0.0, 0.0, 1.00};       // a bollard or post
-    case ObstacleKind::kPolygon: return {0.0, 0.0, 0.0, 1.00};       // a wall; its outline is always given
-    case ObstacleKind::kPedestrian:
-    case ObstacleKind::kCyclist:
-    case ObstacleKind::kCar: {
-      const MovingObstacle m = DefaultMovingSize(kind);
-      return {m.radius_m, m.length_m, m.width_m, m.height_m};
-    }
-  }
-  return {};
-}
-
 const Range kCoordinate = Range::Closed(-1e6, 1e6);
 const Range kYaw = Range::Closed(-4.0 * M_PI, 4.0 * M_PI);
 
@@ -164,7 +141,7 @@ std::vector<Vec2> ReadPoints(YamlMap& m, const std::string& key) {
 Obstacle ReadObstacle(YamlMap& m) {
   const std::string id = m.GetString("id");
   const ObstacleKind kind = m.GetEnum("kind", kObstacleKinds);
-  const ItemSize size = DefaultSize(kind);
+  const ItemSize size = DefaultItemSize(kind);
   const Range kSize = Range::Closed(0.02, 30.0);
   if (kind == ObstacleKind::kPolygon) {
     const std::vector<Vec2> points = ReadPoints(m, "points");
@@ -199,7 +176,7 @@ MovingObstacle ReadMovingObstacle(YamlMap& m) {
   MovingObstacle o;
   o.id = m.GetString("id");
   o.kind = m.GetEnum("kind", kMovingKinds);
-  const ItemSize size = DefaultSize(o.kind);
+  const ItemSize size = DefaultItemSize(o.kind);
   const Range kSize = Range::Closed(0.02, 30.0);
   o.height_m = m.GetDoubleOr("height_m", size.height_m, kSize);
   if (ShapeOf(o.kind) == ObstacleShape::kCylinder) {

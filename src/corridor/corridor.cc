@@ -54,7 +54,8 @@ bool CorridorConfig::IsValid(std::string* error) const {
          in("crossed_line_distance_m", crossed_line_distance_m, Range{0.0, search_radius_m, false, true}) &&
          in("boundary_spacing_m", boundary_spacing_m, Range::OpenClosed(0.0, 10.0)) &&
          in("circle_points", circle_points, Range::Closed(3, 256)) &&
-         in("box_edge_spacing_m", box_edge_spacing_m, Range::OpenClosed(0.0, 10.0));
+         in("box_edge_spacing_m", box_edge_spacing_m, Range::OpenClosed(0.0, 10.0)) &&
+         in("park_band_m", park_band_m, Range::Closed(0.0, 2.0));
 }
 
 Corridor::Corridor(const map::RoadMap& map, const map::MapIndex& index, const CorridorConfig& config,
@@ -121,6 +122,7 @@ bool Corridor::SetPath(const std::vector<planning::PathPoint>& path, const std::
   for (int id : used) AddLanePoints(id / 2, id % 2 == 0 ? Side::kLeft : Side::kRight);
   AddObstaclePoints(obstacles);
   for (const auto& [lot, slot] : parked) AddSlotLines(lot, slot);
+  if (path_.back().parking_slot >= 0 && config_.park_band_m > 0.0) AddParkBand(path_.back());
 
   // Sort the candidates by the arc length of their projection, so a query scans only its window.
   std::vector<int> order(points_.size());
@@ -265,6 +267,32 @@ bool Corridor::CrossedByPark(const BoundaryPoint& point) const {
   return false;
 }
 
+void Corridor::AddSegmentPoints(const Vec2& a, const Vec2& b, BoundaryPoint bp) {
+  std::vector<Vec2> points;
+  Densify(a, b, config_.boundary_spacing_m, &points);
+  points.push_back(b);
+  for (const Vec2& p : points) {
+    bp.position = p;
+    AddPoint(bp);
+  }
+}
+
+void Corridor::AddParkBand(const planning::PathPoint& parked) {
+  const map::ParkingSlot& slot = map_->parking_lots[parked.parking_lot].slots[parked.parking_slot];
+  const Vec2 left(-slot.pose.heading().y(), slot.pose.heading().x());
+  const double across = (parked.pose.position() - slot.pose.position()).dot(left);
+  BoundaryPoint bp;
+  bp.source = BoundaryPoint::Source::kSlotLine;
+  bp.parking_lot = parked.parking_lot;
+  bp.parking_slot = parked.parking_slot;
+  for (const double side : {1.0, -1.0}) {
+    const double offset = across + side * (car_.footprint.half_width_m + config_.park_band_m);
+    const Vec2 a = slot.pose.Transform(-0.5 * slot.length_m, offset);
+    const Vec2 b = slot.pose.Transform(0.5 * slot.length_m, offset);
+    AddSegmentPoints(a, b, bp);
+  }
+}
+
 void Corridor::AddSlotLines(int lot, int slot) {
   const std::vector<map::ParkingSlot>& slots = map_->parking_lots[lot].slots;
   std::vector<std::pair<Vec2, Vec2>> lines;   // entrance end, far end
@@ -285,13 +313,7 @@ void Corridor::AddSlotLines(int lot, int slot) {
         continue;
       }
       lines.emplace_back(a, b);
-      std::vector<Vec2> points;
-      Densify(a, b, config_.boundary_spacing_m, &points);
-      points.push_back(b);
-      for (const Vec2& p : points) {
-        bp.position = p;
-        AddPoint(bp);
-      }
+      AddSegmentPoints(a, b, bp);
     }
   }
 }

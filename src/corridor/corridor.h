@@ -38,7 +38,14 @@
 //   manoeuvre's lead and turn (its rear axle not yet in the slot: in the slot the car drives parallel
 //   to the lines, 0.47 m from each when centred, and crosses none); every other one bounds the car,
 //   so beside the parked car its slot's lines hold it in the slot and the neighbours' far lines bound
-//   the swing.
+//   the swing. Between parked cars (issue 16, item 0) the slot's lines are not enough: the corridor
+//   MPC, which pays for steering and its changes more than for leaving the path, cuts the quarter
+//   turn (about 0.33 rad of steering where the path asks 0.48) and stopped 6 to 10 degrees askew
+//   within the lines, its body over them. So the target slot also gets a band: two lines along the
+//   slot, `park_band_m` beside the sides of the footprint at the path's last (parked) pose, slot-line
+//   points like the others (dropped where the turn sweeps them, so only the part deep in the slot
+//   bounds). On the in-car course 0.2 m measured best (0.1 m and 0.3 m end more askew: the MPC
+//   trades a narrower band against its slack).
 // - Tracking (eq. (5)): the paper tracks the reference where a lane centreline is the reference; a
 //   park manoeuvre is a map-defined reference too (its curve ends at the slot's parked pose), so its
 //   points are tracked as well (Tracked).
@@ -87,6 +94,7 @@ struct CorridorConfig {
   double boundary_spacing_m = 0.5;       // densification of lane boundaries
   int circle_points = 16;                // points on a barrel's or cone's circle
   double box_edge_spacing_m = 0.5;       // points along a box's edges, besides its corners
+  double park_band_m = 0.2;              // the parked footprint's band in the target slot (see above)
 
   // Ceres style (common/invalid_config.h): false and "Invalid configuration. CorridorConfig::x = v.
   // Violated constraint: ...". Every rule on the fields is here, the ranges of controllers/*.yaml included.
@@ -197,6 +205,10 @@ class Corridor {
   void AddLanePoints(int lane, Side lane_side);
   void AddObstaclePoints(const std::vector<Obstacle>& obstacles);
   void AddSlotLines(int lot, int slot);
+  // Points from `a` to `b`, densified like lane boundaries, each a copy of `bp` there.
+  void AddSegmentPoints(const Vec2& a, const Vec2& b, BoundaryPoint bp);
+  // The two lines of the park band (see the header) about the path's last point `parked`.
+  void AddParkBand(const planning::PathPoint& parked);
   bool CrossedByPark(const BoundaryPoint& point) const;
   void AddPoint(BoundaryPoint point);
   HalfPlane Plane(const Pose2& q, const Footprint& footprint, double s_q, const Vec2& side_normal, Side side,

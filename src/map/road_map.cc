@@ -5,6 +5,9 @@
 #include <stdexcept>
 #include <utility>
 
+#include "common/footprint.h"
+#include "common/moving_obstacle.h"
+
 namespace autopath::map {
 
 const char* ToString(TurnDirection turn) {
@@ -89,6 +92,33 @@ void LinkPredecessors(RoadMap& map) {
   for (int i = 0; i < static_cast<int>(map.lanes.size()); ++i) {
     for (int succ : map.lanes[i].successors) map.lanes[succ].predecessors.push_back(i);
   }
+}
+
+bool ParkedIn(const ParkingSlot& slot, const VehicleParams& vehicle, const Pose2& pose) {
+  if (std::abs(WrapAngle(pose.yaw_rad - slot.pose.yaw_rad)) > kParkedHeadingToleranceRad) return false;
+  for (const Vec2& corner : FootprintCorners(vehicle, pose)) {
+    if (!InSlot(slot, corner)) return false;
+  }
+  return true;
+}
+
+std::vector<Obstacle> ParkedCars(const RoadMap& map) {
+  const ItemSize size = DefaultItemSize(ObstacleKind::kParkedCar);
+  std::vector<Obstacle> cars;
+  for (const ParkingLot& lot : map.parking_lots) {
+    for (std::size_t k = 0; k < lot.slots.size(); ++k) {
+      if (!lot.slots[k].occupied) continue;
+      Obstacle car;
+      car.id = lot.source_id + "_slot_" + std::to_string(k);
+      car.kind = ObstacleKind::kParkedCar;
+      car.pose = lot.slots[k].pose;
+      car.length_m = size.length_m;
+      car.width_m = size.width_m;
+      car.height_m = size.height_m;
+      cars.push_back(std::move(car));
+    }
+  }
+  return cars;
 }
 
 }  // namespace autopath::map

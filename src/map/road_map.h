@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/geometry.h"
+#include "common/obstacle.h"
 #include "common/vehicle_params.h"
 #include "scenario/scenario.h"
 
@@ -80,9 +81,10 @@ struct ParkingSlot {
   bool occupied = false;
 };
 
-// The rear-axle pose of `vehicle` parked nose in, its footprint centred in `slot`.
-inline Pose2 ParkedPose(const ParkingSlot& slot, const VehicleParams& vehicle) {
-  const Vec2 p = slot.pose.Transform(-vehicle.rear_axle_to_centre_m(), 0.0);
+// The rear-axle pose of `vehicle` parked nose in, aligned with `slot`, its footprint centred along the
+// slot and `left_m` to the left of the slot's centre line (looking into the slot).
+inline Pose2 ParkedPose(const ParkingSlot& slot, const VehicleParams& vehicle, double left_m = 0.0) {
+  const Vec2 p = slot.pose.Transform(-vehicle.rear_axle_to_centre_m(), left_m);
   return {p.x(), p.y(), slot.pose.yaw_rad};
 }
 
@@ -92,6 +94,20 @@ inline bool InSlot(const ParkingSlot& slot, const Vec2& p) {
   const Vec2 h = slot.pose.heading();
   return std::abs(d.dot(h)) <= 0.5 * slot.length_m && std::abs(h.x() * d.y() - h.y() * d.x()) <= 0.5 * slot.width_m;
 }
+
+// A parking goal (scenario::Goal::parking_slot) is reached only with the car parked in its slot:
+// the footprint (common/footprint.h) inside the slot's lines and the heading within
+// kParkedHeadingToleranceRad of the slot's, nose in (the runner adds this to the goal's own test).
+// Choice where the paper is silent: 5 degrees. What a driver checks is that the car is inside its
+// lines with room to open the doors beside its neighbours; a Bolt centred in a 2.7 m slot at 5 degrees
+// still keeps 0.28 m to each line at its corners (0.7 m to a 1.85 m neighbour's body, a door's opening
+// to step out), and a car parked a few degrees askew is not one a driver straightens up. Tighter
+// would judge the corridor MPC rather than the parking: it ends the in-car course's turn-in 3 to 4
+// degrees askew (corridor/corridor.h, the park band).
+constexpr double kParkedHeadingToleranceRad = 5.0 * M_PI / 180.0;
+
+// Whether `vehicle` at rear-axle pose `pose` is parked in `slot` (see above).
+bool ParkedIn(const ParkingSlot& slot, const VehicleParams& vehicle, const Pose2& pose);
 
 struct ParkingLot {
   std::string source_id;
@@ -163,5 +179,11 @@ void HeadingsAndCurvatures(const std::vector<Vec2>& points, double spacing_m, st
 
 // Fills predecessors from successors (each lane's successors must be set).
 void LinkPredecessors(RoadMap& map);
+
+// The parked cars of the map's occupied slots (issue 16, item 0): one parked_car box of the default
+// size (4.5 x 1.85 m, common/moving_obstacle.h) per occupied slot, centred in it and aligned with it,
+// with the id "<lot source_id>_slot_<index>". The world adds them to a scenario's obstacles
+// (sim/world.h), so the MuJoCo scene, perception, the collision checks and the video all hold them.
+std::vector<Obstacle> ParkedCars(const RoadMap& map);
 
 }  // namespace autopath::map

@@ -517,8 +517,11 @@ std::string HybridPlanner::NoPathMessage(const PlanState& st, const std::string&
                 " connections crosses a line the map does not let a car cross or leaves the road; " +
                 NearestNodeNote(graph_, *index_, st.start);
   } else if (!ReachesDestination(graph_, tree_, joined)) {
-    diagnosis = "the destination is not reachable in the lane graph from the start, obstacles aside (the start joins " +
-                std::to_string(joined.size()) + " nodes)";
+    diagnosis = OnEdgeNote(graph_, tree_, st.start, checker_->obstacles(), st.blockers);
+    if (diagnosis.empty()) {
+      diagnosis = "the destination is not reachable in the lane graph from the start, obstacles aside (the start joins " +
+                  std::to_string(joined.size()) + " nodes)";
+    }
   } else {
     diagnosis = BlockedNote(checker_->obstacles(), st.blockers);
   }

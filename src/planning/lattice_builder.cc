@@ -1,6 +1,7 @@
 #include "planning/lattice_builder.h"
 
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <utility>
@@ -12,6 +13,7 @@ namespace autopath::planning {
 namespace {
 
 using map::Lane;
+using map::MapPoint;
 using map::RoadMap;
 
 // Index (in the lane) of the point of `lane` nearest to `p`, searching forward from `hint`.
@@ -67,6 +69,20 @@ bool CanCrossTowards(const RoadMap& map, int lane, bool left) {
   return false;
 }
 
+// How far left of `slot`'s centre line (looking into it) its parked pose lies: `offset_m` towards the
+// side a car arrives from, against the heading of the map point nearest the slot (see the header).
+double ParkedLeftOffset(const RoadMap& map, const map::ParkingSlot& slot, double offset_m) {
+  const MapPoint* nearest = nullptr;
+  double best = std::numeric_limits<double>::infinity();
+  for (const MapPoint& p : map.points) {
+    const double d = (p.pose.position() - slot.pose.position()).squaredNorm();
+    if (d < best) best = d, nearest = &p;
+  }
+  if (nearest == nullptr) return 0.0;
+  const Vec2 left(-std::sin(slot.pose.yaw_rad), std::cos(slot.pose.yaw_rad));
+  return left.dot(nearest->pose.heading()) > 0.0 ? -offset_m : offset_m;
+}
+
 // The park node of every free slot and the park edges into it (see the header).
 void AddParkEdges(const RoadMap& map, const VehicleParams& vehicle, const LatticeConfig& config, LatticeGraph& g) {
   for (int lot = 0; lot < static_cast<int>(map.parking_lots.size()); ++lot) {
@@ -75,7 +91,7 @@ void AddParkEdges(const RoadMap& map, const VehicleParams& vehicle, const Lattic
       const map::ParkingSlot& slot = parking.slots[si];
       if (slot.occupied) continue;
       LatticeNode node;
-      node.pose = map::ParkedPose(slot, vehicle);
+      node.pose = map::ParkedPose(slot, vehicle, ParkedLeftOffset(map, slot, config.park_offset_m));
       node.parking_lot = lot;
       node.parking_slot = si;
       const int target = g.AddNode(node);
@@ -88,21 +104,38 @@ void AddParkEdges(const RoadMap& map, const VehicleParams& vehicle, const Lattic
           for (int k = 0; k < lane.num_points; ++k) {
             const int from = lane.first_point + k;
             const Pose2& start = map.points[from].pose;
+            const bool turns_left = WrapAngle(node.pose.yaw_rad - start.yaw_rad) > 0.0;
+            // The swing away from the lot: `park_swing_m` across, `park_swing_length_m` ahead.
+            DrivableCurve swing;
+            Pose2 turn_from = start;
+            if (config.park_swing_m > 0.0) {
+              const int ahead = PointAhead(map, li, k, config.park_swing_length_m);
+              if (ahead < 0) continue;
+              const Pose2& along = map.points[ahead].pose;
+              const Vec2 p = along.Transform(0.0, turns_left ? -config.park_swing_m : config.park_swing_m);
+              turn_from = {p.x(), p.y(), along.yaw_rad};
+              swing = HermiteCurve(start, turn_from, config.curve_step_m);
+              if (swing.max_abs_curvature_1pm > 1.0 / MinTurnRadius(vehicle, config)) continue;
+            }
             // The quarter turn spans about 2 radii; farther points cannot lead into this slot.
-            if ((node.pose.position() - start.position()).norm() > 4.0 * radius + slot.length_m) continue;
-            std::optional<TurnIn> turn = TurnInCurve(start, node.pose, radius, config.park_transition_share, step,
+            if ((node.pose.position() - turn_from.position()).norm() > 4.0 * radius + slot.length_m) continue;
+            std::optional<TurnIn> turn = TurnInCurve(turn_from, node.pose, radius, config.park_transition_share, step,
                                                      config.park_min_straight_m, config.curve_step_m);
             if (!turn) continue;
-            if (!CanCrossTowards(map, li, WrapAngle(node.pose.yaw_rad - start.yaw_rad) > 0.0)) break;
+            if (!CanCrossTowards(map, li, turns_left)) break;
             LatticeEdge e;
             e.from = from;
             e.to = target;
             e.kind = EdgeKind::kPark;
             e.parking_lot = lot;
             e.parking_slot = si;
-            e.length_m = e.cost = turn->curve.length_m;
-            e.poses = std::move(turn->curve.poses);
-            e.curvature_1pm = std::move(turn->curve.curvature_1pm);
+            e.length_m = e.cost = swing.length_m + turn->curve.length_m;
+            if (!swing.poses.empty()) {   // the swing, then the turn from its last pose on
+              e.poses.assign(swing.poses.begin(), swing.poses.end() - 1);
+              e.curvature_1pm.assign(swing.curvature_1pm.begin(), swing.curvature_1pm.end() - 1);
+            }
+            e.poses.insert(e.poses.end(), turn->curve.poses.begin(), turn->curve.poses.end());
+            e.curvature_1pm.insert(e.curvature_1pm.end(), turn->curve.curvature_1pm.begin(), turn->curve.curvature_1pm.end());
             for (const Pose2& p : e.poses) e.lanes.push_back(map::InSlot(slot, p.position()) ? -1 : li);
             g.AddEdge(std::move(e));
             break;   // the lead is shorter than a step: no later point of this lane fits this radius
@@ -129,6 +162,9 @@ bool LatticeConfig::IsValid(std::string* error) const {
     if (!InRange(error, "LatticeConfig", "park_radius_margins", m, Range::Closed(1.0, 10.0))) return false;
   }
   return InRange(error, "LatticeConfig", "park_transition_share", park_transition_share, Range::Closed(0.0, 0.5)) &&
+         InRange(error, "LatticeConfig", "park_offset_m", park_offset_m, Range::Closed(0.0, 1.0)) &&
+         InRange(error, "LatticeConfig", "park_swing_m", park_swing_m, Range::Closed(0.0, 3.0)) &&
+         InRange(error, "LatticeConfig", "park_swing_length_m", park_swing_length_m, Range::Closed(1.0, 50.0)) &&
          InRange(error, "LatticeConfig", "park_min_straight_m", park_min_straight_m, Range::OpenClosed(0.0, 20.0));
 }
 

@@ -202,11 +202,13 @@ std::vector<int> EdgeRefsTo(const LatticeGraph& graph, const std::vector<int>& p
   return refs;
 }
 
-std::string LatticePlanner::NoPathMessage(const std::vector<Connection>& connections,
+std::string LatticePlanner::NoPathMessage(const Pose2& start, const std::vector<Connection>& connections,
                                           const std::vector<int>& blockers) const {
   std::vector<int> joined;
   for (const Connection& c : connections) joined.push_back(c.node);
   if (!ReachesDestination(*graph_, tree_, joined)) {
+    const std::string on_edge = OnEdgeNote(*graph_, tree_, start, checker_->obstacles(), blockers);
+    if (!on_edge.empty()) return "no collision-free path on the lattice: " + on_edge;
     return "the destination is not reachable in the lane graph from the start, obstacles aside (the start joins " +
            std::to_string(joined.size()) + " lattice nodes)";
   }
@@ -282,7 +284,7 @@ PlanResult LatticePlanner::DoPlan(const Pose2& start, const TerminationCondition
       if (h < kInf) queue.push({g[v] + out.cost + h, -(g[v] + out.cost), e});
     }
   }
-  if (best_node < 0) return finish(PlanStatus::kNoPath, NoPathMessage(connections, blockers));
+  if (best_node < 0) return finish(PlanStatus::kNoPath, NoPathMessage(start, connections, blockers));
   for (int ref : EdgeRefsTo(*graph_, parent, best_node)) AppendEdgeToPath(edge_of(ref), &result);
   result.length_m = result.path.back().s_m;
   result.cost = best;

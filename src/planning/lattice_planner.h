@@ -93,7 +93,7 @@ class LatticePlanner final : public Planner {
   };
   std::vector<Connection> ConnectStart(const Pose2& start) const;
   // Why no path was found: the destination not reachable from the connections, or blocked.
-  std::string NoPathMessage(const std::vector<Connection>& connections, const std::vector<int>& blockers) const;
+  std::string NoPathMessage(const Pose2& start, const std::vector<Connection>& connections, const std::vector<int>& blockers) const;
 
   const LatticeGraph* graph_;
   const map::MapIndex* index_;

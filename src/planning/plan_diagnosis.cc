@@ -42,6 +42,24 @@ bool ReachesDestination(const LatticeGraph& graph, const ReverseTree& tree, cons
   return false;
 }
 
+bool OnEdgeToDestination(const LatticeGraph& graph, const ReverseTree& tree, const Pose2& start) {
+  for (int e = 0; e < graph.num_edges(); ++e) {
+    const LatticeEdge& edge = graph.edge(e);
+    const bool passes = std::any_of(edge.poses.begin(), edge.poses.end(), [&](const Pose2& p) {
+      return (p.position() - start.position()).norm() <= 0.5 && std::abs(WrapAngle(p.yaw_rad - start.yaw_rad)) <= 0.3;
+    });
+    if (passes && ReachesDestination(graph, tree, {edge.to})) return true;
+  }
+  return false;
+}
+
+std::string OnEdgeNote(const LatticeGraph& graph, const ReverseTree& tree, const Pose2& start,
+                       const std::vector<Obstacle>& obstacles, const std::vector<int>& blockers) {
+  if (!OnEdgeToDestination(graph, tree, start)) return "";
+  return "the start lies part way along a lattice edge into the destination, which a plan cannot join part way; "
+         "the way in was " + BlockedNote(obstacles, blockers);
+}
+
 std::string BlockedNote(const std::vector<Obstacle>& obstacles, const std::vector<int>& blockers) {
   std::vector<std::string> ids;
   for (int hit : blockers) {

@@ -20,7 +20,28 @@ std::vector<Region> RoadSurface(const map::RoadMap& map) {
     region.z_m = kAsphaltZ_m;
     regions.push_back(std::move(region));
   }
+  for (const map::ParkingLot& lot : map.parking_lots) {
+    if (lot.outline.size() < 3) continue;
+    Region region;
+    region.vertices_m = lot.outline;
+    region.fill = kAsphalt;
+    region.z_m = kAsphaltZ_m;
+    regions.push_back(std::move(region));
+  }
   return regions;
+}
+
+std::vector<Polyline> SlotLines(const map::RoadMap& map) {
+  std::vector<Polyline> lines;
+  for (const map::ParkingLot& lot : map.parking_lots) {
+    for (const map::ParkingSlot& slot : lot.slots) {
+      const double l = 0.5 * slot.length_m, w = 0.5 * slot.width_m;
+      lines.push_back(LaneLine({slot.pose.Transform(-l, w), slot.pose.Transform(l, w), slot.pose.Transform(l, -w),
+                                slot.pose.Transform(-l, -w)},
+                               LineStyle::kSolid, palette::kLaneWhite));
+    }
+  }
+  return lines;
 }
 
 std::vector<Polyline> LaneMarkings(const map::RoadMap& map) {

@@ -185,6 +185,7 @@ VideoRecorder::VideoRecorder(const plant::Plant& plant, const std::vector<Obstac
   m.renderer = std::make_unique<Renderer>(m.model, m.options.render);
   m.road.regions = RoadSurface(map);
   m.road.polylines = LaneMarkings(map);
+  for (Polyline& line : SlotLines(map)) m.road.polylines.push_back(std::move(line));
   m.snapshot_taken.assign(options.snapshots.size(), false);
   for (const Snapshot& s : options.snapshots) OutputFile check(s.path, "--snapshot");  // the folder exists
   if (!options.video_path.empty()) {

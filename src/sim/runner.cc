@@ -363,7 +363,8 @@ RunResult RunClosedLoop(const RunSetup& setup, plant::Plant& plant, control::Con
     }
     TickRecord rec = loop.Sense(t);
     const plant::Measurement& m = rec.measurement;
-    const bool reached = scenario::GoalReached(sc.goal, m.pose, m.speed_mps, t, setup.vehicle.rear_axle_to_centre_m());
+    const bool reached = scenario::GoalReached(sc.goal, m.pose, m.speed_mps, t, setup.vehicle.rear_axle_to_centre_m()) &&
+                         (!sc.goal.parking_slot || map::ParkedIn(setup.map->parking_lots.front().slots[*sc.goal.parking_slot], setup.vehicle, m.pose));
     const bool out_of_time = t >= sc.time_limit_s;
     const control::TickOutput out = loop.Decide(t, rec);
 

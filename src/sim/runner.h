@@ -10,7 +10,8 @@
 // they agree. The run ends, stopped, with the stop's first reason once the car has stood still under
 // the stop for `stop_hold_s`. A plant fault ends the run at once (the plant has stopped commanding). The run also ends when the goal is
 // reached (scenario::GoalReached: position, heading and speed within the scenario's tolerances, or a
-// CommonRoad goal region's conditions) or the time limit passes.
+// CommonRoad goal region's conditions; a parking goal also needs the car parked in its slot,
+// map::ParkedIn: the body inside the slot's lines, the heading within 5 degrees) or the time limit passes.
 // Time does not stand still while the stack computes (issue 12, item 1): on a simulated plant the
 // command computed from the measurement at t is applied at t + its latency (RunSetup::command_latency),
 // the previous command acting until then; on a real-time plant it is applied when the tick returns.

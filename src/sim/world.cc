@@ -56,6 +56,11 @@ std::vector<TrafficLight> JoinTrafficLights(const scenario::Scenario& scenario, 
 
 }  // namespace
 
+scenario::Scenario WithParkedCars(scenario::Scenario scenario, const map::RoadMap& map) {
+  for (Obstacle& car : map::ParkedCars(map)) scenario.obstacles.push_back(std::move(car));
+  return scenario;
+}
+
 collision::CollisionChecker GroundTruthCollision(const scenario::Scenario& scenario, const VehicleParams& vehicle) {
   collision::CollisionConfig config;
   config.safety_margin_m = 0.0;
@@ -65,9 +70,9 @@ collision::CollisionChecker GroundTruthCollision(const scenario::Scenario& scena
 }
 
 World::World(scenario::Scenario scenario, const VehicleParams& vehicle)
-    : scenario_(std::move(scenario)),
+    : map_(BuildMap(scenario)),
+      scenario_(WithParkedCars(std::move(scenario), map_)),
       vehicle_(vehicle),
-      map_(BuildMap(scenario_)),
       truth_(GroundTruthCollision(scenario_, vehicle)),
       drivable_(map_),
       traffic_lights_(JoinTrafficLights(scenario_, map_)) {}

@@ -23,12 +23,19 @@ namespace autopath::sim {
 // Throws InputError for a map file that cannot be read or parsed.
 map::RoadMap BuildMap(const scenario::Scenario& scenario);
 
+// `scenario` with the parked cars of `map`'s occupied parking slots (map::ParkedCars) after its own
+// obstacles: the obstacles every part of a run sees (World below; the planner study).
+scenario::Scenario WithParkedCars(scenario::Scenario scenario, const map::RoadMap& map);
+
 // A collision model of the car against all of the scenario's obstacles, with no safety margin: what
 // the car really touches.
 collision::CollisionChecker GroundTruthCollision(const scenario::Scenario& scenario, const VehicleParams& vehicle);
 
 // A scenario with its map and ground-truth collision model, ready to run: what every caller of the
-// runner (the program, the tests, the benchmarks) builds the same way.
+// runner (the program, the tests, the benchmarks) builds the same way. Its scenario holds the parked
+// cars of the map's occupied parking slots (map::ParkedCars) after the scenario's own obstacles, so
+// they are obstacles of every part of a run (the plant's scene, perception, the clearance and contact
+// checks, the video) the same way as the scenario's own parked_car items.
 class World {
  public:
   // Throws InputError for a map file that cannot be read or parsed, and for a scenario traffic light
@@ -54,9 +61,9 @@ class World {
   RunSetup Setup(const control::ControllerConfig& stack, const plant::Plant* plant = nullptr) const;
 
  private:
+  map::RoadMap map_;             // first: the scenario's parked cars come from it
   scenario::Scenario scenario_;
   VehicleParams vehicle_;
-  map::RoadMap map_;
   collision::CollisionChecker truth_;
   map::DrivableArea drivable_;
   std::vector<TrafficLight> traffic_lights_;

@@ -43,8 +43,8 @@ PlannerRun RecordOf(const PlannerWorld& w, planning::PlannerKind kind, std::uint
 
 std::unique_ptr<PlannerWorld> MakePlannerWorld(const scenario::Scenario& scenario) {
   auto w = std::make_unique<PlannerWorld>();
-  w->scenario = scenario;
-  w->map = sim::BuildMap(w->scenario);
+  w->map = sim::BuildMap(scenario);
+  w->scenario = sim::WithParkedCars(scenario, w->map);
   w->index = std::make_unique<map::MapIndex>(w->map);
   w->checker = std::make_unique<collision::CollisionChecker>(w->vehicle, collision::CollisionConfig{});
   w->checker->SetObstacles(w->scenario.obstacles);

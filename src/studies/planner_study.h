@@ -46,7 +46,8 @@ struct PlannerWorld {
   double lattice_build_ms = 0.0;
 };
 
-// Builds the map, its index, the collision model with the obstacles, and the lattice (timed).
+// Builds the map, its index, the collision model with the obstacles (the scenario's, then the parked
+// cars of its map: sim::WithParkedCars), and the lattice (timed).
 std::unique_ptr<PlannerWorld> MakePlannerWorld(const scenario::Scenario& scenario);
 
 // One run in the form issue 4 set for every planner of the bench.

@@ -227,7 +227,8 @@ TEST_F(ParkingCorridorTest, SlotLinesBoundTheParkedCar) {
   std::string message;
   ASSERT_TRUE(corridor_.SetPath(path_, {}, &message)) << message;
   // Slot lines: the target's and its neighbours' (slots 2 to 4), each line once: x = 65.4, 68.1,
-  // 70.8 and 73.5.
+  // 70.8 and 73.5; and the park band, 0.2 m beside the parked footprint (0.15 m towards slot 2 from
+  // the slot's centre line x = 69.45): x = 68.215 and 70.385.
   std::set<long> line_x;
   int slot_points = 0;
   for (const BoundaryPoint& p : corridor_.points()) {
@@ -241,9 +242,9 @@ TEST_F(ParkingCorridorTest, SlotLinesBoundTheParkedCar) {
     line_x.insert(std::lround(p.position.x() * 10.0));
     EXPECT_EQ(p.side, p.position.x() > 69.45 ? Side::kLeft : Side::kRight);   // heading -y: +x is left
   }
-  EXPECT_EQ(line_x, (std::set<long>{654, 681, 708, 735}));
-  EXPECT_LE(slot_points, 4 * 12);
-  // Parked: the half-planes pass through slot 3's own lines on both sides, 0.465 m from the car.
+  EXPECT_EQ(line_x, (std::set<long>{654, 681, 682, 704, 708, 735}));
+  EXPECT_LE(slot_points, 6 * 12);
+  // Parked: the half-planes pass through the band's lines on both sides, park_band_m from the car.
   const Pose2 parked = Centre(path_.back().pose);
   const CorridorStep step = corridor_.Linearize({parked}, Car(), 0.35).front();
   ASSERT_TRUE(step.left.active && step.right.active);
@@ -251,11 +252,21 @@ TEST_F(ParkingCorridorTest, SlotLinesBoundTheParkedCar) {
   const BoundaryPoint& right = corridor_.points()[step.right.point];
   EXPECT_EQ(left.source, BoundaryPoint::Source::kSlotLine);
   EXPECT_EQ(right.source, BoundaryPoint::Source::kSlotLine);
-  EXPECT_NEAR(left.position.x(), 70.8, 1e-9);
-  EXPECT_NEAR(right.position.x(), 68.1, 1e-9);
+  const double band = CorridorConfig{}.park_band_m;
+  EXPECT_NEAR(left.position.x(), parked.x_m + 0.5 * vehicle_.width_m + band, 1e-9);
+  EXPECT_NEAR(right.position.x(), parked.x_m - 0.5 * vehicle_.width_m - band, 1e-9);
   EXPECT_NEAR(step.left.alpha, 1.0, 1e-9);
-  EXPECT_NEAR(FootprintExcess(step.left, parked, Car()), 0.35 - (1.35 - 0.5 * vehicle_.width_m), 1e-9);
-  EXPECT_NEAR(FootprintExcess(step.right, parked, Car()), 0.35 - (1.35 - 0.5 * vehicle_.width_m), 1e-9);
+  EXPECT_NEAR(FootprintExcess(step.left, parked, Car()), 0.35 - band, 1e-9);
+  EXPECT_NEAR(FootprintExcess(step.right, parked, Car()), 0.35 - band, 1e-9);
+  // Without the band, slot 3's own lines bound it: 0.465 m less and more the 0.15 m offset.
+  CorridorConfig no_band;
+  no_band.park_band_m = 0.0;
+  Corridor lines_only(map_, index_, no_band, CarShape{Car(), vehicle_.rear_axle_to_centre_m()});
+  ASSERT_TRUE(lines_only.SetPath(path_, {}, &message)) << message;
+  const CorridorStep by_lines = lines_only.Linearize({parked}, Car(), 0.35).front();
+  EXPECT_NEAR(lines_only.points()[by_lines.left.point].position.x(), 70.8, 1e-9);
+  EXPECT_NEAR(lines_only.points()[by_lines.right.point].position.x(), 68.1, 1e-9);
+  EXPECT_NEAR(FootprintExcess(by_lines.right, parked, Car()), 0.35 - (1.35 - 0.5 * vehicle_.width_m - 0.15), 1e-9);
   // A car 0.5 m to the left in the slot is outside the left line's half-plane.
   const Pose2 shifted{parked.x_m + 0.5, parked.y_m, parked.yaw_rad};
   EXPECT_GT(FootprintExcess(corridor_.Linearize({shifted}, Car(), 0.35).front().left, shifted, Car()), 0.0);
@@ -280,11 +291,12 @@ TEST_F(ParkingCorridorTest, TheManoeuvreCrossesTheLotSideRoadEdgeAndItsSlotsEntr
   EXPECT_FALSE(edge_at_slot3);        // ... but not across the slot's entrance
   EXPECT_TRUE(deep_left_line);        // the slot's line holds deep in the slot
   EXPECT_FALSE(left_line_entrance);   // ... but the outer front corner sweeps over its entrance end
-  // The plan itself satisfies every half-plane at the MPC's inset (margin + buffer): the corridor does
-  // not shut the manoeuvre it was built about.
+  // The plan itself satisfies every half-plane at the MPC's hard margin (mpc.margin_m, 0.05 m): the
+  // corridor does not shut the manoeuvre it was built about. (Its soft buffer, 0.3 m more, it enters
+  // on purpose: the swing takes the body to 0.27 m from the far road edge, and the park band is 0.2 m.)
   std::vector<Pose2> centres;
   for (const planning::PathPoint& p : path_) centres.push_back(Centre(p.pose));
-  const std::vector<CorridorStep> steps = corridor_.Linearize(centres, Car(), 0.35);
+  const std::vector<CorridorStep> steps = corridor_.Linearize(centres, Car(), 0.05);
   for (std::size_t k = 0; k < steps.size(); ++k) {
     EXPECT_LE(FootprintExcess(steps[k].left, centres[k], Car()), 0.0) << k;
     EXPECT_LE(FootprintExcess(steps[k].right, centres[k], Car()), 0.0) << k;

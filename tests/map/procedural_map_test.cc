@@ -112,17 +112,22 @@ TEST(ProceduralMap, ArcLanesHaveTheirOwnRadius) {
   }
 }
 
-TEST(ProceduralMap, ParkingSlotsBesideTheRightEdge) {
+// Four slots on the right from s = 40 m, slots 1 and 3 occupied.
+scenario::RoadSpec WithParking(double slot_width_m, double slot_length_m) {
   scenario::RoadSpec spec = TwoLaneStraight(100.0);
   scenario::ParkingArea parking;
   parking.side = scenario::ParkingArea::Side::kRight;
   parking.start_s_m = 40.0;
-  parking.slot_width_m = 2.5;
-  parking.slot_length_m = 5.0;
+  parking.slot_width_m = slot_width_m;
+  parking.slot_length_m = slot_length_m;
   parking.num_slots = 4;
   parking.occupied_slots = {1, 3};
   spec.parking = parking;
-  const RoadMap map = BuildProceduralMap(spec);
+  return spec;
+}
+
+TEST(ProceduralMap, ParkingSlotsBesideTheRightEdge) {
+  const RoadMap map = BuildProceduralMap(WithParking(2.5, 5.0));
   ASSERT_EQ(map.parking_lots.size(), 1u);
   const ParkingLot& lot = map.parking_lots[0];
   ASSERT_EQ(lot.slots.size(), 4u);
@@ -141,6 +146,39 @@ TEST(ProceduralMap, ParkingSlotsBesideTheRightEdge) {
     area2 += a.x() * b.y() - a.y() * b.x();
   }
   EXPECT_NEAR(0.5 * area2, 50.0, 1e-9);
+}
+
+// Issue 16, item 0: each occupied slot holds a parked car, and a car is parked only inside the lines.
+TEST(ProceduralMap, OccupiedSlotsHoldParkedCarsAndParkedInTestsTheLinesAndTheHeading) {
+  const RoadMap map = BuildProceduralMap(WithParking(2.7, 5.5));
+  const std::vector<Obstacle> cars = ParkedCars(map);
+  ASSERT_EQ(cars.size(), 2u);
+  const std::vector<ParkingSlot>& slots = map.parking_lots[0].slots;
+  for (int i = 0; i < 2; ++i) {
+    const int k = i == 0 ? 1 : 3;
+    EXPECT_EQ(cars[i].id, "parking_slot_" + std::to_string(k));
+    EXPECT_EQ(cars[i].kind, ObstacleKind::kParkedCar);
+    EXPECT_NEAR((cars[i].pose.position() - slots[k].pose.position()).norm(), 0.0, 1e-12);
+    EXPECT_DOUBLE_EQ(cars[i].pose.yaw_rad, slots[k].pose.yaw_rad);
+    EXPECT_DOUBLE_EQ(cars[i].length_m, 4.5);
+    EXPECT_DOUBLE_EQ(cars[i].width_m, 1.85);
+  }
+  EXPECT_TRUE(ParkedCars(BuildProceduralMap(TwoLaneStraight(100.0))).empty());
+
+  const VehicleParams v;
+  const ParkingSlot& slot = slots[0];
+  const Pose2 centred = ParkedPose(slot, v);
+  EXPECT_TRUE(ParkedIn(slot, v, centred));
+  // 0.46 m from each side line (2.7 m less 1.77 m, halved): 0.4 m across is in, 0.5 m is over a line.
+  EXPECT_TRUE(ParkedIn(slot, v, ParkedPose(slot, v, 0.4)));
+  EXPECT_FALSE(ParkedIn(slot, v, ParkedPose(slot, v, -0.5)));
+  // 0.7 m short of the slot's middle (it has 0.6 m to spare): the rear sticks out into the road.
+  const Vec2 short_of = centred.position() - 0.7 * slot.pose.heading();
+  EXPECT_FALSE(ParkedIn(slot, v, {short_of.x(), short_of.y(), slot.pose.yaw_rad}));
+  // The heading within 3 degrees, either way.
+  EXPECT_TRUE(ParkedIn(slot, v, {centred.x_m, centred.y_m, slot.pose.yaw_rad + 0.9 * kParkedHeadingToleranceRad}));
+  EXPECT_FALSE(ParkedIn(slot, v, {centred.x_m, centred.y_m, slot.pose.yaw_rad - 1.1 * kParkedHeadingToleranceRad}));
+  EXPECT_FALSE(ParkedIn(slot, v, {centred.x_m, centred.y_m, slot.pose.yaw_rad + M_PI}));   // nose out
 }
 
 TEST(ProceduralMap, InconsistentSpecIsAnInputErrorNamingTheKey) {

@@ -3,7 +3,9 @@
 // scenarios/in_car_course.yaml.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "../support/obstacles.h"
@@ -126,6 +128,63 @@ TEST(ParkEdges, LeadIntoTheFreeSlotOnlyAndHoldTheSteeringLimit) {
   EXPECT_TRUE(ParkEdges(BuildLattice(map::BuildProceduralMap(other), vehicle, config)).empty());
 }
 
+// The closest any park edge of `config` into the course's slot 3 comes to the parked cars of slots 2
+// and 4, with its poses interpolated every 0.1 m or less, the footprint exact.
+double ClosestToParkedCars(const map::RoadMap& map, const LatticeConfig& config) {
+  const VehicleParams vehicle;
+  collision::CollisionConfig exact;
+  exact.safety_margin_m = 0.0;
+  collision::CollisionChecker cars(vehicle, exact);
+  cars.SetObstacles(map::ParkedCars(map));
+  const LatticeGraph g = BuildLattice(map, vehicle, config);
+  double closest = std::numeric_limits<double>::infinity();
+  const std::vector<int> park = ParkEdges(g);
+  EXPECT_FALSE(park.empty());
+  for (int e : park) {
+    const std::vector<Pose2>& poses = g.edge(e).poses;
+    for (std::size_t i = 1; i < poses.size(); ++i) {
+      const int n = static_cast<int>(std::ceil((poses[i].position() - poses[i - 1].position()).norm() / 0.1));
+      for (int k = 0; k <= n; ++k) {
+        const double f = static_cast<double>(k) / n;
+        const Vec2 p = (1.0 - f) * poses[i - 1].position() + f * poses[i].position();
+        const double yaw = poses[i - 1].yaw_rad + f * WrapAngle(poses[i].yaw_rad - poses[i - 1].yaw_rad);
+        closest = std::min(closest, cars.Distance({p.x(), p.y(), yaw}).distance_m);
+      }
+    }
+  }
+  return closest;
+}
+
+// Issue 16, item 0: the park edges pass between the parked cars of slots 2 and 4. A plain quarter turn
+// that ends centred in the slot grazes the car ahead with its outer front corner; the swing away from
+// the lot first and the parked pose 0.15 m towards the car passed (LatticeConfig::park_swing_m,
+// park_offset_m) each give room, together 0.2 m, and the body still parks inside the lines.
+TEST(ParkEdges, PassBetweenTheParkedCarsEitherSide) {
+  const scenario::Scenario s = Course();
+  const map::RoadMap map = map::BuildProceduralMap(*s.road);
+  ASSERT_EQ(map::ParkedCars(map).size(), 5u);
+  const LatticeConfig config;
+  EXPECT_GT(ClosestToParkedCars(map, config), 0.18);
+  LatticeConfig plain;
+  plain.park_offset_m = 0.0;
+  plain.park_swing_m = 0.0;
+  EXPECT_LT(ClosestToParkedCars(map, plain), 0.0);
+  LatticeConfig swing_only = plain;
+  swing_only.park_swing_m = config.park_swing_m;
+  EXPECT_GT(ClosestToParkedCars(map, swing_only), 0.03);
+  EXPECT_LT(ClosestToParkedCars(map, swing_only), ClosestToParkedCars(map, config));
+
+  const LatticeGraph g = BuildLattice(map, VehicleParams{}, config);
+  const map::ParkingSlot& slot = map.parking_lots[0].slots[3];
+  const Pose2& parked = g.node(g.num_nodes() - 1).pose;
+  EXPECT_TRUE(map::ParkedIn(slot, VehicleParams{}, parked));
+  // 0.15 m back along the road from the slot's centre line (towards slot 2, the slot passed).
+  const Vec2 across = parked.position() - map::ParkedPose(slot, VehicleParams{}).position();
+  EXPECT_NEAR(across.norm(), config.park_offset_m, 1e-9);
+  EXPECT_LT((parked.position() - map.parking_lots[0].slots[2].pose.position()).norm(),
+            (map::ParkedPose(slot, VehicleParams{}).position() - map.parking_lots[0].slots[2].pose.position()).norm());
+}
+
 TEST(ParkEdges, ConfigRangesAreChecked) {
   LatticeConfig c;
   std::string error;
@@ -140,6 +199,18 @@ TEST(ParkEdges, ConfigRangesAreChecked) {
   c.park_min_straight_m = 0.0;
   EXPECT_FALSE(c.IsValid(&error));
   EXPECT_NE(error.find("park_min_straight_m"), std::string::npos) << error;
+  c = {};
+  c.park_offset_m = -0.1;
+  EXPECT_FALSE(c.IsValid(&error));
+  EXPECT_NE(error.find("park_offset_m"), std::string::npos) << error;
+  c = {};
+  c.park_swing_m = -0.1;
+  EXPECT_FALSE(c.IsValid(&error));
+  EXPECT_NE(error.find("park_swing_m"), std::string::npos) << error;
+  c = {};
+  c.park_swing_length_m = 0.5;
+  EXPECT_FALSE(c.IsValid(&error));
+  EXPECT_NE(error.find("park_swing_length_m"), std::string::npos) << error;
 }
 
 // The course's map and lattice with a planner's collaborators.
@@ -182,6 +253,50 @@ TEST(ParkPlanning, TheLatticeParksInSlot3FromTheLaneBeforeTheLot) {
   const PlanResult blocked = planner.Plan(start, {1.0});
   EXPECT_EQ(blocked.status, PlanStatus::kNoPath) << blocked.message;
   EXPECT_GE(blocked.edges_in_collision, 1);
+}
+
+// Issue 16, item 0: with the plain turn-in (no swing, centred) the parked car of slot 4 blocks both park
+// edges. Each planner says so; and where the stack's stop leaves the car, part way along a park edge
+// (past every node a plan can join), the diagnosis is still the blocked way in, not "not reachable in
+// the lane graph" (which it said before: the edge the car stands on was not counted).
+TEST(ParkPlanning, ParkEdgesBlockedByAParkedCarSayWhichCar) {
+  CourseSetup c;
+  c.lattice.park_offset_m = 0.0;
+  c.lattice.park_swing_m = 0.0;
+  c.graph = BuildLattice(c.map, c.vehicle, c.lattice);
+  c.checker.SetObstacles(map::ParkedCars(c.map));
+  const std::vector<int> park = ParkEdges(c.graph);
+  ASSERT_FALSE(park.empty());
+  const LatticeEdge& edge = c.graph.edge(park.front());
+  const Pose2 on_edge = edge.poses[2];   // 2 m along the edge, before the blocked part, as the stack's stop
+  ASSERT_TRUE(c.checker.IsPoseFree(on_edge));
+  const Pose2 start = c.map.point(0, 95).pose;
+  const std::string blocked = "blocked by parking_slot_4 (";
+
+  LatticePlanner lattice(c.graph, c.index, c.checker, c.vehicle, c.lattice, {});
+  ASSERT_TRUE(lattice.SetDestination(DestinationOf(c.s.goal)));
+  const PlanResult r = lattice.Plan(start, {1.0});
+  EXPECT_EQ(r.status, PlanStatus::kNoPath);
+  EXPECT_EQ(r.message.rfind("no collision-free path on the lattice: " + blocked, 0), 0u) << r.message;
+  const PlanResult stopped = lattice.Plan(on_edge, {1.0});
+  EXPECT_EQ(stopped.status, PlanStatus::kNoPath);
+  EXPECT_EQ(stopped.message, "no collision-free path on the lattice: the start lies part way along a lattice edge into the "
+                             "destination, which a plan cannot join part way; the way in was blocked by edges found in "
+                             "collision by earlier plans");
+
+  HybridPlannerConfig config;
+  config.max_batches = 4;
+  config.seed = c.s.seed;
+  HybridPlanner hybrid(c.graph, c.index, c.checker, c.vehicle, c.lattice, config);
+  ASSERT_TRUE(hybrid.SetDestination(DestinationOf(c.s.goal)));
+  const PlanResult h = hybrid.Plan(start, {5.0});
+  EXPECT_EQ(h.status, PlanStatus::kNoPath);
+  EXPECT_NE(h.message.find("(" + blocked), std::string::npos) << h.message;
+  const PlanResult h_stopped = hybrid.Plan(on_edge, {5.0});
+  EXPECT_EQ(h_stopped.status, PlanStatus::kNoPath);
+  EXPECT_NE(h_stopped.message.find("the start lies part way along a lattice edge into the destination"), std::string::npos)
+      << h_stopped.message;
+  EXPECT_EQ(h_stopped.message.find("not reachable"), std::string::npos) << h_stopped.message;
 }
 
 TEST(ParkPlanning, BadParkingGoalsSayWhy) {

@@ -8,6 +8,7 @@ add_executable(autopath_video_kill_helper video_kill_helper.cc)
 target_link_libraries(autopath_video_kill_helper PRIVATE autopath::render autopath::warnings)
 
 autopath_test(render_overlay_test SOURCES overlay_test.cc frame_clock_test.cc DEPS autopath::render)
+autopath_test(render_road_overlay_test SOURCES road_overlay_test.cc DEPS autopath::render_recorder)
 autopath_test(render_test
   SOURCES renderer_test.cc png_writer_test.cc video_writer_test.cc
   DEPS autopath_render_test_support PkgConfig::CAIRO

@@ -41,7 +41,7 @@ void RunLoop(benchmark::State& state, const std::string& scenario, const std::st
   const sim::RunSetup setup = world.Setup(cc);
   double sim_s = 0.0, cpu_s = 0.0;
   for (auto _ : state) {
-    auto plant = make_plant(sc);
+    auto plant = make_plant(world.scenario());
     auto ctrl = control::MakeController(cc);
     const double c0 = ProcessCpuSeconds();
     const sim::RunResult r = sim::RunClosedLoop(setup, *plant, *ctrl);

@@ -2,6 +2,9 @@
 // goals with no collision and within the paper's Table II limits.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
+
 #include "../support/closed_loop.h"
 #include "common/geometry.h"
 #include "config/controller_loader.h"
@@ -24,7 +27,7 @@ RunMetrics RunScenario(const std::string& scenario, const std::string& controlle
   const World world(sc);
   std::unique_ptr<plant::Plant> plant;
   if (mujoco) {
-    plant = std::make_unique<plant::MujocoPlant>(plant::MujocoPlantConfig{}, sc.obstacles);
+    plant = std::make_unique<plant::MujocoPlant>(plant::MujocoPlantConfig{}, world.scenario().obstacles);
   } else {
     plant = std::make_unique<plant::BicyclePlant>();
   }
@@ -97,20 +100,33 @@ TEST(ClosedLoop, AutopathStackLaunchesWhereWarmStartsFail) {
 
 TEST(ClosedLoop, AutopathStackParksInTheInCarCoursesSlot3OnMujoco) {
   // Section V's course: past the four barrels, round the curve and nose-in into the one free slot
-  // (slot 3), the corridor bounded there by the slot lines.
+  // (slot 3) between the parked cars of slots 2 and 4 (issue 16, item 0), the corridor bounded there
+  // by the slot lines and the park band. MuJoCo's contacts with the parked cars' bodies count.
   const scenario::Scenario sc = config::LoadScenario(kRoot + "/scenarios/in_car_course.yaml");
   const World world(sc);
+  // The five parked cars are the world's obstacles after the four barrels.
+  ASSERT_EQ(world.scenario().obstacles.size(), sc.obstacles.size() + 5);
+  EXPECT_EQ(world.scenario().obstacles.back().id, "parking_slot_5");
   const RunResult run = testing::RunOnMujoco(sc, "autopath");
   const RunMetrics& m = run.metrics;
   EXPECT_TRUE(m.success()) << m.end_reason;
   EXPECT_EQ(m.collisions, 0);
+  EXPECT_EQ(m.contact_clearance_disagreements, 0);
   ExpectWithinTableII(m);
   EXPECT_LE(m.max_steering_rate_radps, VehicleParams{}.max_steer_rate_radps);
-  // Where the goal is judged (1 m, 0.5 rad, 0.5 m/s), the rear axle is in slot 3 and in no other.
+  // Where the goal is judged, the car is parked in slot 3 (inside its lines, within 5 degrees), its
+  // rear axle in no other slot, and it kept clear of the parked cars all the way in (0.45 m measured;
+  // the lot is past x = 100 m, the barrels before it).
   ASSERT_FALSE(run.log.empty());
-  const Vec2 rear_axle = run.log.back().measurement.pose.position();
+  const Pose2 end = run.log.back().measurement.pose;
   const std::vector<map::ParkingSlot>& slots = world.map().parking_lots.at(0).slots;
-  for (int k = 0; k < static_cast<int>(slots.size()); ++k) EXPECT_EQ(map::InSlot(slots[k], rear_axle), k == 3) << k;
+  EXPECT_TRUE(map::ParkedIn(slots[3], VehicleParams{}, end));
+  for (int k = 0; k < static_cast<int>(slots.size()); ++k) EXPECT_EQ(map::InSlot(slots[k], end.position()), k == 3) << k;
+  double lot_clearance = std::numeric_limits<double>::infinity();
+  for (const TickRecord& r : run.log) {
+    if (r.measurement.pose.x_m > 100.0) lot_clearance = std::min(lot_clearance, r.clearance_m);
+  }
+  EXPECT_GT(lot_clearance, 0.3);
 }
 
 TEST(ClosedLoop, LatticePursuitStopsInFrontOfScenarioBsBlockedRoad) {

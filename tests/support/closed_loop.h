@@ -18,7 +18,7 @@ inline sim::RunResult RunOnMujoco(const scenario::Scenario& scenario, const std:
   const control::ControllerConfig cc =
       config::LoadControllerConfig(std::string(AUTOPATH_SOURCE_DIR) + "/controllers/" + controller + ".yaml");
   const sim::World world(scenario);
-  plant::MujocoPlant plant(plant::MujocoPlantConfig{}, scenario.obstacles, scenario.moving_obstacles, world.traffic_lights());
+  plant::MujocoPlant plant(plant::MujocoPlantConfig{}, world.scenario().obstacles, scenario.moving_obstacles, world.traffic_lights());
   auto ctrl = control::MakeController(cc);
   return sim::RunClosedLoop(world.Setup(cc, &plant), plant, *ctrl);
 }
