@@ -23,7 +23,7 @@ inline control::ControllerConfig ShippedController(const std::string& controller
 inline sim::RunResult RunOnMujoco(const scenario::Scenario& scenario, const std::string& controller) {
   const control::ControllerConfig cc = ShippedController(controller);
   const sim::World world(scenario);
-  plant::MujocoPlant plant(plant::MujocoPlantConfig{}, scenario.obstacles, scenario.moving_obstacles, world.traffic_lights());
+  plant::MujocoPlant plant(plant::MujocoPlantConfig{}, world.scenario().obstacles, scenario.moving_obstacles, world.traffic_lights());
   auto ctrl = control::MakeController(cc);
   return sim::RunClosedLoop(world.Setup(cc, &plant), plant, *ctrl);
 }
