@@ -141,14 +141,41 @@ struct CorridorMpc::Solver {
     o.SetNumericValue("mu_init", warm_start ? 1e-6 : 0.1);
   }
 
-  // One Ipopt solve of `nlp` within `cpu_s` of the calling thread's CPU time.
+  // One Ipopt solve of `nlp` within `cpu_s` of the calling thread's CPU time. Re-optimises with the
+  // algorithm of the last solve (warm_start_same_structure) when that ended cleanly and was built for
+  // the same structure (CorridorNlp::Structure) and the same warm/cold option set (mehrotra_algorithm
+  // chooses the algorithm's parts); otherwise builds a new one.
   Ipopt::ApplicationReturnStatus Optimize(double cpu_s) {
     nlp->cpu_deadline_s = ThreadCpuSeconds() + cpu_s;
     nlp->out_of_time = false;
-    const Ipopt::SmartPtr<Ipopt::NLP> adapter = new Ipopt::TNLPAdapter(Ipopt::GetRawPtr(nlp), Ipopt::ConstPtr(app->Jnlst()));
-    const Ipopt::ApplicationReturnStatus status = app->OptimizeNLP(adapter, builder);
+    CorridorNlp::Structure structure = nlp->StructureAtStart(kScalingMaxGradient);
+    const bool reuse = reusable && built_warm == nlp->warm && structure == built;
+    if (reuse != same_structure_set) {
+      app->Options()->SetStringValue("warm_start_same_structure", reuse ? "yes" : "no");
+      same_structure_set = reuse;
+    }
+    Ipopt::ApplicationReturnStatus status;
+    if (reuse) {
+      status = app->ReOptimizeNLP(adapter);
+    } else {
+      adapter = new Ipopt::TNLPAdapter(Ipopt::GetRawPtr(nlp), Ipopt::ConstPtr(app->Jnlst()));
+      built = std::move(structure);
+      built_warm = nlp->warm;
+      status = app->OptimizeNLP(adapter, builder);
+    }
+    reusable = !nlp->out_of_time && (status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level);
     return nlp->out_of_time ? Ipopt::Maximum_CpuTime_Exceeded : status;
   }
+
+  // Ipopt's nlp_scaling_max_gradient, set in the constructor.
+  static constexpr double kScalingMaxGradient = 100.0;
+  // The adapter and what the algorithm of the last OptimizeNLP was built for; whether its last solve
+  // ended cleanly (then it may re-optimise).
+  Ipopt::SmartPtr<Ipopt::NLP> adapter;
+  CorridorNlp::Structure built;
+  bool built_warm = false;
+  bool reusable = false;
+  bool same_structure_set = false;
 };
 
 CorridorMpc::CorridorMpc(const MpcConfig& config) : config_(config) {
@@ -166,7 +193,8 @@ CorridorMpc::CorridorMpc(const MpcConfig& config) : config_(config) {
   bool options_ok = o.SetStringValue("sb", "yes") && o.SetIntegerValue("print_level", 0) &&
                     o.SetStringValue("hessian_approximation", "exact") &&
                     o.SetStringValue("linear_solver", eigen ? "custom" : "mumps") &&
-                    o.SetIntegerValue("mumps_mem_percent", 5) && o.SetStringValue("resto.mehrotra_algorithm", "no");
+                    o.SetIntegerValue("mumps_mem_percent", 5) && o.SetStringValue("resto.mehrotra_algorithm", "no") &&
+                    o.SetNumericValue("nlp_scaling_max_gradient", Solver::kScalingMaxGradient);
   // Used by warm solves only (warm_start_init_point yes).
   for (const char* name : {"warm_start_bound_push", "warm_start_mult_bound_push", "warm_start_bound_frac",
                            "warm_start_slack_bound_push", "warm_start_slack_bound_frac"}) {

@@ -54,7 +54,13 @@
 //
 // Ipopt is created and initialised once per CorridorMpc (Initialize(""), so no ipopt.opt is read); its
 // options are set once there, but for the few that differ between a warm and a cold solve and the
-// iteration limit, which are set when they change.
+// iteration limit, which are set when they change. One Ipopt algorithm (with its NLP adapter, KKT
+// structure and scaling) is kept across SCP iterations and ticks and re-optimises
+// (warm_start_same_structure) while what Ipopt built it from stays the same: the same warm or cold
+// option set, the same corridor sides bounded, the same gradient-based scaling at the starting point
+// (CorridorNlp::Structure), and a last solve that ended cleanly; otherwise a new one is built. That
+// spared Ipopt's per-solve set-up, 17 % of a tick in perf (the KKT triplet-to-CSR conversion alone
+// 8.5 %), and gives the bits a new algorithm gives (corridor_nlp_test).
 // Linear solver (config linear_solver): Eigen's simplicial LDL^T through Ipopt's custom-solver hook
 // (eigen_ldlt_solver.h), or MUMPS; autopath_bench_mpc times both side by side. Not perturb_always_cd:
 // regularising the constraint block in every iteration (which would spare LDL^T its failed first

@@ -295,6 +295,11 @@ bool CorridorNlp::eval_f(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Numb
 }
 
 bool CorridorNlp::eval_grad_f(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Number* grad_f) {
+  ObjectiveGradient(z, grad_f);
+  return true;
+}
+
+void CorridorNlp::ObjectiveGradient(const double* z, double* grad_f) const {
   const MpcWeights& w = config_.weights;
   for (int k = 0; k < config_.horizon; ++k) {
     const int b = kStageVars * k;
@@ -311,7 +316,6 @@ bool CorridorNlp::eval_grad_f(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt:
     grad_f[b + kElasticL] = w.elastic;
     grad_f[b + kElasticR] = w.elastic;
   }
-  return true;
 }
 
 bool CorridorNlp::eval_g(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Index, Ipopt::Number* g) {
@@ -326,10 +330,35 @@ bool CorridorNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::
     std::copy(jac_.cols.begin(), jac_.cols.end(), j_col);
     return true;
   }
+  JacobianValues(z, values);
+  return true;
+}
+
+void CorridorNlp::JacobianValues(const double* z, double* values) const {
   std::fill(values, values + jac_.rows.size(), 0.0);
   int e = 0;
   EmitJacobian(z, [&](int, int, double v) { values[jac_.slot[e++]] += v; });
-  return true;
+}
+
+CorridorNlp::Structure CorridorNlp::StructureAtStart(double max_gradient) const {
+  // As Ipopt 3.11's GradientScaling::DetermineScalingParametersImpl at the user's starting point, with
+  // nlp_scaling_min_value 1e-8.
+  constexpr double kMinScaling = 1e-8;
+  Structure s;
+  s.bounded.reserve(2 * stages.size());
+  for (const Stage& st : stages) {
+    s.bounded.push_back(std::isfinite(st.gamma_l));
+    s.bounded.push_back(std::isfinite(st.gamma_r));
+  }
+  std::vector<double> v(n_);
+  ObjectiveGradient(x0.data(), v.data());
+  double max_grad_f = 0.0;
+  for (double g : v) max_grad_f = std::max(max_grad_f, std::abs(g));
+  s.objective_scaling = std::max(max_grad_f > max_gradient ? max_gradient / max_grad_f : 1.0, kMinScaling);
+  v.resize(jac_.rows.size());
+  JacobianValues(x0.data(), v.data());
+  s.constraints_scaled = std::any_of(v.begin(), v.end(), [&](double j) { return std::abs(j) > max_gradient; });
+  return s;
 }
 
 bool CorridorNlp::eval_h(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Number obj_factor, Ipopt::Index,

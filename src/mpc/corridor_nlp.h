@@ -119,6 +119,20 @@ class CorridorNlp : public Ipopt::TNLP {
   // side of a corridor constraint without its slack), as the NLP sees it.
   static double Support(const MpcConfig& config, double alpha, double beta, double x, double y, double theta);
 
+  // What Ipopt derives from the problem once per algorithm it builds, besides the sizes and patterns:
+  // which corridor constraints have an upper bound (gamma finite), and its default gradient-based
+  // NLP scaling at the starting point x0 (the objective's factor, max_gradient / max |grad f| when
+  // that exceeds max_gradient, and whether any constraint row is scaled, i.e. any Jacobian entry
+  // exceeds max_gradient). corridor_mpc.cc re-optimises with the algorithm it has while these stay
+  // the same.
+  struct Structure {
+    std::vector<bool> bounded;     // per stage, left then right
+    double objective_scaling = 1.0;
+    bool constraints_scaled = false;
+    bool operator==(const Structure&) const = default;
+  };
+  Structure StructureAtStart(double max_gradient) const;
+
   // Constraint values g(z) (for the tests' derivative checks and the residual of a solution).
   void Constraints(const double* z, double* g) const;
   // The bounds of g, as given to Ipopt.
@@ -130,6 +144,8 @@ class CorridorNlp : public Ipopt::TNLP {
   struct Pattern {
     std::vector<int> rows, cols, slot;
   };
+  void ObjectiveGradient(const double* z, double* grad_f) const;
+  void JacobianValues(const double* z, double* values) const;
   template <typename Emit>
   void EmitJacobian(const double* z, Emit&& emit) const;
   template <typename Emit>

@@ -5,6 +5,7 @@
 #include <IpIpoptApplication.hpp>
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -179,6 +180,70 @@ TEST(CorridorNlpElastic, ACorridorNarrowerThanTheCarSolvesWithTheElasticSlack) {
     EXPECT_NEAR(s[CorridorNlp::kElasticL] + s[CorridorNlp::kElasticR],
                 2.0 * (support + 0.5 - config.buffer_m), 0.02) << k;
   }
+}
+
+// A lane 3 m wide about y = 0 at horizon 8, from 5 m/s straight ahead.
+Ipopt::SmartPtr<CorridorNlp> LaneNlp(const MpcConfig& config) {
+  Ipopt::SmartPtr<CorridorNlp> nlp = new CorridorNlp(config);
+  const double start[5] = {0.0, 0.0, 0.0, 5.0, 0.0};
+  std::copy(start, start + 5, nlp->start);
+  for (int k = 0; k < config.horizon; ++k) {
+    nlp->stages[k] = {0.0, 1.0, 1.5, 0.0, -1.0, 1.5, k + 1.0, 0.3, 6.0, true};
+    double* s = nlp->x0.data() + CorridorNlp::kStageVars * k;
+    s[CorridorNlp::kX] = k + 1.0;
+    s[CorridorNlp::kV] = 5.0;
+  }
+  return nlp;
+}
+
+Ipopt::SmartPtr<Ipopt::IpoptApplication> QuietIpopt() {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetStringValue("sb", "yes");
+  app->Options()->SetIntegerValue("print_level", 0);
+  EXPECT_EQ(app->Initialize(""), Ipopt::Solve_Succeeded);
+  return app;
+}
+
+TEST(CorridorNlpStructure, IsTheBoundedSidesAndIpoptsGradientScalingAtTheStart) {
+  MpcConfig config;
+  config.horizon = 8;
+  Ipopt::SmartPtr<CorridorNlp> nlp = LaneNlp(config);
+  const CorridorNlp::Structure lane = nlp->StructureAtStart(100.0);
+  EXPECT_EQ(lane.bounded, std::vector<bool>(2 * config.horizon, true));
+  // The elastic slack's weight is the largest gradient of the cost.
+  EXPECT_EQ(lane.objective_scaling, 100.0 / config.weights.elastic);
+  EXPECT_FALSE(lane.constraints_scaled);
+  nlp->stages[3].gamma_r = std::numeric_limits<double>::infinity();
+  const CorridorNlp::Structure open_right = nlp->StructureAtStart(100.0);
+  EXPECT_FALSE(open_right.bounded[7]);
+  EXPECT_FALSE(open_right == lane);
+  // d(v^2 tan(psi) / L) / dpsi = v^2 / (L cos^2(psi)) > 100 at 15 m/s and psi 0.6.
+  nlp->x0[CorridorNlp::kV] = 15.0;
+  nlp->x0[CorridorNlp::kPsi] = 0.6;
+  EXPECT_TRUE(nlp->StructureAtStart(100.0).constraints_scaled);
+  EXPECT_FALSE(nlp->StructureAtStart(1000.0).constraints_scaled);
+}
+
+// What the MPC's re-optimisation (corridor_mpc.cc) rests on: Ipopt re-optimising a problem of the same
+// structure with new data gives the bits a new algorithm gives.
+TEST(CorridorNlpStructure, ReOptimisingTheSameStructureGivesTheSolutionOfANewSolve) {
+  MpcConfig config;
+  config.horizon = 8;
+  Ipopt::SmartPtr<CorridorNlp> nlp = LaneNlp(config);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> kept = QuietIpopt();
+  ASSERT_EQ(kept->OptimizeTNLP(Ipopt::GetRawPtr(nlp)), Ipopt::Solve_Succeeded);
+  const std::vector<double> first = nlp->x;
+  // New data: the lane narrows to the left and the car is asked to go faster.
+  for (CorridorNlp::Stage& st : nlp->stages) {
+    st.gamma_l = 0.9;
+    st.v_ref = 8.0;
+  }
+  kept->Options()->SetStringValue("warm_start_same_structure", "yes");
+  ASSERT_EQ(kept->ReOptimizeTNLP(Ipopt::GetRawPtr(nlp)), Ipopt::Solve_Succeeded);
+  const std::vector<double> reoptimised = nlp->x;
+  ASSERT_EQ(QuietIpopt()->OptimizeTNLP(Ipopt::GetRawPtr(nlp)), Ipopt::Solve_Succeeded);
+  EXPECT_EQ(reoptimised, nlp->x);
+  EXPECT_NE(first, nlp->x);
 }
 
 }  // namespace
