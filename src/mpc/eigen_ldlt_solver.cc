@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace autopath::mpc {
 
@@ -18,10 +19,23 @@ Ipopt::ESymSolverStatus EigenLdltSolver::InitializeStructure(Ipopt::Index dim, I
                     std::equal(ia, ia + dim + 1, matrix_.outerIndexPtr()) &&
                     std::equal(ja, ja + nonzeros, matrix_.innerIndexPtr());
   if (same) return Ipopt::SYMSOLVER_SUCCESS;
-  // CSR of the upper triangle == CSC of the lower triangle.
-  const std::vector<double> zeros(static_cast<std::size_t>(nonzeros), 0.0);
-  matrix_ = Eigen::Map<const Matrix>(dim, dim, nonzeros, ia, ja, zeros.data());
-  ldlt_.analyzePattern(matrix_);
+  // CSR of the upper triangle == CSC of the lower triangle. Its values are the entries' indices, so
+  // that permuting it tells where each entry goes (indices below 2^53 are exact doubles).
+  std::vector<double> index(static_cast<std::size_t>(nonzeros));
+  for (Ipopt::Index i = 0; i < nonzeros; ++i) index[i] = static_cast<double>(i);
+  matrix_ = Eigen::Map<const Matrix>(dim, dim, nonzeros, ia, ja, index.data());
+  values_.assign(static_cast<std::size_t>(nonzeros), 0.0);
+  // As SimplicialCholeskyBase::ordering with AMDOrdering.
+  {
+    const Matrix full = matrix_.selfadjointView<Eigen::Lower>();
+    Eigen::AMDOrdering<Ipopt::Index>()(full, p_inverse_);
+  }
+  p_ = p_inverse_.inverse();
+  permuted_.resize(dim, dim);
+  permuted_.selfadjointView<Eigen::Upper>() = matrix_.selfadjointView<Eigen::Lower>().twistedBy(p_);
+  source_.resize(static_cast<std::size_t>(permuted_.nonZeros()));
+  for (Eigen::Index j = 0; j < permuted_.nonZeros(); ++j) source_[j] = static_cast<Ipopt::Index>(permuted_.valuePtr()[j]);
+  ldlt_.analyzePattern(permuted_);
   if (ldlt_.info() != Eigen::Success) return Ipopt::SYMSOLVER_FATAL_ERROR;
   analysed_ = true;
   ++analyses_;
@@ -30,7 +44,9 @@ Ipopt::ESymSolverStatus EigenLdltSolver::InitializeStructure(Ipopt::Index dim, I
 
 Ipopt::ESymSolverStatus EigenLdltSolver::Factorize(bool check_inertia, Ipopt::Index expected_negative) {
   factorised_ = false;
-  ldlt_.factorize(matrix_);
+  double* permuted = permuted_.valuePtr();
+  for (std::size_t j = 0; j < source_.size(); ++j) permuted[j] = values_[source_[j]];
+  ldlt_.factorize(permuted_);
   if (ldlt_.info() != Eigen::Success) return Ipopt::SYMSOLVER_SINGULAR;
   const auto& d = ldlt_.vectorD();
   Ipopt::Index negative = 0;
@@ -55,9 +71,10 @@ Ipopt::ESymSolverStatus EigenLdltSolver::MultiSolve(bool new_matrix, const Ipopt
   const Eigen::Index n = matrix_.rows();
   for (Ipopt::Index r = 0; r < nrhs; ++r) {
     Eigen::Map<Eigen::VectorXd> b(rhs_vals + r * n, n);
-    const Eigen::VectorXd x = ldlt_.solve(b);
-    if (!x.allFinite()) return Ipopt::SYMSOLVER_SINGULAR;
-    b = x;
+    permuted_rhs_ = p_ * b;
+    permuted_solution_ = ldlt_.solve(permuted_rhs_);
+    if (!permuted_solution_.allFinite()) return Ipopt::SYMSOLVER_SINGULAR;
+    b = p_inverse_ * permuted_solution_;
   }
   return Ipopt::SYMSOLVER_SUCCESS;
 }

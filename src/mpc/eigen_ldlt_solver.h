@@ -15,6 +15,12 @@
 //   column form, so Ipopt's arrays are mapped into an Eigen::Map without a copy.
 // - Ordering: Eigen's AMD. The pattern is the same in every Ipopt iteration and, for a given horizon,
 //   in every solve, so the symbolic analysis is done once and redone only when the pattern changes.
+//   The permutation is applied once too: the analysis records where each entry of Ipopt's matrix goes
+//   in the permuted upper triangle (Eigen's own twistedBy, run on the entries' indices), and each
+//   factorisation gathers the values there and factorises that matrix in its natural order, which
+//   is what SimplicialLDLT with AMD does inside, less its per-factorisation permutation of the whole
+//   matrix (4 % of an MPC tick in perf, issue 17); the right-hand sides are permuted around the
+//   solve as Eigen does. The factors and solutions are the same bits.
 // - No pivoting: LDL^T of the permuted matrix as it is. Inertia (what Ipopt's regularisation needs) is
 //   the count of negative entries of D (Sylvester's law). A pivot that is zero or below
 //   kPivotTolerance x the largest |D| is reported as SYMSOLVER_SINGULAR: Ipopt then regularises the
@@ -26,7 +32,10 @@
 
 #include <IpSparseSymLinearSolverInterface.hpp>
 
+#include <Eigen/OrderingMethods>
 #include <Eigen/SparseCholesky>
+
+#include <vector>
 
 namespace autopath::mpc {
 
@@ -37,7 +46,7 @@ class EigenLdltSolver : public Ipopt::SparseSymLinearSolverInterface {
   bool InitializeImpl(const Ipopt::OptionsList& options, const std::string& prefix) override;
   Ipopt::ESymSolverStatus InitializeStructure(Ipopt::Index dim, Ipopt::Index nonzeros, const Ipopt::Index* ia,
                                               const Ipopt::Index* ja) override;
-  double* GetValuesArrayPtr() override { return matrix_.valuePtr(); }
+  double* GetValuesArrayPtr() override { return values_.data(); }
   Ipopt::ESymSolverStatus MultiSolve(bool new_matrix, const Ipopt::Index* ia, const Ipopt::Index* ja,
                                      Ipopt::Index nrhs, double* rhs_vals, bool check_NegEVals,
                                      Ipopt::Index numberOfNegEVals) override;
@@ -53,8 +62,13 @@ class EigenLdltSolver : public Ipopt::SparseSymLinearSolverInterface {
   using Matrix = Eigen::SparseMatrix<double, Eigen::ColMajor, Ipopt::Index>;
   Ipopt::ESymSolverStatus Factorize(bool check_inertia, Ipopt::Index expected_negative);
 
-  Matrix matrix_;                        // the lower triangle; Ipopt writes the values in place
-  Eigen::SimplicialLDLT<Matrix, Eigen::Lower, Eigen::AMDOrdering<Ipopt::Index>> ldlt_;
+  Matrix matrix_;                        // Ipopt's pattern, the lower triangle (values unused)
+  std::vector<double> values_;           // Ipopt writes the values here, in matrix_'s order
+  Matrix permuted_;                      // the upper triangle of P A P^T
+  std::vector<Ipopt::Index> source_;     // per entry of permuted_: its index in values_
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, Ipopt::Index> p_, p_inverse_;
+  Eigen::SimplicialLDLT<Matrix, Eigen::Upper, Eigen::NaturalOrdering<Ipopt::Index>> ldlt_;
+  Eigen::VectorXd permuted_rhs_, permuted_solution_;
   bool analysed_ = false;
   bool factorised_ = false;
   Ipopt::Index negative_ = 0;

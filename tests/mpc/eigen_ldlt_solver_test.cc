@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
+#include <random>
 #include <vector>
 
 namespace autopath::mpc {
@@ -83,6 +85,45 @@ TEST(EigenLdltSolver, RefusesAnInconsistentStructure) {
   EXPECT_EQ(solver.InitializeStructure(3, 4, m.ia.data(), m.ja.data()), Ipopt::SYMSOLVER_FATAL_ERROR);
   std::vector<double> rhs = {1.0, 2.0, 3.0};
   EXPECT_EQ(solver.MultiSolve(true, m.ia.data(), m.ja.data(), 1, rhs.data(), false, 0), Ipopt::SYMSOLVER_FATAL_ERROR);
+}
+
+// The ordering applied once (eigen_ldlt_solver.h) gives the bits of Eigen's SimplicialLDLT with AMD on
+// the matrix as Ipopt hands it over: a banded indefinite matrix of 60 rows, random values (fixed seed).
+TEST(EigenLdltSolver, GivesTheBitsOfEigensAmdLdlt) {
+  constexpr int n = 60;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  UpperCsr m;
+  m.ia.push_back(0);
+  for (int i = 0; i < n; ++i) {
+    for (int j = i; j < std::min(n, i + 7); ++j) {
+      if (j != i && (i * 7 + j) % 3 == 0) continue;  // some holes in the band
+      m.ja.push_back(j);
+      m.values.push_back(j == i ? (i % 4 == 0 ? -5.0 : 5.0) + u(rng) : u(rng));
+    }
+    m.ia.push_back(static_cast<Ipopt::Index>(m.ja.size()));
+  }
+  EigenLdltSolver solver;
+  ASSERT_EQ(Load(&solver, m), Ipopt::SYMSOLVER_SUCCESS);
+  std::vector<double> rhs(2 * n);
+  for (double& r : rhs) r = u(rng);
+  Eigen::VectorXd b1 = Eigen::Map<Eigen::VectorXd>(rhs.data(), n), b2 = Eigen::Map<Eigen::VectorXd>(rhs.data() + n, n);
+  ASSERT_EQ(solver.MultiSolve(true, m.ia.data(), m.ja.data(), 2, rhs.data(), false, 0), Ipopt::SYMSOLVER_SUCCESS);
+  // CSR of the upper triangle is CSC of the lower one.
+  using Matrix = Eigen::SparseMatrix<double, Eigen::ColMajor, Ipopt::Index>;
+  const Matrix a = Eigen::Map<const Matrix>(n, n, static_cast<Ipopt::Index>(m.ja.size()), m.ia.data(), m.ja.data(),
+                                            m.values.data());
+  Eigen::SimplicialLDLT<Matrix, Eigen::Lower, Eigen::AMDOrdering<Ipopt::Index>> ldlt(a);
+  ASSERT_EQ(ldlt.info(), Eigen::Success);
+  const Eigen::VectorXd x1 = ldlt.solve(b1), x2 = ldlt.solve(b2);
+  Ipopt::Index negative = 0;
+  for (Eigen::Index i = 0; i < n; ++i) negative += ldlt.vectorD()[i] < 0.0 ? 1 : 0;
+  EXPECT_EQ(solver.NumberOfNegEVals(), negative);
+  EXPECT_GT(negative, 0);
+  for (int i = 0; i < n; ++i) {
+    EXPECT_EQ(rhs[i], x1[i]) << i;
+    EXPECT_EQ(rhs[n + i], x2[i]) << i;
+  }
 }
 
 }  // namespace
