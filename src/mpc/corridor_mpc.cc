@@ -14,7 +14,6 @@
 #include <exception>
 #include <stdexcept>
 
-#include "common/cpu_time.h"
 #include "mpc/corridor_nlp.h"
 #include "mpc/eigen_ldlt_solver.h"
 
@@ -24,8 +23,8 @@
 // timing_statistics option). perf on autopath_bench_mpc put a quarter of a tick in those system calls
 // (issue 17). libipopt calls both through its PLT, so these definitions, linked into the program,
 // take their place for every Ipopt solve in it: the timing statistics read 0, and the one decision
-// Ipopt took on them, max_cpu_time, is the NLP's own check instead (CorridorNlp::cpu_deadline_s, one
-// clock read an iteration, on the solving thread's CPU time rather than the whole process's).
+// Ipopt took on them, max_cpu_time, is the NLP's own check instead (CorridorNlp::LimitCpuTime, at
+// most one clock read an iteration, on the solving thread's CPU time rather than the whole process's).
 // corridor_mpc_test checks that they are in force.
 namespace Ipopt {
 Number CpuTime() { return 0.0; }
@@ -146,8 +145,7 @@ struct CorridorMpc::Solver {
   // the same structure (CorridorNlp::Structure) and the same warm/cold option set (mehrotra_algorithm
   // chooses the algorithm's parts); otherwise builds a new one.
   Ipopt::ApplicationReturnStatus Optimize(double cpu_s) {
-    nlp->cpu_deadline_s = ThreadCpuSeconds() + cpu_s;
-    nlp->out_of_time = false;
+    nlp->LimitCpuTime(cpu_s);
     CorridorNlp::Structure structure = nlp->StructureAtStart(kScalingMaxGradient);
     const bool reuse = reusable && built_warm == nlp->warm && structure == built;
     if (reuse != same_structure_set) {

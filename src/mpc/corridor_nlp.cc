@@ -17,6 +17,12 @@ double Sec2(double a) {
   return 1.0 / (c * c);
 }
 
+// cos and sin of a stage's heading, computed once for every term of an evaluation that uses them.
+struct CosSin {
+  explicit CosSin(double angle) : c(std::cos(angle)), s(std::sin(angle)) {}
+  double c, s;
+};
+
 // The footprint's support in direction (alpha, beta) at (x, y, theta) and its first and second
 // derivatives in theta (it is linear in x and y).
 struct SupportTerm {
@@ -25,11 +31,11 @@ struct SupportTerm {
   double dd_theta = 0.0;
 };
 
-SupportTerm FootprintSupport(const MpcConfig& config, double alpha, double beta, double x, double y, double th) {
+SupportTerm FootprintSupport(const MpcConfig& config, double alpha, double beta, double x, double y, const CosSin& th) {
   const double e2 = CorridorNlp::kCornerSmoothing * CorridorNlp::kCornerSmoothing;
   const double c = config.centre_offset_m, l = config.half_length_m, w = config.half_width_m;
-  const double u1 = alpha * std::cos(th) + beta * std::sin(th);   // normal . heading; d/dtheta = u2
-  const double u2 = -alpha * std::sin(th) + beta * std::cos(th);  // normal . left;    d/dtheta = -u1
+  const double u1 = alpha * th.c + beta * th.s;   // normal . heading; d/dtheta = u2
+  const double u2 = -alpha * th.s + beta * th.c;  // normal . left;    d/dtheta = -u1
   const double s1 = std::sqrt(u1 * u1 + e2), s2 = std::sqrt(u2 * u2 + e2);
   SupportTerm t;
   t.value = alpha * x + beta * y + c * u1 + l * s1 + w * s2;
@@ -85,24 +91,26 @@ template <typename Emit>
 void CorridorNlp::EmitJacobian(const double* z, Emit&& emit) const {
   const int N = config_.horizon;
   const double d = config_.step_m, L = config_.wheelbase_m;
+  CosSin th_prev(start[2]);  // the previous stage's heading (the start's for stage 0)
   for (int k = 0; k < N; ++k) {
     const int b = kStageVars * k, p = b - kStageVars, r = kStageCons * k;
-    const double th_prev = k > 0 ? z[p + kTheta] : start[2];
     const double v_prev = k > 0 ? z[p + kV] : start[3];
     const double a_prev = k > 0 ? z[p + kA] : previous_accel;
-    const double th = z[b + kTheta], v = z[b + kV], psi = z[b + kPsi];
+    const double v = z[b + kV], psi = z[b + kPsi];
+    const CosSin th(z[b + kTheta]);
+    const double t = std::tan(psi), s2 = Sec2(psi);
     emit(r + 0, b + kX, 1.0);
     if (k > 0) {
       emit(r + 0, p + kX, -1.0);
-      emit(r + 0, p + kTheta, d * std::sin(th_prev));
+      emit(r + 0, p + kTheta, d * th_prev.s);
     }
     emit(r + 1, b + kY, 1.0);
     if (k > 0) {
       emit(r + 1, p + kY, -1.0);
-      emit(r + 1, p + kTheta, -d * std::cos(th_prev));
+      emit(r + 1, p + kTheta, -d * th_prev.c);
     }
     emit(r + 2, b + kTheta, 1.0);
-    emit(r + 2, b + kPsi, -d * Sec2(psi) / L);
+    emit(r + 2, b + kPsi, -d * s2 / L);
     if (k > 0) emit(r + 2, p + kTheta, -1.0);
     emit(r + 3, b + kV, 2.0 * v);
     emit(r + 3, b + kA, -2.0 * d);
@@ -122,13 +130,14 @@ void CorridorNlp::EmitJacobian(const double* z, Emit&& emit) const {
     emit(r + 6, b + kTheta, FootprintSupport(config_, s.alpha_r, s.beta_r, xk, yk, th).d_theta);
     emit(r + 6, b + kSigmaR, -1.0);
     emit(r + 6, b + kElasticR, -1.0);
-    emit(r + 7, b + kV, 2.0 * v * std::tan(psi) / L);
-    emit(r + 7, b + kPsi, v * v * Sec2(psi) / L);
+    emit(r + 7, b + kV, 2.0 * v * t / L);
+    emit(r + 7, b + kPsi, v * v * s2 / L);
     emit(r + 8, b + kDpsi, v);
     emit(r + 8, b + kV, z[b + kDpsi]);
     emit(r + 9, b + kA, v);
     emit(r + 9, b + kV, z[b + kA] - a_prev);
     if (k > 0) emit(r + 9, p + kA, -v);
+    th_prev = th;
   }
 }
 
@@ -138,10 +147,12 @@ void CorridorNlp::EmitHessian(const double* z, double obj_factor, const double* 
   const int N = config_.horizon;
   const double d = config_.step_m, L = config_.wheelbase_m;
   const MpcWeights& w = config_.weights;
+  CosSin th_prev(start[2]);  // the previous stage's heading (the start's for stage 0)
   for (int k = 0; k < N; ++k) {
     const int b = kStageVars * k, p = b - kStageVars, r = kStageCons * k;
     const Stage& s = stages[k];
-    const double th = z[b + kTheta], v = z[b + kV], psi = z[b + kPsi];
+    const double v = z[b + kV], psi = z[b + kPsi];
+    const CosSin th(z[b + kTheta]);
     const double* l = lambda_in + r;
     // Cost, eq. (4).
     emit(b + kA, b + kA, obj_factor * 2.0 * w.accel);
@@ -152,8 +163,7 @@ void CorridorNlp::EmitHessian(const double* z, double obj_factor, const double* 
     emit(b + kPsi, b + kPsi, obj_factor * 2.0 * w.steer);
     // Model.
     if (k > 0) {
-      const double th_prev = z[p + kTheta];
-      emit(p + kTheta, p + kTheta, l[0] * d * std::cos(th_prev) + l[1] * d * std::sin(th_prev));
+      emit(p + kTheta, p + kTheta, l[0] * d * th_prev.c + l[1] * d * th_prev.s);
       emit(p + kV, p + kV, -2.0 * l[3]);
     }
     const double t = std::tan(psi), s2 = Sec2(psi);
@@ -172,36 +182,41 @@ void CorridorNlp::EmitHessian(const double* z, double obj_factor, const double* 
     emit(b + kV, b + kDpsi, l[8]);
     emit(b + kV, b + kA, l[9]);
     if (k > 0) emit(b + kV, p + kA, -l[9]);
+    th_prev = th;
   }
 }
 
 double CorridorNlp::Support(const MpcConfig& config, double alpha, double beta, double x, double y, double theta) {
-  return FootprintSupport(config, alpha, beta, x, y, theta).value;
+  return FootprintSupport(config, alpha, beta, x, y, CosSin(theta)).value;
 }
 
 void CorridorNlp::Constraints(const double* z, double* g) const {
   const int N = config_.horizon;
   const double d = config_.step_m, L = config_.wheelbase_m;
+  CosSin th_prev(start[2]);  // the previous stage's heading (the start's for stage 0)
   for (int k = 0; k < N; ++k) {
     const int b = kStageVars * k, p = b - kStageVars, r = kStageCons * k;
     const double x_prev = k > 0 ? z[p + kX] : start[0];
     const double y_prev = k > 0 ? z[p + kY] : start[1];
-    const double th_prev = k > 0 ? z[p + kTheta] : start[2];
+    const double theta_prev = k > 0 ? z[p + kTheta] : start[2];
     const double v_prev = k > 0 ? z[p + kV] : start[3];
     const double psi_prev = k > 0 ? z[p + kPsi] : start[4];
     const double a_prev = k > 0 ? z[p + kA] : previous_accel;
-    const double xk = z[b + kX], yk = z[b + kY], th = z[b + kTheta], v = z[b + kV], psi = z[b + kPsi];
-    g[r + 0] = xk - x_prev - d * std::cos(th_prev);
-    g[r + 1] = yk - y_prev - d * std::sin(th_prev);
-    g[r + 2] = th - th_prev - d * std::tan(psi) / L;
+    const double xk = z[b + kX], yk = z[b + kY], theta = z[b + kTheta], v = z[b + kV], psi = z[b + kPsi];
+    const CosSin th(theta);
+    const double t = std::tan(psi);
+    g[r + 0] = xk - x_prev - d * th_prev.c;
+    g[r + 1] = yk - y_prev - d * th_prev.s;
+    g[r + 2] = theta - theta_prev - d * t / L;
     g[r + 3] = v * v - v_prev * v_prev - 2.0 * z[b + kA] * d;
     g[r + 4] = psi - psi_prev - z[b + kDpsi];
     const Stage& s = stages[k];
     g[r + 5] = FootprintSupport(config_, s.alpha_l, s.beta_l, xk, yk, th).value - z[b + kSigmaL] - z[b + kElasticL];
     g[r + 6] = FootprintSupport(config_, s.alpha_r, s.beta_r, xk, yk, th).value - z[b + kSigmaR] - z[b + kElasticR];
-    g[r + 7] = v * v * std::tan(psi) / L;
+    g[r + 7] = v * v * t / L;
     g[r + 8] = z[b + kDpsi] * v;
     g[r + 9] = (z[b + kA] - a_prev) * v;
+    th_prev = th;
   }
 }
 
@@ -390,8 +405,16 @@ bool CorridorNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipop
                                         Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
                                         Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
                                         Ipopt::IpoptCalculatedQuantities*) {
-  out_of_time = ThreadCpuSeconds() > cpu_deadline_s;
+  if (std::chrono::duration<double>(std::chrono::steady_clock::now() - limit_from_).count() < cpu_limit_s_) return true;
+  out_of_time = ThreadCpuSeconds() > cpu_deadline_s_;
   return !out_of_time;
+}
+
+void CorridorNlp::LimitCpuTime(double cpu_s) {
+  cpu_limit_s_ = cpu_s;
+  cpu_deadline_s_ = ThreadCpuSeconds() + cpu_s;
+  limit_from_ = std::chrono::steady_clock::now();
+  out_of_time = false;
 }
 
 void CorridorNlp::StartFrom(const PrimalDual& p) {

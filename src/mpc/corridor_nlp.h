@@ -39,6 +39,7 @@
 
 #include <IpTNLP.hpp>
 
+#include <chrono>
 #include <limits>
 #include <vector>
 
@@ -81,10 +82,12 @@ class CorridorNlp : public Ipopt::TNLP {
   // Written by finalize_solution.
   std::vector<double> x, z_l, z_u, lambda;
   double objective = 0.0;
-  // The solve's limit on the calling thread's CPU time (ThreadCpuSeconds, common/cpu_time.h; +inf:
-  // none), checked once an Ipopt iteration by intermediate_callback, which stops the solve
-  // (User_Requested_Stop) and sets out_of_time once it has passed.
-  double cpu_deadline_s = std::numeric_limits<double>::infinity();
+  // Limits the next solve to `cpu_s` of the calling thread's CPU time (ThreadCpuSeconds,
+  // common/cpu_time.h; +inf: none), from now. intermediate_callback checks it once an Ipopt iteration
+  // and stops the solve (User_Requested_Stop) with out_of_time set once it has passed. The thread's
+  // CPU time cannot run ahead of the steady clock, so the thread's clock (a system call, 1 % of an MPC
+  // tick in perf) is read only once `cpu_s` of steady-clock time has passed since.
+  void LimitCpuTime(double cpu_s);
   bool out_of_time = false;
 
   PrimalDual Solution() const { return {x, z_l, z_u, lambda}; }
@@ -153,6 +156,9 @@ class CorridorNlp : public Ipopt::TNLP {
   static Pattern MakePattern(const std::vector<std::pair<int, int>>& emitted, bool symmetric);
 
   MpcConfig config_;
+  double cpu_limit_s_ = std::numeric_limits<double>::infinity();
+  double cpu_deadline_s_ = std::numeric_limits<double>::infinity();
+  std::chrono::steady_clock::time_point limit_from_;
   int n_ = 0;
   int m_ = 0;
   Pattern jac_;
