@@ -59,8 +59,11 @@
 // (warm_start_same_structure) while what Ipopt built it from stays the same: the same warm or cold
 // option set, the same corridor sides bounded, the same gradient-based scaling at the starting point
 // (CorridorNlp::Structure), and a last solve that ended cleanly; otherwise a new one is built. That
-// spared Ipopt's per-solve set-up, 17 % of a tick in perf (the KKT triplet-to-CSR conversion alone
-// 8.5 %), and gives the bits a new algorithm gives (corridor_nlp_test).
+// spares Ipopt's per-solve set-up (the adapter's spaces, the scaling, the algorithm's objects, the
+// KKT triplet-to-CSR conversion: 8.5 % of a tick in perf alone), 17 % of autopath_bench_mpc's k = 4
+// tick, and gives the bits a new algorithm gives (corridor_nlp_test). On scenario B about 94 % of
+// the solves re-optimise; the others follow a switch between cold and warm, a corridor side that
+// opened or closed, or a solve that ran out of iterations.
 // Linear solver (config linear_solver): Eigen's simplicial LDL^T through Ipopt's custom-solver hook
 // (eigen_ldlt_solver.h), or MUMPS; autopath_bench_mpc times both side by side. Not perturb_always_cd:
 // regularising the constraint block in every iteration (which would spare LDL^T its failed first
