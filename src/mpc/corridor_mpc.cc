@@ -14,7 +14,6 @@
 #include <exception>
 #include <stdexcept>
 
-#include "common/cpu_time.h"
 #include "mpc/corridor_nlp.h"
 #include "mpc/eigen_ldlt_solver.h"
 
@@ -24,8 +23,8 @@
 // timing_statistics option). perf on autopath_bench_mpc put a quarter of a tick in those system calls
 // (issue 17). libipopt calls both through its PLT, so these definitions, linked into the program,
 // take their place for every Ipopt solve in it: the timing statistics read 0, and the one decision
-// Ipopt took on them, max_cpu_time, is the NLP's own check instead (CorridorNlp::cpu_deadline_s, one
-// clock read an iteration, on the solving thread's CPU time rather than the whole process's).
+// Ipopt took on them, max_cpu_time, is the NLP's own check instead (CorridorNlp::LimitCpuTime, at
+// most one clock read an iteration, on the solving thread's CPU time rather than the whole process's).
 // corridor_mpc_test checks that they are in force.
 namespace Ipopt {
 Number CpuTime() { return 0.0; }
@@ -152,14 +151,40 @@ struct CorridorMpc::Solver {
     o.SetNumericValue("mu_init", warm_start ? 1e-6 : 0.1);
   }
 
-  // One Ipopt solve of `nlp` within `cpu_s` of the calling thread's CPU time.
+  // One Ipopt solve of `nlp` within `cpu_s` of the calling thread's CPU time. Re-optimises with the
+  // algorithm of the last solve (warm_start_same_structure) when that ended cleanly and was built for
+  // the same structure (CorridorNlp::Structure) and the same warm/cold option set (mehrotra_algorithm
+  // chooses the algorithm's parts); otherwise builds a new one.
   Ipopt::ApplicationReturnStatus Optimize(double cpu_s) {
-    nlp->cpu_deadline_s = ThreadCpuSeconds() + cpu_s;
-    nlp->out_of_time = false;
-    const Ipopt::SmartPtr<Ipopt::NLP> adapter = new Ipopt::TNLPAdapter(Ipopt::GetRawPtr(nlp), Ipopt::ConstPtr(app->Jnlst()));
-    const Ipopt::ApplicationReturnStatus status = app->OptimizeNLP(adapter, builder);
+    nlp->LimitCpuTime(cpu_s);
+    CorridorNlp::Structure structure = nlp->StructureAtStart(kScalingMaxGradient);
+    const bool reuse = reusable && built_warm == nlp->warm && structure == built;
+    if (reuse != same_structure_set) {
+      app->Options()->SetStringValue("warm_start_same_structure", reuse ? "yes" : "no");
+      same_structure_set = reuse;
+    }
+    Ipopt::ApplicationReturnStatus status;
+    if (reuse) {
+      status = app->ReOptimizeNLP(adapter);
+    } else {
+      adapter = new Ipopt::TNLPAdapter(Ipopt::GetRawPtr(nlp), Ipopt::ConstPtr(app->Jnlst()));
+      built = std::move(structure);
+      built_warm = nlp->warm;
+      status = app->OptimizeNLP(adapter, builder);
+    }
+    reusable = !nlp->out_of_time && (status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level);
     return nlp->out_of_time ? Ipopt::Maximum_CpuTime_Exceeded : status;
   }
+
+  // Ipopt's nlp_scaling_max_gradient, set in the constructor.
+  static constexpr double kScalingMaxGradient = 100.0;
+  // The adapter and what the algorithm of the last OptimizeNLP was built for; whether its last solve
+  // ended cleanly (then it may re-optimise).
+  Ipopt::SmartPtr<Ipopt::NLP> adapter;
+  CorridorNlp::Structure built;
+  bool built_warm = false;
+  bool reusable = false;
+  bool same_structure_set = false;
 };
 
 CorridorMpc::CorridorMpc(const MpcConfig& config) : config_(config) {
@@ -177,7 +202,8 @@ CorridorMpc::CorridorMpc(const MpcConfig& config) : config_(config) {
   bool options_ok = o.SetStringValue("sb", "yes") && o.SetIntegerValue("print_level", 0) &&
                     o.SetStringValue("hessian_approximation", "exact") &&
                     o.SetStringValue("linear_solver", eigen ? "custom" : "mumps") &&
-                    o.SetIntegerValue("mumps_mem_percent", 5) && o.SetStringValue("resto.mehrotra_algorithm", "no");
+                    o.SetIntegerValue("mumps_mem_percent", 5) && o.SetStringValue("resto.mehrotra_algorithm", "no") &&
+                    o.SetNumericValue("nlp_scaling_max_gradient", Solver::kScalingMaxGradient);
   // Used by warm solves only (warm_start_init_point yes).
   for (const char* name : {"warm_start_bound_push", "warm_start_mult_bound_push", "warm_start_bound_frac",
                            "warm_start_slack_bound_push", "warm_start_slack_bound_frac"}) {

@@ -17,6 +17,12 @@ double Sec2(double a) {
   return 1.0 / (c * c);
 }
 
+// cos and sin of a stage's heading, computed once for every term of an evaluation that uses them.
+struct CosSin {
+  explicit CosSin(double angle) : c(std::cos(angle)), s(std::sin(angle)) {}
+  double c, s;
+};
+
 // The footprint's support in direction (alpha, beta) at (x, y, theta) and its first and second
 // derivatives in theta (it is linear in x and y).
 struct SupportTerm {
@@ -25,11 +31,11 @@ struct SupportTerm {
   double dd_theta = 0.0;
 };
 
-SupportTerm FootprintSupport(const MpcConfig& config, double alpha, double beta, double x, double y, double th) {
+SupportTerm FootprintSupport(const MpcConfig& config, double alpha, double beta, double x, double y, const CosSin& th) {
   const double e2 = CorridorNlp::kCornerSmoothing * CorridorNlp::kCornerSmoothing;
   const double c = config.centre_offset_m, l = config.half_length_m, w = config.half_width_m;
-  const double u1 = alpha * std::cos(th) + beta * std::sin(th);   // normal . heading; d/dtheta = u2
-  const double u2 = -alpha * std::sin(th) + beta * std::cos(th);  // normal . left;    d/dtheta = -u1
+  const double u1 = alpha * th.c + beta * th.s;   // normal . heading; d/dtheta = u2
+  const double u2 = -alpha * th.s + beta * th.c;  // normal . left;    d/dtheta = -u1
   const double s1 = std::sqrt(u1 * u1 + e2), s2 = std::sqrt(u2 * u2 + e2);
   SupportTerm t;
   t.value = alpha * x + beta * y + c * u1 + l * s1 + w * s2;
@@ -87,25 +93,26 @@ void CorridorNlp::EmitJacobian(const double* z, Emit&& emit) const {
   const double d = config_.step_m, L = config_.wheelbase_m;
   for (int k = 0; k < N; ++k) {
     const int b = kStageVars * k, p = b - kStageVars, r = kStageCons * k;
-    const double th_prev = k > 0 ? z[p + kTheta] : start[2];
     const double v_prev = k > 0 ? z[p + kV] : start[3];
     const double a_prev = k > 0 ? z[p + kA] : previous_accel;
-    const double th = z[b + kTheta], v = z[b + kV], psi = z[b + kPsi];
-    const double mid = 0.5 * (th_prev + th);   // the step's mean heading
+    const double v = z[b + kV], psi = z[b + kPsi];
+    const CosSin th(z[b + kTheta]);
+    const CosSin mid(0.5 * ((k > 0 ? z[p + kTheta] : start[2]) + z[b + kTheta]));   // the step's mean heading
+    const double t = std::tan(psi), s2 = Sec2(psi);
     emit(r + 0, b + kX, 1.0);
-    emit(r + 0, b + kTheta, 0.5 * d * std::sin(mid));
+    emit(r + 0, b + kTheta, 0.5 * d * mid.s);
     if (k > 0) {
       emit(r + 0, p + kX, -1.0);
-      emit(r + 0, p + kTheta, 0.5 * d * std::sin(mid));
+      emit(r + 0, p + kTheta, 0.5 * d * mid.s);
     }
     emit(r + 1, b + kY, 1.0);
-    emit(r + 1, b + kTheta, -0.5 * d * std::cos(mid));
+    emit(r + 1, b + kTheta, -0.5 * d * mid.c);
     if (k > 0) {
       emit(r + 1, p + kY, -1.0);
-      emit(r + 1, p + kTheta, -0.5 * d * std::cos(mid));
+      emit(r + 1, p + kTheta, -0.5 * d * mid.c);
     }
     emit(r + 2, b + kTheta, 1.0);
-    emit(r + 2, b + kPsi, -d * Sec2(psi) / L);
+    emit(r + 2, b + kPsi, -d * s2 / L);
     if (k > 0) emit(r + 2, p + kTheta, -1.0);
     emit(r + 3, b + kV, 2.0 * v);
     emit(r + 3, b + kA, -2.0 * d);
@@ -125,8 +132,8 @@ void CorridorNlp::EmitJacobian(const double* z, Emit&& emit) const {
     emit(r + 6, b + kTheta, FootprintSupport(config_, s.alpha_r, s.beta_r, xk, yk, th).d_theta);
     emit(r + 6, b + kSigmaR, -1.0);
     emit(r + 6, b + kElasticR, -1.0);
-    emit(r + 7, b + kV, 2.0 * v * std::tan(psi) / L);
-    emit(r + 7, b + kPsi, v * v * Sec2(psi) / L);
+    emit(r + 7, b + kV, 2.0 * v * t / L);
+    emit(r + 7, b + kPsi, v * v * s2 / L);
     emit(r + 8, b + kDpsi, v);
     emit(r + 8, b + kV, z[b + kDpsi]);
     emit(r + 9, b + kA, v);
@@ -144,7 +151,8 @@ void CorridorNlp::EmitHessian(const double* z, double obj_factor, const double* 
   for (int k = 0; k < N; ++k) {
     const int b = kStageVars * k, p = b - kStageVars, r = kStageCons * k;
     const Stage& s = stages[k];
-    const double th = z[b + kTheta], v = z[b + kV], psi = z[b + kPsi];
+    const double v = z[b + kV], psi = z[b + kPsi];
+    const CosSin th(z[b + kTheta]);
     const double* l = lambda_in + r;
     // Cost, eq. (4).
     emit(b + kA, b + kA, obj_factor * 2.0 * w.accel);
@@ -154,9 +162,8 @@ void CorridorNlp::EmitHessian(const double* z, double obj_factor, const double* 
     emit(b + kV, b + kV, obj_factor * 2.0 * w.speed);
     emit(b + kPsi, b + kPsi, obj_factor * 2.0 * w.steer);
     // Model.
-    const double th_prev = k > 0 ? z[p + kTheta] : start[2];
-    const double mid = 0.5 * (th_prev + th);
-    const double chord = 0.25 * d * (l[0] * std::cos(mid) + l[1] * std::sin(mid));
+    const CosSin mid(0.5 * ((k > 0 ? z[p + kTheta] : start[2]) + z[b + kTheta]));
+    const double chord = 0.25 * d * (l[0] * mid.c + l[1] * mid.s);
     emit(b + kTheta, b + kTheta, chord);
     if (k > 0) {
       emit(p + kTheta, p + kTheta, chord);
@@ -183,7 +190,7 @@ void CorridorNlp::EmitHessian(const double* z, double obj_factor, const double* 
 }
 
 double CorridorNlp::Support(const MpcConfig& config, double alpha, double beta, double x, double y, double theta) {
-  return FootprintSupport(config, alpha, beta, x, y, theta).value;
+  return FootprintSupport(config, alpha, beta, x, y, CosSin(theta)).value;
 }
 
 void CorridorNlp::Constraints(const double* z, double* g) const {
@@ -193,21 +200,23 @@ void CorridorNlp::Constraints(const double* z, double* g) const {
     const int b = kStageVars * k, p = b - kStageVars, r = kStageCons * k;
     const double x_prev = k > 0 ? z[p + kX] : start[0];
     const double y_prev = k > 0 ? z[p + kY] : start[1];
-    const double th_prev = k > 0 ? z[p + kTheta] : start[2];
+    const double theta_prev = k > 0 ? z[p + kTheta] : start[2];
     const double v_prev = k > 0 ? z[p + kV] : start[3];
     const double psi_prev = k > 0 ? z[p + kPsi] : start[4];
     const double a_prev = k > 0 ? z[p + kA] : previous_accel;
-    const double xk = z[b + kX], yk = z[b + kY], th = z[b + kTheta], v = z[b + kV], psi = z[b + kPsi];
-    const double mid = 0.5 * (th_prev + th);
-    g[r + 0] = xk - x_prev - d * std::cos(mid);
-    g[r + 1] = yk - y_prev - d * std::sin(mid);
-    g[r + 2] = th - th_prev - d * std::tan(psi) / L;
+    const double xk = z[b + kX], yk = z[b + kY], theta = z[b + kTheta], v = z[b + kV], psi = z[b + kPsi];
+    const CosSin th(theta);
+    const CosSin mid(0.5 * (theta_prev + theta));
+    const double t = std::tan(psi);
+    g[r + 0] = xk - x_prev - d * mid.c;
+    g[r + 1] = yk - y_prev - d * mid.s;
+    g[r + 2] = theta - theta_prev - d * t / L;
     g[r + 3] = v * v - v_prev * v_prev - 2.0 * z[b + kA] * d;
     g[r + 4] = psi - psi_prev - z[b + kDpsi];
     const Stage& s = stages[k];
     g[r + 5] = FootprintSupport(config_, s.alpha_l, s.beta_l, xk, yk, th).value - z[b + kSigmaL] - z[b + kElasticL];
     g[r + 6] = FootprintSupport(config_, s.alpha_r, s.beta_r, xk, yk, th).value - z[b + kSigmaR] - z[b + kElasticR];
-    g[r + 7] = v * v * std::tan(psi) / L;
+    g[r + 7] = v * v * t / L;
     g[r + 8] = z[b + kDpsi] * v;
     g[r + 9] = (z[b + kA] - a_prev) * v;
   }
@@ -303,6 +312,11 @@ bool CorridorNlp::eval_f(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Numb
 }
 
 bool CorridorNlp::eval_grad_f(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Number* grad_f) {
+  ObjectiveGradient(z, grad_f);
+  return true;
+}
+
+void CorridorNlp::ObjectiveGradient(const double* z, double* grad_f) const {
   const MpcWeights& w = config_.weights;
   for (int k = 0; k < config_.horizon; ++k) {
     const int b = kStageVars * k;
@@ -319,7 +333,6 @@ bool CorridorNlp::eval_grad_f(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt:
     grad_f[b + kElasticL] = w.elastic;
     grad_f[b + kElasticR] = w.elastic;
   }
-  return true;
 }
 
 bool CorridorNlp::eval_g(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Index, Ipopt::Number* g) {
@@ -334,10 +347,35 @@ bool CorridorNlp::eval_jac_g(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::
     std::copy(jac_.cols.begin(), jac_.cols.end(), j_col);
     return true;
   }
+  JacobianValues(z, values);
+  return true;
+}
+
+void CorridorNlp::JacobianValues(const double* z, double* values) const {
   std::fill(values, values + jac_.rows.size(), 0.0);
   int e = 0;
   EmitJacobian(z, [&](int, int, double v) { values[jac_.slot[e++]] += v; });
-  return true;
+}
+
+CorridorNlp::Structure CorridorNlp::StructureAtStart(double max_gradient) const {
+  // As Ipopt 3.11's GradientScaling::DetermineScalingParametersImpl at the user's starting point, with
+  // nlp_scaling_min_value 1e-8.
+  constexpr double kMinScaling = 1e-8;
+  Structure s;
+  s.bounded.reserve(2 * stages.size());
+  for (const Stage& st : stages) {
+    s.bounded.push_back(std::isfinite(st.gamma_l));
+    s.bounded.push_back(std::isfinite(st.gamma_r));
+  }
+  std::vector<double> v(n_);
+  ObjectiveGradient(x0.data(), v.data());
+  double max_grad_f = 0.0;
+  for (double g : v) max_grad_f = std::max(max_grad_f, std::abs(g));
+  s.objective_scaling = std::max(max_grad_f > max_gradient ? max_gradient / max_grad_f : 1.0, kMinScaling);
+  v.resize(jac_.rows.size());
+  JacobianValues(x0.data(), v.data());
+  s.constraints_scaled = std::any_of(v.begin(), v.end(), [&](double j) { return std::abs(j) > max_gradient; });
+  return s;
 }
 
 bool CorridorNlp::eval_h(Ipopt::Index, const Ipopt::Number* z, bool, Ipopt::Number obj_factor, Ipopt::Index,
@@ -369,8 +407,16 @@ bool CorridorNlp::intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipop
                                         Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
                                         Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
                                         Ipopt::IpoptCalculatedQuantities*) {
-  out_of_time = ThreadCpuSeconds() > cpu_deadline_s;
+  if (std::chrono::duration<double>(std::chrono::steady_clock::now() - limit_from_).count() < cpu_limit_s_) return true;
+  out_of_time = ThreadCpuSeconds() > cpu_deadline_s_;
   return !out_of_time;
+}
+
+void CorridorNlp::LimitCpuTime(double cpu_s) {
+  cpu_limit_s_ = cpu_s;
+  cpu_deadline_s_ = ThreadCpuSeconds() + cpu_s;
+  limit_from_ = std::chrono::steady_clock::now();
+  out_of_time = false;
 }
 
 void CorridorNlp::StartFrom(const PrimalDual& p) {

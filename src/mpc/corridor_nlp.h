@@ -45,6 +45,7 @@
 
 #include <IpTNLP.hpp>
 
+#include <chrono>
 #include <limits>
 #include <vector>
 
@@ -87,10 +88,12 @@ class CorridorNlp : public Ipopt::TNLP {
   // Written by finalize_solution.
   std::vector<double> x, z_l, z_u, lambda;
   double objective = 0.0;
-  // The solve's limit on the calling thread's CPU time (ThreadCpuSeconds, common/cpu_time.h; +inf:
-  // none), checked once an Ipopt iteration by intermediate_callback, which stops the solve
-  // (User_Requested_Stop) and sets out_of_time once it has passed.
-  double cpu_deadline_s = std::numeric_limits<double>::infinity();
+  // Limits the next solve to `cpu_s` of the calling thread's CPU time (ThreadCpuSeconds,
+  // common/cpu_time.h; +inf: none), from now. intermediate_callback checks it once an Ipopt iteration
+  // and stops the solve (User_Requested_Stop) with out_of_time set once it has passed. The thread's
+  // CPU time cannot run ahead of the steady clock, so the thread's clock (a system call, 1 % of an MPC
+  // tick in perf) is read only once `cpu_s` of steady-clock time has passed since.
+  void LimitCpuTime(double cpu_s);
   bool out_of_time = false;
 
   PrimalDual Solution() const { return {x, z_l, z_u, lambda}; }
@@ -125,6 +128,20 @@ class CorridorNlp : public Ipopt::TNLP {
   // side of a corridor constraint without its slack), as the NLP sees it.
   static double Support(const MpcConfig& config, double alpha, double beta, double x, double y, double theta);
 
+  // What Ipopt derives from the problem once per algorithm it builds, besides the sizes and patterns:
+  // which corridor constraints have an upper bound (gamma finite), and its default gradient-based
+  // NLP scaling at the starting point x0 (the objective's factor, max_gradient / max |grad f| when
+  // that exceeds max_gradient, and whether any constraint row is scaled, i.e. any Jacobian entry
+  // exceeds max_gradient). corridor_mpc.cc re-optimises with the algorithm it has while these stay
+  // the same.
+  struct Structure {
+    std::vector<bool> bounded;     // per stage, left then right
+    double objective_scaling = 1.0;
+    bool constraints_scaled = false;
+    bool operator==(const Structure&) const = default;
+  };
+  Structure StructureAtStart(double max_gradient) const;
+
   // Constraint values g(z) (for the tests' derivative checks and the residual of a solution).
   void Constraints(const double* z, double* g) const;
   // The bounds of g, as given to Ipopt.
@@ -136,6 +153,8 @@ class CorridorNlp : public Ipopt::TNLP {
   struct Pattern {
     std::vector<int> rows, cols, slot;
   };
+  void ObjectiveGradient(const double* z, double* grad_f) const;
+  void JacobianValues(const double* z, double* values) const;
   template <typename Emit>
   void EmitJacobian(const double* z, Emit&& emit) const;
   template <typename Emit>
@@ -143,6 +162,9 @@ class CorridorNlp : public Ipopt::TNLP {
   static Pattern MakePattern(const std::vector<std::pair<int, int>>& emitted, bool symmetric);
 
   MpcConfig config_;
+  double cpu_limit_s_ = std::numeric_limits<double>::infinity();
+  double cpu_deadline_s_ = std::numeric_limits<double>::infinity();
+  std::chrono::steady_clock::time_point limit_from_;
   int n_ = 0;
   int m_ = 0;
   Pattern jac_;
