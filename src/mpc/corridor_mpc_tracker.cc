@@ -81,15 +81,6 @@ TrackerOutput CorridorMpcTracker::Tick(const MpcState& measured, double previous
   out.message = out.mpc.message;
   out.accel_mps2 = out.mpc.accel_command_mps2();
   out.steer_rad = out.mpc.steer_command_rad();
-  if (measured.speed_mps <= kStandstill_mps && out.accel_mps2 > 0.0) {
-    const double curvature = CurvatureAt(corridor_->ProjectS(measured.pose.position()));
-    const double want = std::clamp(std::atan(config.wheelbase_m * curvature), -config.max_steer_rad, config.max_steer_rad);
-    if (std::abs(want - measured.steer_rad) > config.max_steer_step_rad) {
-      out.accel_mps2 = 0.0;
-      out.steer_rad = want;
-      out.message = "steering to " + std::to_string(want) + " rad before moving off (the path's curvature here); " + out.message;
-    }
-  }
   for (const MpcState& s : out.mpc.trajectory) out.trajectory.push_back(s.pose.position());
   const std::vector<corridor::BoundaryPoint>& points = corridor_->points();
   const auto add_point = [&](std::vector<Vec2>* list, int index) {
@@ -106,12 +97,6 @@ TrackerOutput CorridorMpcTracker::Tick(const MpcState& measured, double previous
     add_point(&out.boundary_points_right, step.right.point);
   }
   return out;
-}
-
-double CorridorMpcTracker::CurvatureAt(double s_m) const {
-  const auto it = std::lower_bound(path_.begin(), path_.end(), s_m,
-                                   [](const planning::PathPoint& p, double s) { return p.s_m < s; });
-  return it == path_.end() ? path_.back().curvature_1pm : it->curvature_1pm;
 }
 
 }  // namespace autopath::mpc

@@ -10,14 +10,6 @@
 // - Stopping is outside the spatial MPC (its model needs v > 0): within one step d of the path's end
 //   the tracker brakes with the deceleration that stops the car at the end, at most max_accel_mps2,
 //   and holds the steering; the status says so.
-// - Steering before moving off: the spatial MPC turns the wheels at most max_steer_step_rad per step d
-//   (eq. (11)), so a car standing on a curve with its wheels straight (a start or a stop in a junction
-//   turn) would roll metres before it steers as the road does and leave the lane (0.39 m past the kerb
-//   on a Kashiwanoha turn of 3 m radius, issue 13). Standing (speed <= kStandstill_mps) with a plan
-//   that sets off, when the steering that follows the path's curvature where the car is differs from
-//   the wheels' by more than max_steer_step_rad, the tracker holds the car (acceleration 0) and steers
-//   to it first, as drivers and Autoware's controller (keep stopped until the steering converges) do;
-//   the status says so.
 // - Visuals: `path` is the planner's path, `trajectory` the MPC's plan; corridor_left/right are the
 //   feet of the footprint centres on the half-planes (the boundary moved in by margin and buffer:
 //   the line the car's side keeps to), boundary_points_left/right the boundary points the half-planes
@@ -79,12 +71,7 @@ class CorridorMpcTracker {
   void SetTickBudget(double seconds) { mpc_->SetTickBudget(seconds); }   // CorridorMpc::SetTickBudget
   const corridor::Corridor& corridor() const { return *corridor_; }
 
-  static constexpr double kStandstill_mps = 0.05;
-
  private:
-  // The planner's path's curvature at arc length `s_m` (its first point at or after it).
-  double CurvatureAt(double s_m) const;
-
   std::unique_ptr<map::MapIndex> index_;
   std::unique_ptr<corridor::Corridor> corridor_;
   std::unique_ptr<CorridorMpc> mpc_;

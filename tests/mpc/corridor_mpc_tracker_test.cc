@@ -3,10 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <string>
-#include <vector>
 
-#include "map/procedural_map.h"
 #include "tests/corridor/test_road.h"
 #include "tests/support/obstacles.h"
 
@@ -63,36 +60,6 @@ TEST(CorridorMpcTracker, DrivesPastABarrelAndStopsAtThePathEnd) {
   EXPECT_NEAR(car.pose.x_m, 50.0, 1.5);
   EXPECT_NEAR(car.pose.y_m, 1.75, 0.3);
   EXPECT_GE(closest, config.margin_m - 0.05);
-}
-
-// Standing on a curve with the wheels straight, the tracker holds the car and steers as the road
-// turns there before it sets off (the MPC alone may turn the wheels only max_steer_step_rad a metre);
-// with the wheels turned, it drives.
-TEST(CorridorMpcTracker, SteersBeforeMovingOffOnACurve) {
-  scenario::RoadSpec spec = testing_road::TwoLaneSpec(0.0);
-  spec.segments = {{scenario::RoadSegment::Kind::kArc, 40.0, 10.0}};
-  const map::RoadMap road = map::BuildProceduralMap(spec);
-  std::vector<planning::PathPoint> path;
-  for (int k = 0; k < road.lanes[0].num_points; ++k) {
-    const map::MapPoint& mp = road.point(0, k);
-    path.push_back({mp.pose, mp.s_m, mp.curvature_1pm, 0});
-  }
-  const MpcConfig config;
-  CorridorMpcTracker tracker(road, config, corridor::CorridorConfig{}, SpeedProfile{8.0, 0.7, 1.5});
-  std::string message;
-  ASSERT_TRUE(tracker.SetPlan(path, {}, &message)) << message;
-  const planning::PathPoint& here = path[5];
-  const double want = std::atan(config.wheelbase_m * here.curvature_1pm);
-  ASSERT_GT(want, 2.0 * config.max_steer_step_rad);   // the road turns: the test means something
-  const TrackerOutput held = tracker.Tick(MpcState{here.pose, 0.0, 0.0}, 0.0);
-  ASSERT_EQ(held.code, TrackerOutput::Code::kDriving) << held.message;
-  EXPECT_EQ(held.accel_mps2, 0.0);
-  EXPECT_NEAR(held.steer_rad, want, 0.02);
-  EXPECT_NE(held.message.find("before moving off"), std::string::npos) << held.message;
-  const TrackerOutput off = tracker.Tick(MpcState{here.pose, 0.0, held.steer_rad}, 0.0);
-  ASSERT_EQ(off.code, TrackerOutput::Code::kDriving) << off.message;
-  EXPECT_GT(off.accel_mps2, 0.0);
-  EXPECT_EQ(off.message.find("before moving off"), std::string::npos) << off.message;
 }
 
 TEST(CorridorMpcTracker, WithoutAPlanItBrakes) {
