@@ -138,14 +138,28 @@ std::vector<Vec2> ReadPoints(YamlMap& m, const std::string& key) {
   return points;
 }
 
+const Range kItemSize = Range::Closed(0.02, 30.0);
+
+// An item's size keys into `item` (an Obstacle or a MovingObstacle, its kind set): height_m, and
+// radius_m for a cylinder or length_m and width_m for a box, each defaulting to the kind's size.
+template <typename Item>
+void ReadItemSize(YamlMap& m, Item* item) {
+  const ItemSize size = DefaultItemSize(item->kind);
+  item->height_m = m.GetDoubleOr("height_m", size.height_m, kItemSize);
+  if (ShapeOf(item->kind) == ObstacleShape::kCylinder) {
+    item->radius_m = m.GetDoubleOr("radius_m", size.radius_m, kItemSize);
+  } else {
+    item->length_m = m.GetDoubleOr("length_m", size.length_m, kItemSize);
+    item->width_m = m.GetDoubleOr("width_m", size.width_m, kItemSize);
+  }
+}
+
 Obstacle ReadObstacle(YamlMap& m) {
   const std::string id = m.GetString("id");
   const ObstacleKind kind = m.GetEnum("kind", kObstacleKinds);
-  const ItemSize size = DefaultItemSize(kind);
-  const Range kSize = Range::Closed(0.02, 30.0);
   if (kind == ObstacleKind::kPolygon) {
     const std::vector<Vec2> points = ReadPoints(m, "points");
-    const double height = m.GetDoubleOr("height_m", size.height_m, kSize);
+    const double height = m.GetDoubleOr("height_m", DefaultItemSize(kind).height_m, kItemSize);
     m.Finish();   // a pose or a size on a polygon is an unknown key: its points say where it is
     try {
       return MakePolygonObstacle(id, points, height);
@@ -157,13 +171,7 @@ Obstacle ReadObstacle(YamlMap& m) {
   o.id = id;
   o.kind = kind;
   o.pose = ReadPose(m);
-  o.height_m = m.GetDoubleOr("height_m", size.height_m, kSize);
-  if (ShapeOf(o.kind) == ObstacleShape::kCylinder) {
-    o.radius_m = m.GetDoubleOr("radius_m", size.radius_m, kSize);
-  } else {
-    o.length_m = m.GetDoubleOr("length_m", size.length_m, kSize);
-    o.width_m = m.GetDoubleOr("width_m", size.width_m, kSize);
-  }
+  ReadItemSize(m, &o);
   m.Finish();  // a radius on a box (or a length on a cylinder) is an unknown key here
   return o;
 }
@@ -176,15 +184,7 @@ MovingObstacle ReadMovingObstacle(YamlMap& m) {
   MovingObstacle o;
   o.id = m.GetString("id");
   o.kind = m.GetEnum("kind", kMovingKinds);
-  const ItemSize size = DefaultItemSize(o.kind);
-  const Range kSize = Range::Closed(0.02, 30.0);
-  o.height_m = m.GetDoubleOr("height_m", size.height_m, kSize);
-  if (ShapeOf(o.kind) == ObstacleShape::kCylinder) {
-    o.radius_m = m.GetDoubleOr("radius_m", size.radius_m, kSize);
-  } else {
-    o.length_m = m.GetDoubleOr("length_m", size.length_m, kSize);
-    o.width_m = m.GetDoubleOr("width_m", size.width_m, kSize);
-  }
+  ReadItemSize(m, &o);
   o.waypoints = ReadPoints(m, "path");
   if (o.waypoints.size() < 2) m.Fail("path", "needs at least two waypoints");
   for (std::size_t i = 1; i < o.waypoints.size(); ++i) {
