@@ -8,8 +8,8 @@
 #include <cmath>
 
 #include "mpc/corridor_nlp.h"
-
 #include "mpc/reference.h"
+#include "tests/mpc/lane_nlp.h"
 #include "tests/corridor/test_road.h"
 #include "tests/support/obstacles.h"
 
@@ -82,19 +82,8 @@ TEST_F(CorridorMpcTest, ReportsTheCpuTimeLimitAndTheIterationLimitApart) {
 TEST(IpoptTiming, TheLibrarysCpuTimeCallsReachTheMpcsReplacement) {
   MpcConfig config;
   config.horizon = 8;
-  Ipopt::SmartPtr<CorridorNlp> nlp = new CorridorNlp(config);
-  const double start[5] = {0.0, 0.0, 0.0, 5.0, 0.0};
-  std::copy(start, start + 5, nlp->start);
-  for (int k = 0; k < config.horizon; ++k) {
-    nlp->stages[k] = {0.0, 1.0, 2.0, 0.0, -1.0, 2.0, k + 1.0, 0.0, 5.0, false};
-    double* s = nlp->x0.data() + CorridorNlp::kStageVars * k;
-    s[CorridorNlp::kX] = k + 1.0;
-    s[CorridorNlp::kV] = 5.0;
-  }
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  app->Options()->SetStringValue("sb", "yes");
-  app->Options()->SetIntegerValue("print_level", 0);
-  ASSERT_EQ(app->Initialize(""), Ipopt::Solve_Succeeded);
+  Ipopt::SmartPtr<CorridorNlp> nlp = testing_nlp::LaneNlp(config, 2.0, 0.0, 5.0, false);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = testing_nlp::QuietIpopt();
   ASSERT_EQ(app->OptimizeTNLP(Ipopt::GetRawPtr(nlp)), Ipopt::Solve_Succeeded);
   const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
   ASSERT_TRUE(Ipopt::IsValid(stats));

@@ -9,6 +9,8 @@
 #include <random>
 #include <vector>
 
+#include "tests/mpc/lane_nlp.h"
+
 namespace autopath::mpc {
 namespace {
 
@@ -150,20 +152,9 @@ TEST_F(CorridorNlpTest, HessianMatchesFiniteDifferencesOfTheLagrangianGradient) 
 TEST(CorridorNlpElastic, ACorridorNarrowerThanTheCarSolvesWithTheElasticSlack) {
   MpcConfig config;
   config.horizon = 8;
-  Ipopt::SmartPtr<CorridorNlp> nlp = new CorridorNlp(config);
-  const double start[5] = {0.0, 0.0, 0.0, 5.0, 0.0};
-  std::copy(start, start + 5, nlp->start);
-  for (int k = 0; k < config.horizon; ++k) {
-    // y + support <= -0.5 + slacks and -y + support <= -0.5 + slacks.
-    nlp->stages[k] = {0.0, 1.0, -0.5, 0.0, -1.0, -0.5, k + 1.0, 0.0, 5.0, false};
-    double* s = nlp->x0.data() + CorridorNlp::kStageVars * k;
-    s[CorridorNlp::kX] = k + 1.0;
-    s[CorridorNlp::kV] = 5.0;
-  }
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  app->Options()->SetStringValue("sb", "yes");
-  app->Options()->SetIntegerValue("print_level", 0);
-  ASSERT_EQ(app->Initialize(""), Ipopt::Solve_Succeeded);
+  // y + support <= -0.5 + slacks and -y + support <= -0.5 + slacks.
+  Ipopt::SmartPtr<CorridorNlp> nlp = testing_nlp::LaneNlp(config, -0.5, 0.0, 5.0, false);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = testing_nlp::QuietIpopt();
   ASSERT_EQ(app->OptimizeTNLP(Ipopt::GetRawPtr(nlp)), Ipopt::Solve_Succeeded);
   std::vector<double> g(nlp->num_cons()), gl(g.size()), gu(g.size());
   nlp->Constraints(nlp->x.data(), g.data());
@@ -182,32 +173,11 @@ TEST(CorridorNlpElastic, ACorridorNarrowerThanTheCarSolvesWithTheElasticSlack) {
   }
 }
 
-// A lane 3 m wide about y = 0 at horizon 8, from 5 m/s straight ahead.
-Ipopt::SmartPtr<CorridorNlp> LaneNlp(const MpcConfig& config) {
-  Ipopt::SmartPtr<CorridorNlp> nlp = new CorridorNlp(config);
-  const double start[5] = {0.0, 0.0, 0.0, 5.0, 0.0};
-  std::copy(start, start + 5, nlp->start);
-  for (int k = 0; k < config.horizon; ++k) {
-    nlp->stages[k] = {0.0, 1.0, 1.5, 0.0, -1.0, 1.5, k + 1.0, 0.3, 6.0, true};
-    double* s = nlp->x0.data() + CorridorNlp::kStageVars * k;
-    s[CorridorNlp::kX] = k + 1.0;
-    s[CorridorNlp::kV] = 5.0;
-  }
-  return nlp;
-}
-
-Ipopt::SmartPtr<Ipopt::IpoptApplication> QuietIpopt() {
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  app->Options()->SetStringValue("sb", "yes");
-  app->Options()->SetIntegerValue("print_level", 0);
-  EXPECT_EQ(app->Initialize(""), Ipopt::Solve_Succeeded);
-  return app;
-}
-
 TEST(CorridorNlpStructure, IsTheBoundedSidesAndIpoptsGradientScalingAtTheStart) {
   MpcConfig config;
   config.horizon = 8;
-  Ipopt::SmartPtr<CorridorNlp> nlp = LaneNlp(config);
+  // A lane 3 m wide about y = 0, from 5 m/s straight ahead, tracking y = 0.3 at 6 m/s.
+  Ipopt::SmartPtr<CorridorNlp> nlp = testing_nlp::LaneNlp(config, 1.5, 0.3, 6.0, true);
   const CorridorNlp::Structure lane = nlp->StructureAtStart(100.0);
   EXPECT_EQ(lane.bounded, std::vector<bool>(2 * config.horizon, true));
   // The elastic slack's weight is the largest gradient of the cost.
@@ -229,8 +199,9 @@ TEST(CorridorNlpStructure, IsTheBoundedSidesAndIpoptsGradientScalingAtTheStart) 
 TEST(CorridorNlpStructure, ReOptimisingTheSameStructureGivesTheSolutionOfANewSolve) {
   MpcConfig config;
   config.horizon = 8;
-  Ipopt::SmartPtr<CorridorNlp> nlp = LaneNlp(config);
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> kept = QuietIpopt();
+  // A lane 3 m wide about y = 0, from 5 m/s straight ahead, tracking y = 0.3 at 6 m/s.
+  Ipopt::SmartPtr<CorridorNlp> nlp = testing_nlp::LaneNlp(config, 1.5, 0.3, 6.0, true);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> kept = testing_nlp::QuietIpopt();
   ASSERT_EQ(kept->OptimizeTNLP(Ipopt::GetRawPtr(nlp)), Ipopt::Solve_Succeeded);
   const std::vector<double> first = nlp->x;
   // New data: the lane narrows to the left and the car is asked to go faster.
@@ -241,7 +212,7 @@ TEST(CorridorNlpStructure, ReOptimisingTheSameStructureGivesTheSolutionOfANewSol
   kept->Options()->SetStringValue("warm_start_same_structure", "yes");
   ASSERT_EQ(kept->ReOptimizeTNLP(Ipopt::GetRawPtr(nlp)), Ipopt::Solve_Succeeded);
   const std::vector<double> reoptimised = nlp->x;
-  ASSERT_EQ(QuietIpopt()->OptimizeTNLP(Ipopt::GetRawPtr(nlp)), Ipopt::Solve_Succeeded);
+  ASSERT_EQ(testing_nlp::QuietIpopt()->OptimizeTNLP(Ipopt::GetRawPtr(nlp)), Ipopt::Solve_Succeeded);
   EXPECT_EQ(reoptimised, nlp->x);
   EXPECT_NE(first, nlp->x);
 }
