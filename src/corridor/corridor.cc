@@ -144,6 +144,7 @@ bool Corridor::SetPath(const std::vector<planning::PathPoint>& path, const std::
 
 bool Corridor::OnCentreline(int lane, const Vec2& p) const {
   const map::Lane& l = map_->lanes[lane];
+  if (!l.car_allowed) return false;
   const map::MapPoint* nearest = nullptr;
   double best = std::numeric_limits<double>::infinity();
   for (int k = l.first_point; k <= l.last_point(); ++k) {
@@ -153,7 +154,7 @@ bool Corridor::OnCentreline(int lane, const Vec2& p) const {
       nearest = &map_->points[k];
     }
   }
-  if (nearest == nullptr || !l.car_allowed) return false;
+  if (nearest == nullptr) return false;
   // Beside the centreline, and not before its first or past its last point (map points are about 1 m
   // apart, so within a lane the nearest is about 0.5 m along at most).
   constexpr double kAlong_m = 1.0;
